@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(automode VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AUTOMODE_WERROR "Treat warnings as errors" ON)
+option(AUTOMODE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(AUTOMODE_BENCH "Build the benchmarks in bench/" ON)
+
+# Determinism (SPEC §8): no fused multiply-add contraction, no -march=native, no fast-math.
+add_compile_options(-ffp-contract=off -Wall -Wextra -Wpedantic)
+if(AUTOMODE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(AUTOMODE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Boost REQUIRED)
+find_package(Threads REQUIRED)
+
+# Bullet's headers warn under -Wpedantic: include them as system headers.
+get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)
+set_target_properties(PkgConfig::BULLET PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "")
+target_include_directories(PkgConfig::BULLET SYSTEM INTERFACE ${_bullet_inc})
+
+set(AUTOMODE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# race/ and evostick/ join when their issues land.
+foreach(dir sim fsm grammar race evostick runner)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+enable_testing()
+add_subdirectory(tests)
+if(AUTOMODE_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,67 @@
+#pragma once
+// The module registry: one table of behaviours and one of conditions, the single source
+// for the parser's checks, the DOT labels and the generated irace parameter file. Adding
+// a module is one new file (its class and factory) plus one row in registry.cpp.
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "sim/readings.hpp"
+#include "sim/rng.hpp"
+
+namespace automode::sim {
+struct Model;
+class RobotData;
+}
+
+namespace automode::fsm {
+
+enum class ParamType { kInteger, kReal };
+
+struct ParamInfo {
+  std::string_view key;         // switch stem: "rwm" gives --rwm<I>, "p" gives --p<I>x<J>
+  std::string_view irace_name;  // irace parameter stem: "RWM" gives RWM<I>, "B" gives B<I>x<J>
+  std::string_view symbol;      // for labels: "tau", "alpha", "beta", "xi", "eta"
+  ParamType type;
+  double lo, hi;                // inclusive range
+};
+
+// A behaviour instance belongs to one robot's machine; it may keep state between steps.
+class Behaviour {
+ public:
+  virtual ~Behaviour() = default;
+  // Called when its state is entered.
+  virtual void reset() {}
+  // Wheel speeds (m/s) for this step.
+  virtual sim::Wheels step(const sim::RobotData& data, sim::Rng& rng) = 0;
+};
+
+class Condition {
+ public:
+  virtual ~Condition() = default;
+  // Whether the transition fires this step; draws from `rng` only when it may fire.
+  virtual bool test(const sim::RobotData& data, sim::Rng& rng) = 0;
+};
+
+struct BehaviourInfo {
+  int id;
+  std::string_view name;   // "exploration"
+  std::string_view label;  // DOT label stem: "Exploration"
+  std::vector<ParamInfo> params;
+  std::unique_ptr<Behaviour> (*make)(std::span<const double> params, const sim::Model& model);
+};
+
+struct ConditionInfo {
+  int id;
+  std::string_view name;
+  std::string_view label;
+  std::vector<ParamInfo> params;
+  std::unique_ptr<Condition> (*make)(std::span<const double> params, const sim::Model& model);
+};
+
+// Indexed by id (ids are 0..size-1).
+const std::vector<BehaviourInfo>& behaviours();
+const std::vector<ConditionInfo>& conditions();
+
+}  // namespace automode::fsm

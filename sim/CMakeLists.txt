@@ -1,0 +1,12 @@
+add_library(automode_sim
+  bullet_physics.cpp
+  mission.cpp
+  model.cpp
+  planar_physics.cpp
+  rng.cpp
+  toml_reader.cpp
+  world.cpp
+)
+target_include_directories(automode_sim PUBLIC ${AUTOMODE_SOURCE_DIR})
+target_compile_definitions(automode_sim PRIVATE AUTOMODE_SOURCE_DIR="${AUTOMODE_SOURCE_DIR}")
+target_link_libraries(automode_sim PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus PRIVATE PkgConfig::BULLET)

@@ -1,0 +1,191 @@
+#include "sim/mission.hpp"
+
+#include <cmath>
+
+#include "sim/error.hpp"
+#include "sim/toml_reader.hpp"
+
+namespace automode::sim {
+
+bool Polygon::contains(const Vec2& p) const {
+  // Even-odd rule.
+  bool inside = false;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2& a = vertices[i];
+    const Vec2& b = vertices[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x = (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x();
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+bool contains(const Shape& shape, const Vec2& p) {
+  return std::visit([&](const auto& s) { return s.contains(p); }, shape);
+}
+
+double Mission::arena_apothem() const {
+  return arena_side / (2.0 * std::tan(kPi / arena_sides));
+}
+
+double Mission::floor_at(const Vec2& p) const {
+  for (auto it = patches.rbegin(); it != patches.rend(); ++it) {
+    if (contains(it->shape, p)) return it->grey;
+  }
+  return floor_grey;
+}
+
+namespace {
+
+Vec2 point(TomlReader& r, std::string_view key) {
+  const auto a = r.fixed<2>(key);
+  return {a[0], a[1]};
+}
+
+double grey(TomlReader& r, std::string_view key) {
+  const toml::node* n = r.node(key);
+  if (n == nullptr) r.fail(key, "missing");
+  if (auto s = n->as_string()) {
+    const std::string& v = s->get();
+    if (v == "black") return kBlack;
+    if (v == "gray" || v == "grey") return kGray;
+    if (v == "white") return kWhite;
+    r.fail(key, "must be \"black\", \"gray\", \"white\" or a grey level in [0, 1], got \"" + v +
+                    "\"");
+  }
+  return r.probability(key);
+}
+
+Circle circle(TomlReader& r) {
+  Circle c{point(r, "centre"), r.positive("radius")};
+  return c;
+}
+
+HalfPlane half_plane(TomlReader& r) {
+  HalfPlane h{point(r, "point"), point(r, "normal")};
+  const double len = h.normal.norm();
+  if (!(len > 0.0)) r.fail("normal", "must be a non-zero vector");
+  h.normal /= len;
+  return h;
+}
+
+Shape shape(TomlReader& r) {
+  const std::string kind = r.string("shape");
+  if (kind == "circle") return circle(r);
+  if (kind == "half-plane") return half_plane(r);
+  if (kind == "polygon") {
+    Polygon poly;
+    const toml::node* n = r.node("points");
+    if (n == nullptr || !n->is_array()) r.fail("points", "must be an array of [x, y] points");
+    for (const auto& el : *n->as_array()) {
+      const auto* pt = el.as_array();
+      if (pt == nullptr || pt->size() != 2 || !(*pt)[0].is_number() || !(*pt)[1].is_number())
+        r.fail("points", "must be an array of [x, y] points");
+      poly.vertices.emplace_back((*pt)[0].value<double>().value(), (*pt)[1].value<double>().value());
+    }
+    if (poly.vertices.size() < 3) r.fail("points", "a polygon needs at least 3 points");
+    return poly;
+  }
+  r.fail("shape", "must be \"circle\", \"half-plane\" or \"polygon\", got \"" + kind + "\"");
+}
+
+}  // namespace
+
+Mission load_mission(const std::string& path) {
+  const toml::table root = parse_toml_file(path);
+  TomlReader r(path, root);
+  Mission m;
+  m.source = path;
+  m.name = r.string("name");
+
+  {
+    TomlReader a = r.table("arena");
+    const long long sides = a.integer("sides");
+    if (sides < 3 || sides > 1000) a.fail("sides", "must be an integer in [3, 1000]");
+    m.arena_sides = static_cast<int>(sides);
+    m.arena_side = a.positive("side");
+    m.wall_thickness = a.positive("wall_thickness");
+    m.wall_height = a.positive("wall_height");
+    a.finish();
+    const double circum = m.arena_side / (2.0 * std::sin(kPi / m.arena_sides));
+    // Flat sides face +x: vertices at half a sector off the x axis.
+    for (int k = 0; k < m.arena_sides; ++k) {
+      const double a0 = (k - 0.5) * 2.0 * kPi / m.arena_sides;
+      const double a1 = (k + 0.5) * 2.0 * kPi / m.arena_sides;
+      m.walls.push_back({circum * unit(a0), circum * unit(a1), m.wall_thickness / 2.0,
+                         m.wall_height});
+    }
+  }
+  for (TomlReader& w : r.tables("obstacles")) {
+    Wall wall{point(w, "from"), point(w, "to"), w.positive("thickness") / 2.0,
+              w.positive("height")};
+    w.finish();
+    m.walls.push_back(wall);
+    m.has_obstacles = true;
+  }
+  {
+    TomlReader f = r.table("floor");
+    m.floor_grey = grey(f, "colour");
+    for (TomlReader& p : f.tables("patches")) {
+      FloorPatch patch{shape(p), grey(p, "colour")};
+      p.finish();
+      m.patches.push_back(std::move(patch));
+    }
+    f.finish();
+  }
+  for (TomlReader& l : r.tables("lights")) {
+    const auto pos = l.fixed<3>("position");
+    Light light{Eigen::Vector3d(pos[0], pos[1], pos[2]), l.non_negative("intensity")};
+    l.finish();
+    m.lights.push_back(light);
+  }
+  {
+    TomlReader rb = r.table("robots");
+    const long long count = rb.integer("count");
+    if (count < 1 || count > 100000) rb.fail("count", "must be an integer in [1, 100000]");
+    m.robot_count = static_cast<int>(count);
+    TomlReader pl = rb.table("placement");
+    const std::string kind = pl.string("shape");
+    if (kind != "disc") pl.fail("shape", "must be \"disc\", got \"" + kind + "\"");
+    m.placement_radius = pl.positive("radius");
+    const long long tries = pl.integer("tries");
+    if (tries < 1) pl.fail("tries", "must be an integer >= 1");
+    m.placement_tries = static_cast<int>(tries);
+    pl.finish();
+    rb.finish();
+  }
+  m.duration = r.positive("duration");
+  {
+    TomlReader o = r.table("objective");
+    const std::string kind = o.string("kind");
+    if (kind == "aggregation") {
+      AggregationObjective agg;
+      for (TomlReader& s : o.tables("spots")) {
+        agg.spots.push_back(circle(s));
+        s.finish();
+      }
+      if (agg.spots.empty()) o.fail("spots", "aggregation needs at least one spot");
+      m.objective = agg;
+    } else if (kind == "foraging") {
+      ForagingObjective fo;
+      for (TomlReader& s : o.tables("sources")) {
+        fo.sources.push_back(circle(s));
+        s.finish();
+      }
+      if (fo.sources.empty()) o.fail("sources", "foraging needs at least one source");
+      TomlReader n = o.table("nest");
+      fo.nest = half_plane(n);
+      n.finish();
+      m.objective = fo;
+    } else {
+      o.fail("kind", "must be \"aggregation\" or \"foraging\", got \"" + kind + "\"");
+    }
+    o.finish();
+  }
+  r.finish();
+  return m;
+}
+
+}  // namespace automode::sim

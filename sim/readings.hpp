@@ -1,0 +1,36 @@
+#pragma once
+// What the reference model gives the control software at each control step, and what the
+// control software gives back.
+#include <array>
+#include <span>
+
+namespace automode::sim {
+
+struct Pose {
+  double x = 0.0, y = 0.0;  // m
+  double theta = 0.0;       // rad, heading, counter-clockwise from +x
+};
+
+// Wheel speeds in m/s (left, right). Controllers command within [-v̄, v̄].
+struct Wheels {
+  double left = 0.0, right = 0.0;
+};
+
+// One range-and-bearing message received this step.
+struct RabMessage {
+  int sender = 0;         // robot id (index), distinct for every robot
+  double range = 0.0;     // cm, surface to surface (100 x centre distance - 7)
+  double bearing = 0.0;   // rad in [-pi, pi], in the receiver's frame
+};
+
+struct Readings {
+  // In [0, 1]; reading i is reported at Model::sensor_angles[i] (not the ray angle).
+  std::array<double, 8> proximity{};
+  std::array<double, 8> light{};
+  // Raw noisy grey levels of the left, centre and right ground sensors, in [0, 1].
+  std::array<double, 3> ground{};
+  // The messages received this step, one per sender; valid during the controller's step.
+  std::span<const RabMessage> messages;
+};
+
+}  // namespace automode::sim

@@ -1,0 +1,46 @@
+#include "sim/rng.hpp"
+
+#include <cmath>
+
+namespace automode::sim {
+
+Rng::Rng(std::uint64_t seed, std::uint64_t stream) : engine_(seed, stream) {}
+
+Rng Rng::for_stream(std::uint32_t seed, StreamKind kind, int robot) {
+  // Low bits carry the kind, the rest the robot: distinct (kind, robot) give distinct streams.
+  const auto stream = (static_cast<std::uint64_t>(robot) << 3) | static_cast<std::uint64_t>(kind);
+  return Rng(seed, stream);
+}
+
+std::uint32_t Rng::uniform_int(std::uint32_t n) {
+  // Lemire's multiply-and-reject: unbiased, usually one draw.
+  std::uint64_t m = static_cast<std::uint64_t>(engine_()) * n;
+  auto low = static_cast<std::uint32_t>(m);
+  if (low < n) {
+    const std::uint32_t threshold = static_cast<std::uint32_t>(-n) % n;
+    while (low < threshold) {
+      m = static_cast<std::uint64_t>(engine_()) * n;
+      low = static_cast<std::uint32_t>(m);
+    }
+  }
+  return static_cast<std::uint32_t>(m >> 32);
+}
+
+double Rng::normal(double mean, double sd) {
+  if (has_spare_) {
+    has_spare_ = false;
+    return mean + sd * spare_;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * uniform() - 1.0;
+    v = 2.0 * uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * f;
+  has_spare_ = true;
+  return mean + sd * u * f;
+}
+
+}  // namespace automode::sim

@@ -1,0 +1,159 @@
+#include "sim/toml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace automode::sim {
+
+TomlReader::TomlReader(const std::string& file, const toml::table& table, std::string path)
+    : file_(file), table_(&table), path_(std::move(path)) {}
+
+std::string TomlReader::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+void TomlReader::fail(std::string_view key, const std::string& problem) const {
+  throw Error(file_ + ": " + key_path(key) + ": " + problem);
+}
+
+bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
+
+const toml::node* TomlReader::node(std::string_view key) {
+  used_.insert(std::string(key));
+  return table_->get(key);
+}
+
+const toml::node& TomlReader::require(std::string_view key) {
+  const toml::node* n = node(key);
+  if (n == nullptr) fail(key, "missing");
+  return *n;
+}
+
+static bool as_number(const toml::node& n, double& out) {
+  if (auto i = n.as_integer()) {
+    out = static_cast<double>(i->get());
+    return true;
+  }
+  if (auto f = n.as_floating_point()) {
+    out = f->get();
+    return true;
+  }
+  return false;
+}
+
+double TomlReader::number(std::string_view key) {
+  double v = 0.0;
+  if (!as_number(require(key), v)) fail(key, "must be a number");
+  if (!std::isfinite(v)) fail(key, "must be a finite number");
+  return v;
+}
+
+double TomlReader::number(std::string_view key, double fallback) {
+  return has(key) ? number(key) : (node(key), fallback);
+}
+
+double TomlReader::positive(std::string_view key) {
+  const double v = number(key);
+  if (!(v > 0.0)) fail(key, "must be > 0, got " + std::to_string(v));
+  return v;
+}
+
+double TomlReader::non_negative(std::string_view key) {
+  const double v = number(key);
+  if (v < 0.0) fail(key, "must be >= 0, got " + std::to_string(v));
+  return v;
+}
+
+double TomlReader::non_negative(std::string_view key, double fallback) {
+  return has(key) ? non_negative(key) : (node(key), fallback);
+}
+
+double TomlReader::probability(std::string_view key) {
+  const double v = number(key);
+  if (v < 0.0 || v > 1.0) fail(key, "must be in [0, 1], got " + std::to_string(v));
+  return v;
+}
+
+long long TomlReader::integer(std::string_view key) {
+  const toml::node& n = require(key);
+  auto i = n.as_integer();
+  if (!i) fail(key, "must be an integer");
+  return i->get();
+}
+
+long long TomlReader::integer(std::string_view key, long long fallback) {
+  return has(key) ? integer(key) : (node(key), fallback);
+}
+
+bool TomlReader::boolean(std::string_view key, bool fallback) {
+  if (!has(key)) return (node(key), fallback);
+  auto b = require(key).as_boolean();
+  if (!b) fail(key, "must be true or false");
+  return b->get();
+}
+
+std::string TomlReader::string(std::string_view key) {
+  auto s = require(key).as_string();
+  if (!s) fail(key, "must be a string");
+  return s->get();
+}
+
+std::string TomlReader::string(std::string_view key, const std::string& fallback) {
+  return has(key) ? string(key) : (node(key), fallback);
+}
+
+std::vector<double> TomlReader::numbers(std::string_view key) {
+  auto arr = require(key).as_array();
+  if (!arr) fail(key, "must be an array of numbers");
+  std::vector<double> out;
+  for (const auto& el : *arr) {
+    double v = 0.0;
+    if (!as_number(el, v) || !std::isfinite(v)) fail(key, "must be an array of numbers");
+    out.push_back(v);
+  }
+  return out;
+}
+
+TomlReader TomlReader::table(std::string_view key) {
+  auto t = require(key).as_table();
+  if (!t) fail(key, "must be a table");
+  return TomlReader(file_, *t, key_path(key));
+}
+
+std::vector<TomlReader> TomlReader::tables(std::string_view key) {
+  std::vector<TomlReader> out;
+  const toml::node* n = node(key);
+  if (n == nullptr) return out;
+  auto arr = n->as_array();
+  if (!arr) fail(key, "must be an array of tables");
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    auto t = (*arr)[i].as_table();
+    if (!t) fail(key, "must be an array of tables");
+    out.emplace_back(file_, *t, key_path(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void TomlReader::finish() const {
+  for (const auto& [k, v] : *table_) {
+    if (!used_.contains(k.str())) fail(k.str(), "unknown key");
+  }
+}
+
+toml::table parse_toml_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  try {
+    return toml::parse(buf.str(), path);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw Error(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                ": " + std::string(e.description()));
+  }
+}
+
+}  // namespace automode::sim

@@ -1,0 +1,394 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sim/error.hpp"
+
+namespace automode::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Accumulates the time of a scope into `slot` when profiling is on.
+class Section {
+ public:
+  Section(bool on, std::chrono::nanoseconds& slot) : on_(on), slot_(slot) {
+    if (on_) start_ = Clock::now();
+  }
+  ~Section() {
+    if (on_) slot_ += Clock::now() - start_;
+  }
+
+ private:
+  bool on_;
+  std::chrono::nanoseconds& slot_;
+  Clock::time_point start_;
+};
+
+double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+}  // namespace
+
+World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noise noise)
+    : mission_(mission),
+      model_(model),
+      seed_(seed),
+      noise_(noise),
+      medium_rng_(Rng::for_stream(seed, StreamKind::kMedium)) {
+  const int n = mission.robot_count;
+  steps_total_ = static_cast<int>(std::llround(mission.duration / model.control_step));
+  poses_.resize(static_cast<std::size_t>(n));
+  wheels_.assign(static_cast<std::size_t>(n), Wheels{});
+  inbox_.resize(static_cast<std::size_t>(n));
+  for (auto& box : inbox_) box.reserve(16);
+  near_robots_.reserve(64);
+  near_walls_.reserve(16);
+  carrying_.assign(static_cast<std::size_t>(n), 0);
+  robot_rng_.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) robot_rng_.push_back(Rng::for_stream(seed, StreamKind::kRobot, i));
+
+  double extent = 0.0;
+  for (const Wall& w : mission.walls) extent = std::max({extent, w.a.norm(), w.b.norm()});
+  // One cell covers the range-and-bearing range, so the 3 x 3 cells around a robot hold
+  // every robot it can hear, see or touch.
+  const double reach = std::max(model.rab_range, model.prox_ring_radius + model.prox_range) +
+                       2.0 * model.radius;
+  grid_.configure(extent + model.radius, reach, n);
+  near_grid_.configure(extent + model.radius,
+                       model.prox_ring_radius + model.prox_range + model.radius, n);
+
+  Rng placement = Rng::for_stream(seed, StreamKind::kPlacement);
+  place_robots(placement);
+  physics_ = make_physics(mission, model, n);
+  physics_->reset(poses_);
+  grid_.build(poses_);
+  near_grid_.build(poses_);
+}
+
+World::~World() = default;
+
+void World::place_robots(Rng& rng) {
+  const double r = model_.radius;
+  const double big_r = mission_.placement_radius;
+  const int n = robot_count();
+  for (int i = 0; i < n; ++i) {
+    bool placed = false;
+    for (int attempt = 0; attempt < mission_.placement_tries && !placed; ++attempt) {
+      // Uniform over the disc (as the reference loop functions draw it).
+      double a = rng.uniform(), b = rng.uniform();
+      if (b < a) std::swap(a, b);
+      const double angle = b > 0.0 ? 2.0 * kPi * a / b : 0.0;
+      const Pose p{b * big_r * std::cos(angle), b * big_r * std::sin(angle),
+                   wrap_signed(2.0 * kPi * rng.uniform())};
+      const Vec2 c(p.x, p.y);
+      bool ok = true;
+      for (const Wall& w : mission_.walls) {
+        if (segment_distance(c, w.a, w.b) < r + w.half_thickness) {
+          ok = false;
+          break;
+        }
+      }
+      for (int j = 0; j < i && ok; ++j) {
+        const double dx = poses_[j].x - p.x, dy = poses_[j].y - p.y;
+        if (dx * dx + dy * dy < 4.0 * r * r) ok = false;
+      }
+      if (ok) {
+        poses_[static_cast<std::size_t>(i)] = p;
+        placed = true;
+      }
+    }
+    if (!placed) {
+      throw Error(mission_.source + ": robots.placement: cannot place robot " +
+                  std::to_string(i + 1) + " of " + std::to_string(n) + " without overlap in " +
+                  std::to_string(mission_.placement_tries) + " tries");
+    }
+  }
+}
+
+void World::set_poses(const std::vector<Pose>& poses) {
+  poses_ = poses;
+  physics_->reset(poses_);
+  grid_.build(poses_);
+  near_grid_.build(poses_);
+}
+
+void World::set_controllers(const ControllerFactory& factory) {
+  controllers_.clear();
+  for (int i = 0; i < robot_count(); ++i) {
+    controllers_.push_back(factory(i, model_));
+    controllers_.back()->reset(robot_rng_[static_cast<std::size_t>(i)]);
+  }
+}
+
+void World::command(int i, Wheels w) {
+  if (noise_.wheels && model_.wheel_noise > 0.0) {
+    Rng& rng = robot_rng_[static_cast<std::size_t>(i)];
+    w.left *= 1.0 + rng.normal(0.0, model_.wheel_noise);
+    w.right *= 1.0 + rng.normal(0.0, model_.wheel_noise);
+  }
+  wheels_[static_cast<std::size_t>(i)] = w;
+}
+
+void World::physics_step() {
+  Section s(profiling_, profile_.physics);
+  physics_->step(wheels_, poses_);
+  grid_.build(poses_);
+  near_grid_.build(poses_);
+}
+
+bool World::blocked_2d(const Vec2& a, const Vec2& b, int skip1, int skip2) const {
+  const double r = model_.radius;
+  bool blocked = false;
+  grid_.for_each_near(a.x(), a.y(), [&](int k) {
+    if (blocked || k == skip1 || k == skip2) return;
+    const Vec2 c(poses_[k].x, poses_[k].y);
+    if (segment_distance(c, a, b) < r) blocked = true;
+  });
+  if (!blocked && mission_.has_obstacles) {
+    for (std::size_t w = static_cast<std::size_t>(mission_.arena_sides); w < mission_.walls.size();
+         ++w) {
+      const Wall& wall = mission_.walls[w];
+      auto t = ray_capsule(a, b - a, wall);
+      if (t && *t <= 1.0) return true;
+    }
+  }
+  return blocked;
+}
+
+void World::route_messages() {
+  Section s(profiling_, profile_.sensors);
+  const double range2 = model_.rab_range * model_.rab_range;
+  const bool lossy = noise_.rab_loss && model_.rab_loss > 0.0;
+  for (int i = 0; i < robot_count(); ++i) {
+    auto& box = inbox_[static_cast<std::size_t>(i)];
+    box.clear();
+    const Pose& pi = poses_[static_cast<std::size_t>(i)];
+    grid_.for_each_near(pi.x, pi.y, [&](int j) {
+      if (j == i) return;
+      const Pose& pj = poses_[static_cast<std::size_t>(j)];
+      const double dx = pj.x - pi.x, dy = pj.y - pi.y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= range2) return;
+      // Loss is independent of line of sight: draw it first and skip the geometry for
+      // the messages that are lost anyway.
+      if (lossy && medium_rng_.bernoulli(model_.rab_loss)) return;
+      if (blocked_2d({pi.x, pi.y}, {pj.x, pj.y}, i, j)) return;
+      const double d = std::sqrt(d2);
+      box.push_back({j, 100.0 * d - model_.rab_range_offset,
+                     wrap_signed(std::atan2(dy, dx) - pi.theta)});
+    });
+  }
+}
+
+double World::proximity_ray(int i, const Vec2& origin, const Vec2& dir) const {
+  const double range = model_.prox_range;
+  double best = range + 1.0;
+  for (int j : near_robots_) {
+    const Vec2 c(poses_[static_cast<std::size_t>(j)].x, poses_[static_cast<std::size_t>(j)].y);
+    if (auto t = ray_circle(origin, dir, c, model_.radius); t && *t < best) best = *t;
+  }
+  for (int w : near_walls_) {
+    if (auto t = ray_capsule(origin, dir, mission_.walls[static_cast<std::size_t>(w)]);
+        t && *t < best)
+      best = *t;
+  }
+  (void)i;
+  if (best > range) return 0.0;
+  const auto& c = model_.prox_response;
+  return clamp01(c[0] * best * best + c[1] * best + c[2]);
+}
+
+void World::gather_near(int i) {
+  near_robots_.clear();
+  near_walls_.clear();
+  const Pose& pi = poses_[static_cast<std::size_t>(i)];
+  const Vec2 p(pi.x, pi.y);
+  const double reach = model_.prox_ring_radius + model_.prox_range + model_.radius;
+  near_grid_.for_each_near(pi.x, pi.y, [&](int j) {
+    if (j == i) return;
+    const double dx = poses_[static_cast<std::size_t>(j)].x - pi.x;
+    const double dy = poses_[static_cast<std::size_t>(j)].y - pi.y;
+    if (dx * dx + dy * dy <= reach * reach) near_robots_.push_back(j);
+  });
+  const double wall_reach = model_.prox_ring_radius + model_.prox_range + mission_.wall_thickness;
+  const bool near_rim = p.norm() > mission_.arena_apothem() - wall_reach;
+  for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
+    const bool arena_wall = w < static_cast<std::size_t>(mission_.arena_sides);
+    if (arena_wall && !near_rim) continue;
+    const Wall& wall = mission_.walls[w];
+    if (segment_distance(p, wall.a, wall.b) > wall_reach + wall.half_thickness) continue;
+    near_walls_.push_back(static_cast<int>(w));
+  }
+}
+
+bool World::light_blocked(int i, const Eigen::Vector3d& light) const {
+  const Pose& pi = poses_[static_cast<std::size_t>(i)];
+  const Vec2 p(pi.x, pi.y);
+  const Vec2 d = light.head<2>() - p;  // segment p + t d, t in [0, 1], height t * light.z
+  const double lz = light.z();
+  const double horizontal = d.norm();
+  // A body of height h blocks when the segment enters its footprint below h.
+  auto blocks = [&](std::optional<double> t, double h) {
+    return t && *t <= 1.0 && *t * lz < h;
+  };
+  // Only bodies within this horizontal distance can be entered low enough.
+  auto reach_for = [&](double h) { return lz > h ? horizontal * h / lz : horizontal; };
+  const double robot_reach = reach_for(model_.height) + model_.radius;
+  bool blocked = false;
+  auto test_robot = [&](int j) {
+    if (blocked || j == i) return;
+    const Vec2 c(poses_[j].x, poses_[j].y);
+    if ((c - p).norm() > robot_reach) return;
+    if (blocks(ray_circle(p, d, c, model_.radius), model_.height)) blocked = true;
+  };
+  if (robot_reach <= grid_.cell()) {
+    grid_.for_each_near(p.x(), p.y(), test_robot);
+  } else {
+    for (int j = 0; j < robot_count(); ++j) test_robot(j);
+  }
+  if (blocked) return true;
+  const double wall_reach = reach_for(mission_.wall_height) + mission_.wall_thickness;
+  const bool near_rim = p.norm() > mission_.arena_apothem() - wall_reach;
+  for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
+    const bool arena_wall = w < static_cast<std::size_t>(mission_.arena_sides);
+    if (arena_wall && !near_rim) continue;
+    const Wall& wall = mission_.walls[w];
+    if (blocks(ray_capsule(p, d, wall), wall.height)) return true;
+  }
+  return false;
+}
+
+void World::sense(int i, Readings& out) {
+  Section s(profiling_, profile_.sensors);
+  const Pose& pi = poses_[static_cast<std::size_t>(i)];
+  Rng& rng = robot_rng_[static_cast<std::size_t>(i)];
+  const Vec2 p(pi.x, pi.y);
+  const double c = std::cos(pi.theta), sn = std::sin(pi.theta);
+
+  // Sensors update in ARGoS's alphabetical order (ground, light, proximity): only the
+  // order of the noise draws depends on it.
+  for (int k = 0; k < 3; ++k) {
+    const Vec2& o = model_.ground_offsets[static_cast<std::size_t>(k)];
+    const Vec2 q(p.x() + c * o.x() - sn * o.y(), p.y() + sn * o.x() + c * o.y());
+    double v = mission_.floor_at(q);
+    if (noise_.ground && model_.ground_noise > 0.0)
+      v = clamp01(v + rng.uniform(-model_.ground_noise, model_.ground_noise));
+    out.ground[static_cast<std::size_t>(k)] = v;
+  }
+
+  out.light.fill(0.0);
+  for (const Light& light : mission_.lights) {
+    if (!(light.intensity > 0.0)) continue;
+    if (light_blocked(i, light.position)) continue;
+    const Eigen::Vector3d rel = light.position - Eigen::Vector3d(p.x(), p.y(), 0.0);
+    const double d = rel.norm() / light.intensity;
+    if (d > model_.light_cutoff) continue;
+    const double base = std::exp(-model_.light_decay * d);
+    const double phi = wrap_signed(std::atan2(rel.y(), rel.x()) - pi.theta);
+    for (std::size_t k = 0; k < 8; ++k) {
+      const double diff = std::abs(wrap_signed(phi - model_.sensor_angles[k]));
+      if (diff < kPi / 2.0) out.light[k] += base * (1.0 - 2.0 * diff / kPi);
+    }
+  }
+  for (double& v : out.light) {
+    if (noise_.light && model_.light_noise > 0.0)
+      v += rng.uniform(-model_.light_noise, model_.light_noise);
+    v = clamp01(v);
+  }
+
+  gather_near(i);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const Vec2& rd = model_.prox_ray_dirs[k];
+    const Vec2 dir(c * rd.x() - sn * rd.y(), sn * rd.x() + c * rd.y());
+    const Vec2 origin = p + model_.prox_ring_radius * dir;
+    double v = proximity_ray(i, origin, dir);
+    if (noise_.proximity && model_.prox_noise > 0.0)
+      v = clamp01(v + rng.uniform(-model_.prox_noise, model_.prox_noise));
+    out.proximity[k] = v;
+  }
+
+  out.messages = inbox_[static_cast<std::size_t>(i)];
+}
+
+void World::update_objective() {
+  if (const auto* fo = std::get_if<ForagingObjective>(&mission_.objective)) {
+    for (std::size_t i = 0; i < poses_.size(); ++i) {
+      const Vec2 p(poses_[i].x, poses_[i].y);
+      bool in_source = false;
+      for (const Circle& s : fo->sources) in_source = in_source || s.contains(p);
+      if (in_source) {
+        carrying_[i] = 1;
+      } else if (fo->nest.contains(p)) {
+        deliveries_ += carrying_[i];
+        carrying_[i] = 0;
+      }
+    }
+  }
+}
+
+double World::score() const {
+  if (const auto* agg = std::get_if<AggregationObjective>(&mission_.objective)) {
+    std::vector<int> counts(agg->spots.size(), 0);
+    for (const Pose& pose : poses_) {
+      const Vec2 p(pose.x, pose.y);
+      for (std::size_t s = 0; s < agg->spots.size(); ++s) {
+        if (agg->spots[s].contains(p)) {
+          ++counts[s];
+          break;
+        }
+      }
+    }
+    const int best = *std::max_element(counts.begin(), counts.end());
+    return static_cast<double>(best) / static_cast<double>(robot_count());
+  }
+  return static_cast<double>(deliveries_);
+}
+
+void World::tick() {
+  physics_step();
+  route_messages();
+  Readings readings;
+  for (int i = 0; i < robot_count(); ++i) {
+    sense(i, readings);
+    Wheels w;
+    {
+      Section s(profiling_, profile_.controllers);
+      w = controllers_[static_cast<std::size_t>(i)]->step(readings,
+                                                         robot_rng_[static_cast<std::size_t>(i)]);
+    }
+    command(i, w);
+  }
+  {
+    Section s(profiling_, profile_.other);
+    update_objective();
+  }
+  ++step_;
+}
+
+void World::run_to_end() {
+  while (step_ < steps_total_) tick();
+}
+
+RunResult run(const Mission& mission, const Model& model, const ControllerFactory& factory,
+              std::uint32_t seed, const RunOptions& options) {
+  World world(mission, model, seed, options.noise);
+  world.enable_profile(options.profile);
+  world.set_controllers(factory);
+  RunResult result;
+  if (options.trace) {
+    result.trace.reserve(static_cast<std::size_t>(world.steps_total()) + 1);
+    result.trace.push_back(world.poses());
+  }
+  while (world.steps_done() < world.steps_total()) {
+    world.tick();
+    if (options.trace) result.trace.push_back(world.poses());
+  }
+  result.score = world.score();
+  result.profile = world.profile();
+  return result;
+}
+
+}  // namespace automode::sim

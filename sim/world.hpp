@@ -1,0 +1,130 @@
+#pragma once
+// One simulation: a mission, a robot model, a seed, and the robots' controllers. Owns
+// everything it touches, so worlds on different threads never interfere.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/controller.hpp"
+#include "sim/grid.hpp"
+#include "sim/mission.hpp"
+#include "sim/model.hpp"
+#include "sim/physics.hpp"
+#include "sim/readings.hpp"
+#include "sim/rng.hpp"
+
+namespace automode::sim {
+
+// Switches for tests: turn the noise of single devices off.
+struct Noise {
+  bool wheels = true;
+  bool proximity = true;
+  bool light = true;
+  bool ground = true;
+  bool rab_loss = true;
+};
+
+// Wall-clock time spent in each part of a run (filled when profiling is on).
+struct Profile {
+  std::chrono::nanoseconds physics{0}, sensors{0}, controllers{0}, other{0};
+};
+
+class World {
+ public:
+  // Places the robots (uniform in the mission's disc, redrawn on overlap); throws Error if
+  // a robot cannot be placed. `mission` and `model` must outlive the world.
+  World(const Mission& mission, const Model& model, std::uint32_t seed, Noise noise = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int robot_count() const { return static_cast<int>(poses_.size()); }
+  int steps_total() const { return steps_total_; }
+  int steps_done() const { return step_; }
+  const std::vector<Pose>& poses() const { return poses_; }
+  // Moves robot i (tests, scripted scenes); takes effect in the physics engine at once.
+  void set_poses(const std::vector<Pose>& poses);
+
+  // Gives every robot its controller (and resets it).
+  void set_controllers(const ControllerFactory& factory);
+
+  // One control tick in the order of SPEC §1 (actuate, physics, RAB, sense+control, score).
+  void tick();
+  // Runs the remaining ticks of the mission.
+  void run_to_end();
+
+  // Score of the objective so far (aggregation: at the current poses).
+  double score() const;
+
+  // Sensor readings of robot i at the current poses (draws its noise); for tests.
+  void sense(int i, Readings& out);
+  // The wheel speeds that act on the next tick (already noisy).
+  void command(int i, Wheels commanded);
+  // Range-and-bearing routing on the current poses (draws the medium's losses).
+  void route_messages();
+  const std::vector<RabMessage>& messages_of(int i) const { return inbox_[i]; }
+  // Advances physics one tick with the current wheel speeds (no sensing, no control).
+  void physics_step();
+
+  // Foraging bookkeeping.
+  int deliveries() const { return deliveries_; }
+
+  void enable_profile(bool on) { profiling_ = on; }
+  const Profile& profile() const { return profile_; }
+
+  const Mission& mission() const { return mission_; }
+  const Model& model() const { return model_; }
+  Rng& robot_rng(int i) { return robot_rng_[static_cast<std::size_t>(i)]; }
+
+ private:
+  void place_robots(Rng& rng);
+  void update_objective();
+  bool blocked_2d(const Vec2& a, const Vec2& b, int skip1, int skip2) const;
+  bool light_blocked(int i, const Eigen::Vector3d& light) const;
+  double proximity_ray(int i, const Vec2& origin, const Vec2& dir) const;
+  void gather_near(int i);
+
+  const Mission& mission_;
+  const Model& model_;
+  std::uint32_t seed_;
+  Noise noise_;
+  int steps_total_ = 0;
+  int step_ = 0;
+
+  std::vector<Pose> poses_;
+  std::vector<Wheels> wheels_;  // acting on the next tick
+  std::unique_ptr<Physics> physics_;
+  Grid grid_;       // cells of the range-and-bearing reach
+  Grid near_grid_;  // cells of the proximity reach
+  std::vector<Rng> robot_rng_;
+  Rng medium_rng_;
+  std::vector<std::unique_ptr<Controller>> controllers_;
+  std::vector<std::vector<RabMessage>> inbox_;
+  std::vector<int> near_robots_, near_walls_;  // scratch of sense(): bodies in proximity range
+  std::vector<unsigned char> carrying_;
+  int deliveries_ = 0;
+
+  bool profiling_ = false;
+  Profile profile_;
+};
+
+struct RunOptions {
+  bool trace = false;      // record all poses after every tick
+  bool profile = false;    // fill RunResult::profile
+  Noise noise = {};
+};
+
+struct RunResult {
+  double score = 0.0;
+  // trace[t][i]: pose of robot i after tick t+1 (when RunOptions::trace); trace[0] is
+  // the initial placement.
+  std::vector<std::vector<Pose>> trace;
+  Profile profile;
+};
+
+// One whole run. Throws Error if the robots cannot be placed.
+RunResult run(const Mission& mission, const Model& model, const ControllerFactory& factory,
+              std::uint32_t seed, const RunOptions& options = {});
+
+}  // namespace automode::sim
