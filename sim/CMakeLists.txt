@@ -3,6 +3,7 @@ add_library(automode_sim
   mission.cpp
   model.cpp
   planar_physics.cpp
+  robot_data.cpp
   rng.cpp
   toml_reader.cpp
   world.cpp

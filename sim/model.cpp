@@ -79,6 +79,7 @@ Model load_model(const std::string& path) {
       m.prox_ray_dirs[i] = unit(m.prox_ray_angles[i]);
       if (reported[i] <= 0.0) t.fail("reported_angles_pi_over", "every divisor must be > 0");
       m.sensor_angles[i] = wrap_signed(kPi / reported[i]);
+      m.sensor_dirs[i] = unit(m.sensor_angles[i]);
     }
     m.prox_response = t.fixed<3>("response");
     m.prox_noise = t.non_negative("noise");

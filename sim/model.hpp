@@ -40,6 +40,7 @@ struct Model {
   std::array<double, 8> prox_ray_angles{};       // ray directions, robot frame
   std::array<Vec2, 8> prox_ray_dirs{};           // unit vectors of prox_ray_angles
   std::array<double, 8> sensor_angles{};         // reported angles (also used by light)
+  std::array<Vec2, 8> sensor_dirs{};             // unit vectors of sensor_angles
   std::array<double, 3> prox_response{};         // c2, c1, c0 of c2 d^2 + c1 d + c0
   double prox_noise = 0.0;                      // half-width of the uniform noise
 

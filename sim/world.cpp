@@ -45,6 +45,7 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   inbox_.resize(static_cast<std::size_t>(n));
   for (auto& box : inbox_) box.reserve(16);
   near_robots_.reserve(64);
+  in_range_.reserve(64);
   near_walls_.reserve(16);
   carrying_.assign(static_cast<std::size_t>(n), 0);
   robot_rng_.reserve(static_cast<std::size_t>(n));
@@ -59,6 +60,11 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   grid_.configure(extent + model.radius, reach, n);
   near_grid_.configure(extent + model.radius,
                        model.prox_ring_radius + model.prox_range + model.radius, n);
+
+  for (int k = 0; k < mission.arena_sides; ++k) {
+    const Wall& w = mission.walls[static_cast<std::size_t>(k)];
+    wall_normals_.push_back((0.5 * (w.a + w.b)).normalized());
+  }
 
   Rng placement = Rng::for_stream(seed, StreamKind::kPlacement);
   place_robots(placement);
@@ -139,47 +145,52 @@ void World::physics_step() {
   near_grid_.build(poses_);
 }
 
-bool World::blocked_2d(const Vec2& a, const Vec2& b, int skip1, int skip2) const {
-  const double r = model_.radius;
-  bool blocked = false;
-  grid_.for_each_near(a.x(), a.y(), [&](int k) {
-    if (blocked || k == skip1 || k == skip2) return;
-    const Vec2 c(poses_[k].x, poses_[k].y);
-    if (segment_distance(c, a, b) < r) blocked = true;
-  });
-  if (!blocked && mission_.has_obstacles) {
-    for (std::size_t w = static_cast<std::size_t>(mission_.arena_sides); w < mission_.walls.size();
-         ++w) {
-      const Wall& wall = mission_.walls[w];
-      auto t = ray_capsule(a, b - a, wall);
-      if (t && *t <= 1.0) return true;
-    }
-  }
-  return blocked;
-}
-
 void World::route_messages() {
   Section s(profiling_, profile_.sensors);
   const double range2 = model_.rab_range * model_.rab_range;
+  const double r2 = model_.radius * model_.radius;
   const bool lossy = noise_.rab_loss && model_.rab_loss > 0.0;
   for (int i = 0; i < robot_count(); ++i) {
     auto& box = inbox_[static_cast<std::size_t>(i)];
     box.clear();
     const Pose& pi = poses_[static_cast<std::size_t>(i)];
+    // Everyone in range, relative to the receiver: the senders and the only robots that
+    // can stand between a sender and the receiver.
+    in_range_.clear();
     grid_.for_each_near(pi.x, pi.y, [&](int j) {
       if (j == i) return;
       const Pose& pj = poses_[static_cast<std::size_t>(j)];
       const double dx = pj.x - pi.x, dy = pj.y - pi.y;
       const double d2 = dx * dx + dy * dy;
-      if (d2 >= range2) return;
-      // Loss is independent of line of sight: draw it first and skip the geometry for
-      // the messages that are lost anyway.
-      if (lossy && medium_rng_.bernoulli(model_.rab_loss)) return;
-      if (blocked_2d({pi.x, pi.y}, {pj.x, pj.y}, i, j)) return;
-      const double d = std::sqrt(d2);
-      box.push_back({j, 100.0 * d - model_.rab_range_offset,
-                     wrap_signed(std::atan2(dy, dx) - pi.theta)});
+      if (d2 < range2) in_range_.push_back({j, dx, dy, d2});
     });
+    for (const Neighbour& nb : in_range_) {
+      // Loss is independent of line of sight: draw it first and skip the geometry of the
+      // messages that are lost anyway.
+      if (lossy && medium_rng_.bernoulli(model_.rab_loss)) continue;
+      bool blocked = false;
+      for (const Neighbour& k : in_range_) {
+        if (k.id == nb.id) continue;
+        // Does the disc of k cut the segment receiver -> sender?
+        const double proj = k.dx * nb.dx + k.dy * nb.dy;
+        if (proj <= 0.0 || proj >= nb.d2) continue;  // beyond an end: it would overlap one of them
+        if (k.d2 - proj * proj / nb.d2 < r2) {
+          blocked = true;
+          break;
+        }
+      }
+      if (!blocked && mission_.has_obstacles) {
+        const Vec2 a(pi.x, pi.y), b(pi.x + nb.dx, pi.y + nb.dy);
+        for (std::size_t w = static_cast<std::size_t>(mission_.arena_sides);
+             w < mission_.walls.size() && !blocked; ++w) {
+          auto t = ray_capsule(a, b - a, mission_.walls[w]);
+          blocked = t && *t <= 1.0;
+        }
+      }
+      if (blocked) continue;
+      box.push_back({nb.id, 100.0 * std::sqrt(nb.d2) - model_.rab_range_offset,
+                     wrap_signed(std::atan2(nb.dy, nb.dx) - pi.theta)});
+    }
   }
 }
 
@@ -218,6 +229,10 @@ void World::gather_near(int i) {
   for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
     const bool arena_wall = w < static_cast<std::size_t>(mission_.arena_sides);
     if (arena_wall && !near_rim) continue;
+    // Arena walls: the distance to the wall's line bounds the distance to the wall.
+    if (arena_wall && mission_.arena_apothem() - p.dot(wall_normals_[w]) >
+                          wall_reach + mission_.wall_thickness)
+      continue;
     const Wall& wall = mission_.walls[w];
     if (segment_distance(p, wall.a, wall.b) > wall_reach + wall.half_thickness) continue;
     near_walls_.push_back(static_cast<int>(w));

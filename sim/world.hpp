@@ -80,7 +80,6 @@ class World {
  private:
   void place_robots(Rng& rng);
   void update_objective();
-  bool blocked_2d(const Vec2& a, const Vec2& b, int skip1, int skip2) const;
   bool light_blocked(int i, const Eigen::Vector3d& light) const;
   double proximity_ray(int i, const Vec2& origin, const Vec2& dir) const;
   void gather_near(int i);
@@ -101,7 +100,13 @@ class World {
   Rng medium_rng_;
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<std::vector<RabMessage>> inbox_;
+  struct Neighbour {
+    int id;
+    double dx, dy, d2;  // position relative to the receiver, squared distance
+  };
+  std::vector<Neighbour> in_range_;             // scratch of route_messages()
   std::vector<int> near_robots_, near_walls_;  // scratch of sense(): bodies in proximity range
+  std::vector<Vec2> wall_normals_;              // outward unit normal of each arena wall
   std::vector<unsigned char> carrying_;
   int deliveries_ = 0;
 

@@ -29,6 +29,6 @@ endif()
 
 file(GLOB RUNNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*_test.cpp)
 if(RUNNER_TESTS AND TARGET automode)
-  automode_test(runner_tests SOURCES ${RUNNER_TESTS} LIBS automode_grammar)
+  automode_test(runner_tests SOURCES ${RUNNER_TESTS} LIBS automode_runner_lib)
   add_dependencies(runner_tests automode)
 endif()

@@ -1,0 +1,18 @@
+#pragma once
+// Factories of the six Vanilla behaviours (R§3.3-R§3.6 with SPEC §0's fixes). Parameters
+// arrive in registry order and already validated.
+#include <memory>
+#include <span>
+
+#include "fsm/registry.hpp"
+
+namespace automode::fsm {
+
+std::unique_ptr<Behaviour> make_exploration(std::span<const double> p, const sim::Model& m);
+std::unique_ptr<Behaviour> make_stop(std::span<const double> p, const sim::Model& m);
+std::unique_ptr<Behaviour> make_phototaxis(std::span<const double> p, const sim::Model& m);
+std::unique_ptr<Behaviour> make_anti_phototaxis(std::span<const double> p, const sim::Model& m);
+std::unique_ptr<Behaviour> make_attraction(std::span<const double> p, const sim::Model& m);
+std::unique_ptr<Behaviour> make_repulsion(std::span<const double> p, const sim::Model& m);
+
+}  // namespace automode::fsm

@@ -1,0 +1,332 @@
+// automode: the command-line tool. Every error is one line on stderr and exit status 1.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "fsm/dot.hpp"
+#include "grammar/codec.hpp"
+#include "grammar/irace_parameters.hpp"
+#include "runner/evaluate.hpp"
+#include "runner/numbers.hpp"
+#include "sim/error.hpp"
+
+#ifndef AUTOMODE_VERSION
+#define AUTOMODE_VERSION "unknown"
+#endif
+
+namespace automode::runner {
+namespace {
+
+using Args = std::vector<std::string>;
+
+constexpr const char* kUsage =
+    "automode " AUTOMODE_VERSION
+    ": automatic modular design of robot-swarm control software (AutoMoDe-Vanilla)\n"
+    "\n"
+    "Usage: automode <command> [options]\n"
+    "\n"
+    "Commands:\n"
+    "  run            simulate a PFSM on a mission and print its score\n"
+    "  target-runner  irace's target-runner protocol: ID IID SEED INSTANCE [BOUND] PFSM...\n"
+    "  dot            print a PFSM as Graphviz DOT\n"
+    "  grammar        print the irace parameter file of the PFSM space\n"
+    "  bench          time whole runs of the reference PFSMs\n"
+    "\n"
+    "Run 'automode <command> --help' for the options of a command.\n";
+
+// Splits `args` at the first "--fsm-config": options before, PFSM tokens after.
+std::pair<Args, Args> split_fsm(const Args& args) {
+  auto it = std::find(args.begin(), args.end(), "--fsm-config");
+  if (it == args.end()) return {args, {}};
+  return {Args(args.begin(), it), Args(it + 1, args.end())};
+}
+
+// Parses CLI11 options; returns false when help was printed.
+bool parse_cli(CLI::App& app, Args args) {
+  std::reverse(args.begin(), args.end());
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return false;
+  } catch (const CLI::ParseError& e) {
+    throw Error(fmt::format("{}: {}", app.get_name(), e.what()));
+  }
+  return true;
+}
+
+struct Summary {
+  double mean, sd, min, median, max;
+};
+
+Summary summarise(std::vector<double> v) {
+  Summary s{};
+  const double n = static_cast<double>(v.size());
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  double ss = 0.0;
+  for (double x : v) ss += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  const std::size_t m = v.size() / 2;
+  s.median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+  return s;
+}
+
+// Writes `content` to `path` through a temporary file, so no half-written file is left.
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(fmt::format("{}: cannot write file", path));
+    out << content;
+    if (!out.flush()) throw Error(fmt::format("{}: cannot write file", path));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error(fmt::format("{}: cannot write file ({})", path, ec.message()));
+}
+
+std::string trace_csv(const std::vector<std::vector<sim::Pose>>& trace) {
+  std::string out = "step,robot,x,y,theta\n";
+  for (std::size_t t = 0; t < trace.size(); ++t) {
+    for (std::size_t i = 0; i < trace[t].size(); ++i) {
+      const sim::Pose& p = trace[t][i];
+      out += fmt::format("{},{},{},{},{}\n", t, i, p.x, p.y, p.theta);
+    }
+  }
+  return out;
+}
+
+int cmd_run(const Args& all) {
+  auto [args, tokens] = split_fsm(all);
+  CLI::App app("Simulates a PFSM on a mission and prints \"Score <value>\". Everything after "
+               "--fsm-config is the PFSM (the AutoMoDe string).",
+               "automode run");
+  std::string mission_path, model_path, trace_path, seed_text, runs_text = "1";
+  bool quiet = false;
+  app.add_option("--mission", mission_path, "mission file (TOML)")->required();
+  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
+  app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
+  app.add_option("--trace", trace_path, "write the poses of every step as CSV (one run only)");
+  app.add_flag("--quiet", quiet, "print bare numbers");
+  app.footer("Example: automode run --mission irace_scenarios/missions/aggregation.toml "
+             "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50");
+  if (!parse_cli(app, args)) return 0;
+  if (std::find(all.begin(), all.end(), "--fsm-config") == all.end())
+    throw Error("run: missing --fsm-config followed by the PFSM");
+  if (tokens.empty()) throw Error("run: no PFSM after --fsm-config");
+  const std::uint32_t seed = parse_seed(seed_text, "--seed");
+  const int runs = parse_count(runs_text, "--runs", 1000000);
+  if (static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(runs) - 1 > 4294967295ULL)
+    throw Error("--runs: seeds beyond 4294967295");
+  if (!trace_path.empty() && runs != 1) throw Error("--trace: needs a single run (--runs 1)");
+
+  const fsm::Spec spec = grammar::parse(tokens);
+  const sim::Mission mission = sim::load_mission(mission_path);
+  const sim::Model model = load_model_or_reference(model_path);
+  std::vector<double> scores;
+  for (int k = 0; k < runs; ++k) {
+    sim::RunOptions options;
+    options.trace = !trace_path.empty();
+    const sim::RunResult r = evaluate(spec, mission, model, seed + static_cast<std::uint32_t>(k),
+                                      options);
+    if (options.trace) write_file_atomically(trace_path, trace_csv(r.trace));
+    scores.push_back(r.score);
+    std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
+    std::fflush(stdout);
+  }
+  if (runs > 1) {
+    const Summary s = summarise(scores);
+    std::fputs(fmt::format("n {} mean {} sd {} min {} median {} max {}\n", runs,
+                           format_number(s.mean), format_number(s.sd), format_number(s.min),
+                           format_number(s.median), format_number(s.max))
+                   .c_str(),
+               stderr);
+  }
+  return 0;
+}
+
+bool is_bare_number(const std::string& s) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && s.rfind("--", 0) != 0;
+}
+
+int cmd_target_runner(const Args& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::fputs(
+        "Usage: automode target-runner ID IID SEED INSTANCE [BOUND] PFSM-TOKENS...\n"
+        "irace's target-runner protocol: simulates the PFSM on the mission file INSTANCE with\n"
+        "SEED and prints the negated score (irace minimises) as the only output. BOUND is\n"
+        "irace's boundMax, present when the fifth argument is a bare number; it is ignored.\n"
+        "On error: one line on stderr, exit status 1.\n",
+        stdout);
+    return 0;
+  }
+  if (args.size() < 5)
+    throw Error(fmt::format("target-runner: expected ID IID SEED INSTANCE [BOUND] PFSM..., got {} "
+                            "argument{}",
+                            args.size(), args.size() == 1 ? "" : "s"));
+  const std::uint32_t seed = parse_seed(args[2], "target-runner: SEED");
+  const std::string& instance = args[3];
+  std::size_t first = 4;
+  if (is_bare_number(args[4])) ++first;
+  const Args tokens(args.begin() + static_cast<std::ptrdiff_t>(first), args.end());
+  if (tokens.empty()) throw Error("target-runner: no PFSM tokens");
+  const fsm::Spec spec = grammar::parse(tokens);
+  const sim::Mission mission = sim::load_mission(instance);
+  const sim::Model model = sim::reference_model();
+  const double score = evaluate(spec, mission, model, seed).score;
+  std::fputs((format_number(-score) + "\n").c_str(), stdout);
+  return 0;
+}
+
+int cmd_dot(const Args& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::fputs("Usage: automode dot [--fsm-config] PFSM-TOKENS...\n"
+               "Prints the PFSM as Graphviz DOT (pipe it into `dot -Tsvg`).\n",
+               stdout);
+    return 0;
+  }
+  Args tokens = args;
+  if (!tokens.empty() && tokens[0] == "--fsm-config") tokens.erase(tokens.begin());
+  if (tokens.empty()) throw Error("dot: no PFSM tokens");
+  std::fputs(fsm::to_dot(grammar::parse(tokens)).c_str(), stdout);
+  return 0;
+}
+
+int cmd_grammar(const Args& args) {
+  CLI::App app("Prints the irace parameter file of the PFSM space (grammar/vanilla.txt is "
+               "--states 4 --transitions 4).",
+               "automode grammar");
+  int states = 4, transitions = 4;
+  std::string output;
+  app.add_option("--states", states, "maximum number of states")->check(CLI::Range(1, 4));
+  app.add_option("--transitions", transitions, "maximum outgoing transitions per state")
+      ->check(CLI::Range(1, 4));
+  app.add_option("--output", output, "write to this file instead of stdout");
+  if (!parse_cli(app, args)) return 0;
+  const std::string text = grammar::irace_parameters(states, transitions);
+  if (output.empty()) {
+    std::fputs(text.c_str(), stdout);
+  } else {
+    write_file_atomically(output, text);
+  }
+  return 0;
+}
+
+int cmd_bench(const Args& args) {
+  CLI::App app("Times whole 250-s runs of the reference PFSMs PA1 (aggregation) and PF1 "
+               "(foraging), single thread.",
+               "automode bench");
+  int runs = 20;
+  std::string missions_dir = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions";
+  std::string model_path;
+  app.add_option("--runs", runs, "runs per PFSM")->check(CLI::Range(1, 100000));
+  app.add_option("--missions", missions_dir, "folder with aggregation.toml and foraging.toml");
+  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  if (!parse_cli(app, args)) return 0;
+  const sim::Model model = load_model_or_reference(model_path);
+  struct Case {
+    const char* name;
+    const char* mission;
+    const char* pfsm;
+  };
+  const Case cases[] = {
+      {"PA1", "aggregation",
+       "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
+       "--c1x0 5 --p1x0 0.25"},
+      {"PF1", "foraging",
+       "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
+       "--c1x0 2 --p1x0 1"},
+  };
+  std::fputs("pfsm,mission,runs,median_ms,mean_ms,physics_pct,sensors_pct,controllers_pct,"
+             "mean_score\n",
+             stdout);
+  for (const Case& c : cases) {
+    const sim::Mission mission = sim::load_mission(missions_dir + "/" + c.mission + ".toml");
+    const fsm::Spec spec = grammar::parse(std::string_view(c.pfsm));
+    std::vector<double> ms, scores;
+    sim::Profile total;
+    for (int k = 0; k < runs; ++k) {
+      sim::RunOptions options;
+      options.profile = k % 2 == 1;  // profile every other run; time the others clean
+      const auto t0 = std::chrono::steady_clock::now();
+      const sim::RunResult r = evaluate(spec, mission, model, static_cast<std::uint32_t>(k + 1),
+                                        options);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (options.profile) {
+        total.physics += r.profile.physics;
+        total.sensors += r.profile.sensors;
+        total.controllers += r.profile.controllers;
+        total.other += r.profile.other;
+      } else {
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      }
+      scores.push_back(r.score);
+    }
+    if (ms.empty()) ms.push_back(0.0);
+    const Summary s = summarise(ms);
+    const double parts = static_cast<double>(
+        (total.physics + total.sensors + total.controllers + total.other).count());
+    auto pct = [&](std::chrono::nanoseconds v) {
+      return parts > 0 ? 100.0 * static_cast<double>(v.count()) / parts : 0.0;
+    };
+    std::fputs(fmt::format("{},{},{},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{}\n", c.name, c.mission,
+                           runs, s.median, s.mean, pct(total.physics), pct(total.sensors),
+                           pct(total.controllers), format_number(summarise(scores).mean))
+                   .c_str(),
+               stdout);
+  }
+  return 0;
+}
+
+int dispatch(const Args& args) {
+  if (args.empty()) {
+    std::fputs(kUsage, stderr);
+    return 1;
+  }
+  const std::string& cmd = args[0];
+  const Args rest(args.begin() + 1, args.end());
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::fputs("automode " AUTOMODE_VERSION "\n", stdout);
+    return 0;
+  }
+  if (cmd == "run") return cmd_run(rest);
+  if (cmd == "target-runner") return cmd_target_runner(rest);
+  if (cmd == "dot") return cmd_dot(rest);
+  if (cmd == "grammar") return cmd_grammar(rest);
+  if (cmd == "bench") return cmd_bench(rest);
+  throw Error(fmt::format("unknown command \"{}\" (try automode --help)", cmd));
+}
+
+}  // namespace
+}  // namespace automode::runner
+
+int main(int argc, char** argv) {
+  try {
+    return automode::runner::dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const automode::Error& e) {
+    std::fprintf(stderr, "automode: %s\n", e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "automode: internal error: %s\n", e.what());
+  }
+  return 1;
+}

@@ -1,0 +1,72 @@
+#include "sim/robot_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace automode::sim {
+
+RobotData::RobotData(const Model& model)
+    : model_(&model),
+      max_speed_(model.max_wheel_speed),
+      window_(static_cast<std::size_t>(3 * model.dao_ground_window), 0.0) {
+  messages_.reserve(256);
+}
+
+void RobotData::reset() {
+  messages_.clear();
+  window_filled_ = 0;
+  window_next_ = 0;
+  step_ = 0;
+  ground_ = 0.5;
+  neighbours_ = 0;
+  proximity_ = light_ = attraction_unit_ = Vec2(0, 0);
+}
+
+void RobotData::update(const Readings& r) {
+  readings_ = r;
+  const Model& m = *model_;
+
+  // Message buffer: drop entries older than message_steps, then add this step's.
+  const int oldest = step_ - (m.dao_message_steps - 1);
+  std::erase_if(messages_, [&](const Buffered& b) { return b.step < oldest; });
+  for (const RabMessage& msg : r.messages)
+    messages_.push_back({step_, unit(msg.bearing) / (1.0 + msg.range)});
+  attraction_unit_ = Vec2(0, 0);
+  for (const Buffered& b : messages_) attraction_unit_ += b.pull;
+  neighbours_ = static_cast<int>(r.messages.size());  // routing delivers one per sender
+
+  // Ground vote over the window.
+  for (int k = 0; k < 3; ++k) window_[static_cast<std::size_t>(window_next_ + k)] = r.ground[static_cast<std::size_t>(k)];
+  window_next_ = (window_next_ + 3) % static_cast<int>(window_.size());
+  window_filled_ = std::min(window_filled_ + 3, static_cast<int>(window_.size()));
+  int black = 0, white = 0;
+  for (int k = 0; k < window_filled_; ++k) {
+    const double v = window_[static_cast<std::size_t>(k)];
+    black += v < m.dao_black_below;
+    white += v > m.dao_white_above;
+  }
+  ground_ = black > m.dao_ground_votes ? 0.0 : (white > m.dao_ground_votes ? 1.0 : 0.5);
+
+  Vec2 p(0, 0), l(0, 0);
+  bool lit = false;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const Vec2& dir = m.sensor_dirs[i];
+    p += r.proximity[i] * dir;
+    l += r.light[i] * dir;
+    lit = lit || r.light[i] > m.dao_light_threshold;
+  }
+  const double pn = p.norm();
+  proximity_ = pn > m.dao_proximity_cap ? Vec2(p * (m.dao_proximity_cap / pn)) : p;
+  const double ln = l.norm();
+  light_ = lit && ln > 0.0 ? Vec2(l / ln) : Vec2(0, 0);
+  ++step_;
+}
+
+Wheels wheels_towards(const Vec2& target, double v) {
+  const double theta = wrap_unsigned(std::atan2(target.y(), target.x()));
+  const double c = std::cos(theta);
+  if (theta > 0.0 && theta < kPi) return {v * c, v};
+  return {v, v * c};
+}
+
+}  // namespace automode::sim

@@ -1,0 +1,64 @@
+#pragma once
+// The robot data layer of the reference model RM 1.2 (the reference stack's DAO,
+// argos3-automode-stack.md R§3.1, R§3.7): what modules and EvoStick read instead of raw
+// readings. Vectors are in the robot frame (x forward, y left).
+#include <array>
+#include <vector>
+
+#include "sim/geometry.hpp"
+#include "sim/model.hpp"
+#include "sim/readings.hpp"
+
+namespace automode::sim {
+
+class RobotData {
+ public:
+  explicit RobotData(const Model& model);
+
+  // Starts a run: clears the message buffer and the ground window.
+  void reset();
+  // Takes this step's readings (call once per control step, before the modules run).
+  void update(const Readings& readings);
+
+  // Sum of (proximity_i at reported angle a_i), length capped at Model::dao_proximity_cap.
+  const Vec2& proximity() const { return proximity_; }
+  // Unit vector along the sum of (light_i, a_i) when a reading exceeds the threshold, else 0.
+  const Vec2& light() const { return light_; }
+  // Voted floor colour over the ground window: 0 black, 0.5 gray, 1 white.
+  double ground() const { return ground_; }
+  // Distinct senders heard this step.
+  int neighbours() const { return neighbours_; }
+  // Sum over the buffered messages (last Model::dao_message_steps steps) of
+  // alpha / (1 + range_cm) at the message's bearing; several entries of one neighbour
+  // (from different steps) all count.
+  Vec2 attraction(double alpha) const { return alpha * attraction_unit_; }
+
+  const Readings& readings() const { return readings_; }
+  double max_speed() const { return max_speed_; }
+
+ private:
+  struct Buffered {
+    int step;
+    Vec2 pull;  // unit(bearing) / (1 + range)
+  };
+
+  const Model* model_;
+  double max_speed_;
+  Readings readings_;
+  Vec2 proximity_{0, 0}, light_{0, 0};
+  double ground_ = 0.5;
+  int neighbours_ = 0;
+  Vec2 attraction_unit_{0, 0};  // attraction(1)
+  int step_ = 0;
+  std::vector<double> window_;  // ring of the last ground_window steps x 3 readings
+  int window_filled_ = 0;
+  int window_next_ = 0;
+  std::vector<Buffered> messages_;
+};
+
+// Reference-model wheel speeds that turn towards `target` (R§3.2): with theta its angle in
+// [0, 2 pi): 0 < theta < pi gives right = v, left = v cos(theta); otherwise left = v,
+// right = v cos(theta).
+Wheels wheels_towards(const Vec2& target, double max_speed);
+
+}  // namespace automode::sim

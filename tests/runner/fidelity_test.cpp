@@ -1,0 +1,117 @@
+// Fidelity against the reference stack: for each of the seven PFSMs of
+// tests/data/peer-runs.tsv, our mean over seeds 1..50 must lie within the file's tolerance
+// of the reference mean. Also the two behavioural checks of the issue (30 seeds).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "grammar/codec.hpp"
+#include "runner/evaluate.hpp"
+#include "support/scenes.hpp"
+
+namespace automode::runner {
+namespace {
+
+struct PeerRun {
+  std::string id, mission;
+  double mean = 0, sd = 0;
+  std::string pfsm;
+};
+
+std::vector<PeerRun> peer_runs() {
+  std::ifstream in(testing::source_path("tests/data/peer-runs.tsv"));
+  std::vector<PeerRun> rows;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::istringstream f(line);
+    PeerRun r;
+    std::string mean, sd;
+    std::getline(f, r.id, '\t');
+    std::getline(f, r.mission, '\t');
+    std::getline(f, mean, '\t');
+    std::getline(f, sd, '\t');
+    std::getline(f, r.pfsm);
+    r.mean = std::stod(mean);
+    r.sd = std::stod(sd);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// Scores of seeds first..first+n-1, on two threads.
+std::vector<double> scores(const std::string& pfsm, const std::string& mission_name,
+                           std::uint32_t first, int n) {
+  const fsm::Spec spec = grammar::parse(std::string_view(pfsm));
+  const sim::Mission mission = testing::mission(mission_name);
+  const sim::Model model = testing::reference_model();
+  std::vector<double> out(static_cast<std::size_t>(n));
+  auto work = [&](int start) {
+    for (int k = start; k < n; k += 2)
+      out[static_cast<std::size_t>(k)] =
+          evaluate(spec, mission, model, first + static_cast<std::uint32_t>(k)).score;
+  };
+  std::thread t(work, 1);
+  work(0);
+  t.join();
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+double sd(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+class Fidelity : public ::testing::TestWithParam<PeerRun> {};
+
+TEST_P(Fidelity, MeanOverSeeds1To50WithinTolerance) {
+  const PeerRun& ref = GetParam();
+  const auto v = scores(ref.pfsm, ref.mission, 1, 50);
+  const double m = mean(v), s = sd(v);
+  const double tolerance =
+      3.0 * std::sqrt(ref.sd * ref.sd / 50.0 + s * s / 50.0) + 0.05 * std::abs(ref.mean);
+  RecordProperty("mean", std::to_string(m));
+  RecordProperty("sd", std::to_string(s));
+  std::printf("[ fidelity ] %s: ours %.4f ± %.4f, reference %.4f ± %.4f, |diff| %.4f, tolerance %.4f\n",
+              ref.id.c_str(), m, s, ref.mean, ref.sd, std::abs(m - ref.mean), tolerance);
+  EXPECT_LE(std::abs(m - ref.mean), tolerance) << ref.id << ": ours " << m << " ± " << s
+                                               << ", reference " << ref.mean << " ± " << ref.sd;
+}
+
+INSTANTIATE_TEST_SUITE_P(PeerRuns, Fidelity, ::testing::ValuesIn(peer_runs()),
+                         [](const auto& info) { return info.param.id; });
+
+TEST(FidelityPeerRuns, FileHasTheSevenReferencePfsms) { EXPECT_EQ(peer_runs().size(), 7u); }
+
+TEST(FidelityBehaviour, AttractionStopAggregatesBetterThanExploration) {
+  const auto rows = peer_runs();
+  const auto pa1 = scores(rows[0].pfsm, "aggregation", 1000, 30);
+  const auto pa2 = scores(rows[1].pfsm, "aggregation", 1000, 30);
+  EXPECT_GT(mean(pa1), mean(pa2));
+}
+
+TEST(FidelityBehaviour, ForagingPfsmDeliversMoreThanExploration) {
+  const auto rows = peer_runs();
+  const auto pf1 = scores(rows[4].pfsm, "foraging", 1000, 30);
+  const auto pf2 = scores(rows[5].pfsm, "foraging", 1000, 30);
+  EXPECT_GT(mean(pf1), mean(pf2));
+}
+
+}  // namespace
+}  // namespace automode::runner
