@@ -8,8 +8,8 @@
 #include "grammar/codec.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/numbers.hpp"
-#include "support/cli.hpp"
-#include "support/scenes.hpp"
+#include "tests/support/cli.hpp"
+#include "tests/support/scenes.hpp"
 
 namespace automode::runner {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "grammar/codec.hpp"
 #include "runner/evaluate.hpp"
-#include "support/scenes.hpp"
+#include "tests/support/scenes.hpp"
 
 namespace automode::runner {
 namespace {

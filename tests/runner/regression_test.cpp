@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "support/cli.hpp"
-#include "support/scenes.hpp"
+#include "tests/support/cli.hpp"
+#include "tests/support/scenes.hpp"
 
 namespace automode::runner {
 namespace {
