@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "sim/error.hpp"
@@ -115,6 +116,9 @@ void World::place_robots(Rng& rng) {
 }
 
 void World::set_poses(const std::vector<Pose>& poses) {
+  if (poses.size() != poses_.size())
+    throw std::invalid_argument("World::set_poses: " + std::to_string(poses.size()) +
+                                " poses for " + std::to_string(poses_.size()) + " robots");
   poses_ = poses;
   physics_->reset(poses_);
   grid_.build(poses_);

@@ -1,0 +1,204 @@
+// Broken mission and model files (SPEC §4, STYLE "Errors"): each is an Error whose message
+// names the file, the key and the problem. Each case edits one line of a repository file
+// and writes the result to a temporary directory.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/error.hpp"
+#include "sim/mission.hpp"
+#include "sim/model.hpp"
+#include "sim/world.hpp"
+#include "tests/support/scenes.hpp"
+
+namespace automode::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Load {
+  kMission,  // load_mission
+  kModel,    // load_model
+  kWorld,    // load_mission, then World construction (placement)
+};
+
+struct Case {
+  const char* name;
+  Load load;
+  const char* base;  // repository file the case starts from ("" for a missing file)
+  const char* find;  // text of the base that is replaced (its first occurrence)
+  const char* replace;
+  const char* key;      // expected in the message, after the file name ("" to skip)
+  const char* problem;  // expected in the message, after the key
+  bool syntax = false;  // a TOML syntax error: the message names the file and the line
+};
+
+constexpr const char* kAggregation = "irace_scenarios/missions/aggregation.toml";
+constexpr const char* kForaging = "irace_scenarios/missions/foraging.toml";
+constexpr const char* kModel = "sim/models/reference.toml";
+
+const Case kCases[] = {
+    // Missions.
+    {"UnknownKey", Load::kMission, kAggregation, "sides = 12", "sides = 12\nsdies = 12",
+     "arena.sdies", "unknown key"},
+    {"UnknownTopLevelKey", Load::kMission, kAggregation, "name = \"aggregation\"",
+     "weather = \"sunny\"\nname = \"aggregation\"", "weather", "unknown key"},
+    {"WrongType", Load::kMission, kAggregation, "side = 0.66", "side = \"0.66\"", "arena.side",
+     "must be a number"},
+    {"NegativeRadius", Load::kMission, kAggregation, "radius = 0.3", "radius = -0.3",
+     "floor.patches[0].radius", "must be > 0"},
+    // 1000 robots would cover 86 % of the placeable area, beyond random packing's 55 %
+    // (500 robots, 43 %, do fit).
+    {"RobotsCannotFit", Load::kWorld, kAggregation, "count = 20", "count = 1000",
+     "robots.placement", "cannot place robot"},
+    {"MissingFile", Load::kMission, "", "", "", "", "cannot open file"},
+    {"BadObjectiveKind", Load::kMission, kAggregation, "kind = \"aggregation\"",
+     "kind = \"dispersion\"", "objective.kind", "\"dispersion\""},
+    {"BadColour", Load::kMission, kAggregation, "colour = \"black\"", "colour = \"purple\"",
+     "floor.patches[0].colour", "\"purple\""},
+    {"GreyLevelOutOfRange", Load::kMission, kAggregation, "colour = \"black\"", "colour = 1.5",
+     "floor.patches[0].colour", "must be in [0, 1]"},
+    {"MissionSyntaxError", Load::kMission, kAggregation, "sides = 12", "sides = = 12", "", "",
+     true},
+    {"MissingKey", Load::kMission, kAggregation, "duration = 250.0", "", "duration", "missing"},
+    {"MissingTable", Load::kMission, kAggregation, "[arena]", "[arena_]", "arena", "missing"},
+    {"RobotCountNotAnInteger", Load::kMission, kAggregation, "count = 20", "count = 20.5",
+     "robots.count", "must be an integer"},
+    {"NoRobots", Load::kMission, kAggregation, "count = 20", "count = 0", "robots.count",
+     "[1, 100000]"},
+    {"TwoSidedArena", Load::kMission, kAggregation, "sides = 12", "sides = 2", "arena.sides",
+     "[3, 1000]"},
+    {"BadPatchShape", Load::kMission, kAggregation, "shape = \"circle\"", "shape = \"square\"",
+     "floor.patches[0].shape", "\"square\""},
+    {"PolygonOfTwoPoints", Load::kMission, kAggregation,
+     "shape = \"circle\"\ncentre = [0.55, 0.0]\nradius = 0.3",
+     "shape = \"polygon\"\npoints = [[0.0, 0.0], [1.0, 0.0]]", "floor.patches[0].points",
+     "at least 3 points"},
+    {"BadPlacementShape", Load::kMission, kAggregation, "shape = \"disc\"", "shape = \"ring\"",
+     "robots.placement.shape", "\"ring\""},
+    {"AggregationWithoutSpots", Load::kMission, kAggregation,
+     "spots = [ { centre = [0.55, 0.0], radius = 0.3 }, { centre = [-0.55, 0.0], radius = 0.3 } ]",
+     "", "objective.spots", "at least one spot"},
+    {"ZeroNestNormal", Load::kMission, kForaging, "normal = [0.0, -1.0] }", "normal = [0.0, 0.0] }",
+     "objective.nest.normal", "non-zero"},
+    {"LightPositionOfTwoNumbers", Load::kMission, kForaging, "position = [0.0, -1.25, 0.75]",
+     "position = [0.0, -1.25]", "lights[0].position", "array of 3 numbers"},
+    {"NegativeIntensity", Load::kMission, kForaging, "intensity = 5.0", "intensity = -5.0",
+     "lights[0].intensity", "must be >= 0"},
+    // Models.
+    {"BadPhysicsEngine", Load::kModel, kModel, "physics = \"planar\"", "physics = \"ode\"",
+     "physics", "\"ode\""},
+    {"NegativeBodyRadius", Load::kModel, kModel, "radius = 0.035", "radius = -0.035", "body.radius",
+     "must be > 0"},
+    {"UnknownModelKey", Load::kModel, kModel, "mass = 0.4", "mass = 0.4\ncolour = \"red\"",
+     "body.colour", "unknown key"},
+    {"SevenRayAngles", Load::kModel, kModel, "ray_angles_deg = [11.25, ", "ray_angles_deg = [",
+     "proximity.ray_angles_deg", "array of 8 numbers"},
+    {"LossAboveOne", Load::kModel, kModel, "loss = 0.85", "loss = 1.5", "range_and_bearing.loss",
+     "must be in [0, 1]"},
+    {"ZeroSubsteps", Load::kModel, kModel, "substeps = 1 ", "substeps = 0 ", "planar.substeps",
+     "[1, 1000]"},
+    {"RingInsideTheBody", Load::kModel, kModel, "ring_radius = 0.036", "ring_radius = 0.03",
+     "proximity.ring_radius", "body.radius"},
+    {"WindowNotAnInteger", Load::kModel, kModel, "ground_window = 5", "ground_window = 5.5",
+     "reference_model.ground_window", "must be an integer"},
+    {"ModelWrongType", Load::kModel, kModel, "control_step = 0.1", "control_step = [0.1]",
+     "control_step", "must be a number"},
+    {"ModelSyntaxError", Load::kModel, kModel, "[body]", "[body", "", "", true},
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+class BadInput : public ::testing::TestWithParam<Case> {
+ protected:
+  // Writes the broken file; returns its path and the 1-based line of the edit.
+  std::pair<std::string, int> write_case(const Case& c) {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("automode_bad_input_" + std::to_string(::getpid()) + "_" + c.name);
+    fs::create_directories(dir_);
+    const std::string path = (dir_ / (std::string(c.name) + ".toml")).string();
+    if (std::string(c.base).empty()) return {path, 0};  // never written: a missing file
+    std::string text = read_text(testing::source_path(c.base));
+    const auto at = text.find(c.find);
+    EXPECT_NE(at, std::string::npos) << "\"" << c.find << "\" is no longer in " << c.base;
+    if (at == std::string::npos) return {path, 0};
+    text.replace(at, std::string(c.find).size(), c.replace);
+    std::ofstream(path, std::ios::binary) << text;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    return {path, line};
+  }
+  ~BadInput() override {
+    std::error_code ignored;
+    if (!dir_.empty()) fs::remove_all(dir_, ignored);
+  }
+  fs::path dir_;
+};
+
+// The message of the Error the case throws ("" if none).
+std::string error_of(const Case& c, const std::string& path) {
+  try {
+    switch (c.load) {
+      case Load::kMission:
+        load_mission(path);
+        break;
+      case Load::kModel:
+        load_model(path);
+        break;
+      case Load::kWorld: {
+        const Mission m = load_mission(path);
+        const Model model = reference_model();
+        World w(m, model, 1);
+        break;
+      }
+    }
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_P(BadInput, ErrorNamesFileKeyAndProblem) {
+  const Case c = GetParam();
+  const auto [path, line] = write_case(c);
+  if (HasFailure()) return;
+  const std::string message = error_of(c, path);
+  ASSERT_FALSE(message.empty()) << c.name << ": no Error thrown";
+  // The message starts with the file name.
+  EXPECT_EQ(message.rfind(path, 0), 0u) << message;
+  if (c.syntax) {
+    EXPECT_EQ(message.rfind(path + ":" + std::to_string(line) + ":", 0), 0u)
+        << "expected line " << line << ": " << message;
+    return;
+  }
+  const auto key_at = message.find(std::string(": ") + c.key, path.size());
+  EXPECT_NE(key_at, std::string::npos) << "key \"" << c.key << "\" not in: " << message;
+  const auto problem_at = message.find(c.problem, key_at == std::string::npos ? 0 : key_at);
+  EXPECT_NE(problem_at, std::string::npos) << "problem \"" << c.problem << "\" not in: " << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadInput, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(info.param.name);
+                         });
+
+// The unedited files load, so every failure above comes from its edit.
+TEST(GoodInput, RepositoryFilesLoad) {
+  for (const char* name : {"aggregation", "aggregation-paper", "foraging"}) {
+    EXPECT_NO_THROW(load_mission(testing::mission_path(name))) << name;
+  }
+  EXPECT_NO_THROW(load_model(reference_model_path()));
+}
+
+}  // namespace
+}  // namespace automode::sim
