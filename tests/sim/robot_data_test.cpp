@@ -276,9 +276,9 @@ TEST(RobotDataWheels, VectorToWheels) {
     EXPECT_NEAR(w.left, left, 1e-12);
     EXPECT_NEAR(w.right, right, 1e-12);
   };
-  expect_wheels(wheels_towards(Vec2(1, 0), v), v, v);                     // theta = 0
-  expect_wheels(wheels_towards(Vec2(-1, 0), v), v, -v);                   // theta = pi: spin
-  expect_wheels(wheels_towards(Vec2(-2, -0.0), v), v, -v);                // -pi wraps to pi
+  expect_wheels(wheels_towards(Vec2(1, 0), v), v, v);       // theta = 0
+  expect_wheels(wheels_towards(Vec2(-1, 0), v), v, -v);     // theta = pi: spin
+  expect_wheels(wheels_towards(Vec2(-2, -0.0), v), v, -v);  // -pi wraps to pi
   expect_wheels(wheels_towards(Vec2(0, 1), v), v * std::cos(std::numbers::pi / 2), v);
   expect_wheels(wheels_towards(Vec2(0, -1), v), v, v * std::cos(1.5 * std::numbers::pi));
   expect_wheels(wheels_towards(Vec2(1, 1), v), v * std::cos(std::numbers::pi / 4), v);
