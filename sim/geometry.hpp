@@ -16,10 +16,15 @@ inline constexpr double kPi = std::numbers::pi;
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
-// Wraps into [-pi, pi].
+// Wraps into [-pi, pi]. Angles a few turns out (the common case) take the fast path.
 inline double wrap_signed(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a;
+  if (a >= -kPi && a <= kPi) return a;
+  if (a > -7.0 * kPi && a < 7.0 * kPi) {
+    while (a > kPi) a -= 2.0 * kPi;
+    while (a < -kPi) a += 2.0 * kPi;
+    return a;
+  }
+  return std::remainder(a, 2.0 * kPi);
 }
 // Wraps into [0, 2 pi).
 inline double wrap_unsigned(double a) {

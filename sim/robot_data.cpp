@@ -9,11 +9,11 @@ RobotData::RobotData(const Model& model)
     : model_(&model),
       max_speed_(model.max_wheel_speed),
       window_(static_cast<std::size_t>(3 * model.dao_ground_window), 0.0) {
-  messages_.reserve(256);
+  step_pull_.assign(static_cast<std::size_t>(model.dao_message_steps), Vec2(0, 0));
 }
 
 void RobotData::reset() {
-  messages_.clear();
+  std::fill(step_pull_.begin(), step_pull_.end(), Vec2(0, 0));
   window_filled_ = 0;
   window_next_ = 0;
   step_ = 0;
@@ -26,13 +26,12 @@ void RobotData::update(const Readings& r) {
   readings_ = r;
   const Model& m = *model_;
 
-  // Message buffer: drop entries older than message_steps, then add this step's.
-  const int oldest = step_ - (m.dao_message_steps - 1);
-  std::erase_if(messages_, [&](const Buffered& b) { return b.step < oldest; });
-  for (const RabMessage& msg : r.messages)
-    messages_.push_back({step_, unit(msg.bearing) / (1.0 + msg.range)});
+  // Message buffer: this step's messages replace those of message_steps steps ago.
+  Vec2 pull(0, 0);
+  for (const RabMessage& msg : r.messages) pull += unit(msg.bearing) / (1.0 + msg.range);
+  step_pull_[static_cast<std::size_t>(step_ % m.dao_message_steps)] = pull;
   attraction_unit_ = Vec2(0, 0);
-  for (const Buffered& b : messages_) attraction_unit_ += b.pull;
+  for (const Vec2& v : step_pull_) attraction_unit_ += v;
   neighbours_ = static_cast<int>(r.messages.size());  // routing delivers one per sender
 
   // Ground vote over the window.

@@ -37,10 +37,6 @@ class RobotData {
   double max_speed() const { return max_speed_; }
 
  private:
-  struct Buffered {
-    int step;
-    Vec2 pull;  // unit(bearing) / (1 + range)
-  };
 
   const Model* model_;
   double max_speed_;
@@ -53,7 +49,9 @@ class RobotData {
   std::vector<double> window_;  // ring of the last ground_window steps x 3 readings
   int window_filled_ = 0;
   int window_next_ = 0;
-  std::vector<Buffered> messages_;
+  // Per step slot (a ring of message_steps), the sum of unit(bearing) / (1 + range) of
+  // that step's messages.
+  std::vector<Vec2> step_pull_;
 };
 
 // Reference-model wheel speeds that turn towards `target` (R§3.2): with theta its angle in

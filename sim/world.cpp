@@ -31,6 +31,8 @@ class Section {
 
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
+constexpr int kBruteForceRobots = 48;
+
 }  // namespace
 
 World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noise noise)
@@ -45,8 +47,9 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   wheels_.assign(static_cast<std::size_t>(n), Wheels{});
   inbox_.resize(static_cast<std::size_t>(n));
   for (auto& box : inbox_) box.reserve(16);
-  near_robots_.reserve(64);
-  in_range_.reserve(64);
+  near_centres_.reserve(64);
+  neighbours_.resize(static_cast<std::size_t>(n));
+  for (auto& list : neighbours_) list.reserve(32);
   near_walls_.reserve(16);
   carrying_.assign(static_cast<std::size_t>(n), 0);
   robot_rng_.reserve(static_cast<std::size_t>(n));
@@ -59,9 +62,9 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   const double reach = std::max(model.rab_range, model.prox_ring_radius + model.prox_range) +
                        2.0 * model.radius;
   grid_.configure(extent + model.radius, reach, n);
-  near_grid_.configure(extent + model.radius,
-                       model.prox_ring_radius + model.prox_range + model.radius, n);
+  neighbour_reach_ = reach;
 
+  apothem_ = mission.arena_apothem();
   for (int k = 0; k < mission.arena_sides; ++k) {
     const Wall& w = mission.walls[static_cast<std::size_t>(k)];
     wall_normals_.push_back((0.5 * (w.a + w.b)).normalized());
@@ -71,8 +74,7 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   place_robots(placement);
   physics_ = make_physics(mission, model, n);
   physics_->reset(poses_);
-  grid_.build(poses_);
-  near_grid_.build(poses_);
+  refresh_neighbours();
 }
 
 World::~World() = default;
@@ -121,8 +123,7 @@ void World::set_poses(const std::vector<Pose>& poses) {
                                 " poses for " + std::to_string(poses_.size()) + " robots");
   poses_ = poses;
   physics_->reset(poses_);
-  grid_.build(poses_);
-  near_grid_.build(poses_);
+  refresh_neighbours();
 }
 
 void World::set_controllers(const ControllerFactory& factory) {
@@ -145,8 +146,34 @@ void World::command(int i, Wheels w) {
 void World::physics_step() {
   Section s(profiling_, profile_.physics);
   physics_->step(wheels_, poses_);
+  refresh_neighbours();
+}
+
+void World::refresh_neighbours() {
+  for (auto& list : neighbours_) list.clear();
+  const double reach2 = neighbour_reach_ * neighbour_reach_;
+  auto pair = [&](int i, int j) {
+    const Pose& pi = poses_[static_cast<std::size_t>(i)];
+    const Pose& pj = poses_[static_cast<std::size_t>(j)];
+    const double dx = pj.x - pi.x, dy = pj.y - pi.y;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= reach2) return;
+    neighbours_[static_cast<std::size_t>(i)].push_back({j, dx, dy, d2});
+    neighbours_[static_cast<std::size_t>(j)].push_back({i, -dx, -dy, d2});
+  };
+  const int n = robot_count();
+  if (n <= kBruteForceRobots) {  // all pairs beat the grid's bookkeeping for a few robots
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) pair(i, j);
+    return;
+  }
   grid_.build(poses_);
-  near_grid_.build(poses_);
+  for (int i = 0; i < n; ++i) {
+    const Pose& pi = poses_[static_cast<std::size_t>(i)];
+    grid_.for_each_near(pi.x, pi.y, [&](int j) {
+      if (j > i) pair(i, j);
+    });
+  }
 }
 
 void World::route_messages() {
@@ -158,26 +185,19 @@ void World::route_messages() {
     auto& box = inbox_[static_cast<std::size_t>(i)];
     box.clear();
     const Pose& pi = poses_[static_cast<std::size_t>(i)];
-    // Everyone in range, relative to the receiver: the senders and the only robots that
-    // can stand between a sender and the receiver.
-    in_range_.clear();
-    grid_.for_each_near(pi.x, pi.y, [&](int j) {
-      if (j == i) return;
-      const Pose& pj = poses_[static_cast<std::size_t>(j)];
-      const double dx = pj.x - pi.x, dy = pj.y - pi.y;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 < range2) in_range_.push_back({j, dx, dy, d2});
-    });
-    for (const Neighbour& nb : in_range_) {
+    const auto& near = neighbours_[static_cast<std::size_t>(i)];
+    for (const Neighbour& nb : near) {
+      if (nb.d2 >= range2) continue;
       // Loss is independent of line of sight: draw it first and skip the geometry of the
       // messages that are lost anyway.
       if (lossy && medium_rng_.bernoulli(model_.rab_loss)) continue;
+      // Only robots closer than the sender can stand between it and the receiver.
       bool blocked = false;
-      for (const Neighbour& k : in_range_) {
-        if (k.id == nb.id) continue;
+      for (const Neighbour& k : near) {
+        if (k.id == nb.id || k.d2 >= nb.d2) continue;
         // Does the disc of k cut the segment receiver -> sender?
         const double proj = k.dx * nb.dx + k.dy * nb.dy;
-        if (proj <= 0.0 || proj >= nb.d2) continue;  // beyond an end: it would overlap one of them
+        if (proj <= 0.0) continue;  // behind the receiver: it would overlap it
         if (k.d2 - proj * proj / nb.d2 < r2) {
           blocked = true;
           break;
@@ -198,47 +218,52 @@ void World::route_messages() {
   }
 }
 
-double World::proximity_ray(int i, const Vec2& origin, const Vec2& dir) const {
+// The arena is a convex polygon and the robots are inside: a ray from inside leaves it
+// through the nearest inner face it points at, so an arena wall is a half-plane test.
+std::optional<double> World::arena_exit(const Vec2& origin, const Vec2& dir, int wall) const {
+  const Vec2& n = wall_normals_[static_cast<std::size_t>(wall)];
+  const double dn = dir.dot(n);
+  if (dn <= 0.0) return std::nullopt;
+  const double gap = apothem_ - mission_.walls[static_cast<std::size_t>(wall)].half_thickness -
+                     origin.dot(n);
+  return gap <= 0.0 ? 0.0 : gap / dn;
+}
+
+double World::proximity_ray(const Vec2& origin, const Vec2& dir) const {
   const double range = model_.prox_range;
   double best = range + 1.0;
-  for (int j : near_robots_) {
-    const Vec2 c(poses_[static_cast<std::size_t>(j)].x, poses_[static_cast<std::size_t>(j)].y);
+  for (const Vec2& c : near_centres_) {
     if (auto t = ray_circle(origin, dir, c, model_.radius); t && *t < best) best = *t;
   }
   for (int w : near_walls_) {
-    if (auto t = ray_capsule(origin, dir, mission_.walls[static_cast<std::size_t>(w)]);
-        t && *t < best)
-      best = *t;
+    const auto t = w < mission_.arena_sides
+                       ? arena_exit(origin, dir, w)
+                       : ray_capsule(origin, dir, mission_.walls[static_cast<std::size_t>(w)]);
+    if (t && *t < best) best = *t;
   }
-  (void)i;
   if (best > range) return 0.0;
   const auto& c = model_.prox_response;
   return clamp01(c[0] * best * best + c[1] * best + c[2]);
 }
 
 void World::gather_near(int i) {
-  near_robots_.clear();
+  near_centres_.clear();
   near_walls_.clear();
   const Pose& pi = poses_[static_cast<std::size_t>(i)];
   const Vec2 p(pi.x, pi.y);
   const double reach = model_.prox_ring_radius + model_.prox_range + model_.radius;
-  near_grid_.for_each_near(pi.x, pi.y, [&](int j) {
-    if (j == i) return;
-    const double dx = poses_[static_cast<std::size_t>(j)].x - pi.x;
-    const double dy = poses_[static_cast<std::size_t>(j)].y - pi.y;
-    if (dx * dx + dy * dy <= reach * reach) near_robots_.push_back(j);
-  });
-  const double wall_reach = model_.prox_ring_radius + model_.prox_range + mission_.wall_thickness;
-  const bool near_rim = p.norm() > mission_.arena_apothem() - wall_reach;
+  for (const Neighbour& nb : neighbours_[static_cast<std::size_t>(i)]) {
+    if (nb.d2 <= reach * reach) near_centres_.emplace_back(pi.x + nb.dx, pi.y + nb.dy);
+  }
+  const double wall_reach = model_.prox_ring_radius + model_.prox_range;
   for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
-    const bool arena_wall = w < static_cast<std::size_t>(mission_.arena_sides);
-    if (arena_wall && !near_rim) continue;
-    // Arena walls: the distance to the wall's line bounds the distance to the wall.
-    if (arena_wall && mission_.arena_apothem() - p.dot(wall_normals_[w]) >
-                          wall_reach + mission_.wall_thickness)
-      continue;
     const Wall& wall = mission_.walls[w];
-    if (segment_distance(p, wall.a, wall.b) > wall_reach + wall.half_thickness) continue;
+    if (w < static_cast<std::size_t>(mission_.arena_sides)) {
+      // Distance to the inner face's line.
+      if (apothem_ - wall.half_thickness - p.dot(wall_normals_[w]) > wall_reach) continue;
+    } else if (segment_distance(p, wall.a, wall.b) > wall_reach + wall.half_thickness) {
+      continue;
+    }
     near_walls_.push_back(static_cast<int>(w));
   }
 }
@@ -256,26 +281,30 @@ bool World::light_blocked(int i, const Eigen::Vector3d& light) const {
   // Only bodies within this horizontal distance can be entered low enough.
   auto reach_for = [&](double h) { return lz > h ? horizontal * h / lz : horizontal; };
   const double robot_reach = reach_for(model_.height) + model_.radius;
-  bool blocked = false;
-  auto test_robot = [&](int j) {
-    if (blocked || j == i) return;
-    const Vec2 c(poses_[j].x, poses_[j].y);
-    if ((c - p).norm() > robot_reach) return;
-    if (blocks(ray_circle(p, d, c, model_.radius), model_.height)) blocked = true;
+  auto test_robot = [&](const Vec2& c) {
+    return (c - p).squaredNorm() <= robot_reach * robot_reach &&
+           blocks(ray_circle(p, d, c, model_.radius), model_.height);
   };
-  if (robot_reach <= grid_.cell()) {
-    grid_.for_each_near(p.x(), p.y(), test_robot);
+  if (robot_reach < neighbour_reach_) {
+    for (const Neighbour& nb : neighbours_[static_cast<std::size_t>(i)]) {
+      if (test_robot(Vec2(pi.x + nb.dx, pi.y + nb.dy))) return true;
+    }
   } else {
-    for (int j = 0; j < robot_count(); ++j) test_robot(j);
+    for (int j = 0; j < robot_count(); ++j) {
+      if (j != i && test_robot(Vec2(poses_[static_cast<std::size_t>(j)].x,
+                                    poses_[static_cast<std::size_t>(j)].y)))
+        return true;
+    }
   }
-  if (blocked) return true;
-  const double wall_reach = reach_for(mission_.wall_height) + mission_.wall_thickness;
-  const bool near_rim = p.norm() > mission_.arena_apothem() - wall_reach;
+  const double wall_reach = reach_for(mission_.wall_height);
   for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
-    const bool arena_wall = w < static_cast<std::size_t>(mission_.arena_sides);
-    if (arena_wall && !near_rim) continue;
     const Wall& wall = mission_.walls[w];
-    if (blocks(ray_capsule(p, d, wall), wall.height)) return true;
+    if (w < static_cast<std::size_t>(mission_.arena_sides)) {
+      if (apothem_ - wall.half_thickness - p.dot(wall_normals_[w]) > wall_reach) continue;
+      if (blocks(arena_exit(p, d, static_cast<int>(w)), wall.height)) return true;
+    } else if (blocks(ray_capsule(p, d, wall), wall.height)) {
+      return true;
+    }
   }
   return false;
 }
@@ -323,7 +352,7 @@ void World::sense(int i, Readings& out) {
     const Vec2& rd = model_.prox_ray_dirs[k];
     const Vec2 dir(c * rd.x() - sn * rd.y(), sn * rd.x() + c * rd.y());
     const Vec2 origin = p + model_.prox_ring_radius * dir;
-    double v = proximity_ray(i, origin, dir);
+    double v = proximity_ray(origin, dir);
     if (noise_.proximity && model_.prox_noise > 0.0)
       v = clamp01(v + rng.uniform(-model_.prox_noise, model_.prox_noise));
     out.proximity[k] = v;

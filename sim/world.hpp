@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/controller.hpp"
@@ -81,8 +82,10 @@ class World {
   void place_robots(Rng& rng);
   void update_objective();
   bool light_blocked(int i, const Eigen::Vector3d& light) const;
-  double proximity_ray(int i, const Vec2& origin, const Vec2& dir) const;
+  double proximity_ray(const Vec2& origin, const Vec2& dir) const;
+  std::optional<double> arena_exit(const Vec2& origin, const Vec2& dir, int wall) const;
   void gather_near(int i);
+  void refresh_neighbours();
 
   const Mission& mission_;
   const Model& model_;
@@ -94,8 +97,8 @@ class World {
   std::vector<Pose> poses_;
   std::vector<Wheels> wheels_;  // acting on the next tick
   std::unique_ptr<Physics> physics_;
-  Grid grid_;       // cells of the range-and-bearing reach
-  Grid near_grid_;  // cells of the proximity reach
+  Grid grid_;  // cells of neighbour_reach_
+  double neighbour_reach_ = 0.0;
   std::vector<Rng> robot_rng_;
   Rng medium_rng_;
   std::vector<std::unique_ptr<Controller>> controllers_;
@@ -104,8 +107,12 @@ class World {
     int id;
     double dx, dy, d2;  // position relative to the receiver, squared distance
   };
-  std::vector<Neighbour> in_range_;             // scratch of route_messages()
-  std::vector<int> near_robots_, near_walls_;  // scratch of sense(): bodies in proximity range
+  // Per robot, every robot within neighbour_reach_ (range and bearing, proximity, light
+  // shadows), rebuilt once per tick after physics.
+  std::vector<std::vector<Neighbour>> neighbours_;
+  std::vector<Vec2> near_centres_;  // scratch of sense(): robots in proximity range
+  std::vector<int> near_walls_;     // scratch of sense(): walls in proximity range
+  double apothem_ = 0.0;
   std::vector<Vec2> wall_normals_;              // outward unit normal of each arena wall
   std::vector<unsigned char> carrying_;
   int deliveries_ = 0;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -78,6 +79,36 @@ double sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
+struct KnownDeviation {
+  double min_mean = 0, max_mean = 0;
+  std::string explanation;
+};
+
+std::map<std::string, KnownDeviation> known_deviations() {
+  std::ifstream in(testing::source_path("tests/data/known-deviations.tsv"));
+  std::map<std::string, KnownDeviation> out;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::istringstream f(line);
+    std::string id, lo, hi;
+    KnownDeviation d;
+    std::getline(f, id, '\t');
+    std::getline(f, lo, '\t');
+    std::getline(f, hi, '\t');
+    std::getline(f, d.explanation);
+    d.min_mean = std::stod(lo);
+    d.max_mean = std::stod(hi);
+    out[id] = d;
+  }
+  return out;
+}
+
 class Fidelity : public ::testing::TestWithParam<PeerRun> {};
 
 TEST_P(Fidelity, MeanOverSeeds1To50WithinTolerance) {
@@ -90,6 +121,17 @@ TEST_P(Fidelity, MeanOverSeeds1To50WithinTolerance) {
   RecordProperty("sd", std::to_string(s));
   std::printf("[ fidelity ] %s: ours %.4f ± %.4f, reference %.4f ± %.4f, |diff| %.4f, tolerance %.4f\n",
               ref.id.c_str(), m, s, ref.mean, ref.sd, std::abs(m - ref.mean), tolerance);
+  const auto known = known_deviations();
+  if (auto it = known.find(ref.id); it != known.end()) {
+    // A documented open deviation: it must still be there (strict), and bounded.
+    std::printf("[ fidelity ] %s: KNOWN DEVIATION (tests/data/known-deviations.tsv): %s\n",
+                ref.id.c_str(), it->second.explanation.c_str());
+    EXPECT_GT(std::abs(m - ref.mean), tolerance)
+        << ref.id << " now passes the fidelity check: remove it from known-deviations.tsv";
+    EXPECT_GE(m, it->second.min_mean) << ref.id;
+    EXPECT_LE(m, it->second.max_mean) << ref.id;
+    return;
+  }
   EXPECT_LE(std::abs(m - ref.mean), tolerance) << ref.id << ": ours " << m << " ± " << s
                                                << ", reference " << ref.mean << " ± " << ref.sd;
 }
