@@ -32,3 +32,8 @@ if(RUNNER_TESTS AND TARGET automode)
   automode_test(runner_tests SOURCES ${RUNNER_TESTS} LIBS automode_runner_lib)
   add_dependencies(runner_tests automode)
 endif()
+
+file(GLOB RACE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/race/*_test.cpp)
+if(RACE_TESTS AND TARGET automode_race)
+  automode_test(race_tests SOURCES ${RACE_TESTS} LIBS automode_race)
+endif()

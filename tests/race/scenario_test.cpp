@@ -1,0 +1,329 @@
+// irace 3.5 scenario files, command-line overrides and instance lists (reference I§1, I§2).
+#include "race/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "race/error.hpp"
+
+namespace automode::race {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir =
+      fs::temp_directory_path() / (std::string("automode-scenario-") + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "/s/scenario.txt");
+  } catch (const RaceError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Scenario, DefaultsAreIrace35) {
+  const Scenario s = parse_scenario("", "/s/scenario.txt");
+  EXPECT_EQ(s.max_experiments, 0);
+  EXPECT_EQ(s.max_time, 0);
+  EXPECT_EQ(s.parallel, 0);
+  EXPECT_EQ(s.exec_dir, "./");
+  EXPECT_EQ(s.train_instances_dir, "./Instances");
+  EXPECT_EQ(s.train_instances_file, "");
+  EXPECT_EQ(s.target_runner, "./target-runner");
+  EXPECT_EQ(s.target_runner_retries, 0);
+  EXPECT_FALSE(s.seed);
+  EXPECT_FALSE(s.deterministic);
+  EXPECT_EQ(s.first_test, 5);
+  EXPECT_EQ(s.each_test, 1);
+  EXPECT_EQ(s.mu, 5);
+  EXPECT_EQ(s.nb_iterations, 0);
+  EXPECT_EQ(s.nb_experiments_per_iteration, 0);
+  EXPECT_EQ(s.min_nb_survival, 0);
+  EXPECT_EQ(s.nb_configurations, 0);
+  EXPECT_EQ(s.confidence, 0.95);
+  EXPECT_EQ(s.test_type, "");
+  EXPECT_TRUE(s.elitist);
+  EXPECT_EQ(s.elitist_new_instances, 1);
+  EXPECT_EQ(s.elitist_limit, 2);
+  EXPECT_TRUE(s.soft_restart);
+  EXPECT_FALSE(s.soft_restart_threshold);
+  EXPECT_DOUBLE_EQ(s.effective_soft_restart_threshold(), 1e-4);
+  EXPECT_EQ(s.digits, 4);
+  EXPECT_TRUE(s.sample_instances);
+  EXPECT_EQ(s.bound_max, 0);
+  EXPECT_EQ(s.parameter_file, "./parameters.txt");
+  EXPECT_EQ(s.log_file, "./irace.Rdata");
+  EXPECT_EQ(s.recovery_file, "");
+  EXPECT_EQ(s.postselection, 0.0);
+  EXPECT_EQ(s.test_nb_elites, 1);
+  EXPECT_FALSE(s.test_iteration_elites);
+  EXPECT_TRUE(s.extras.empty());
+}
+
+TEST(Scenario, ReadsAssignmentsCommentsAndDotVariables) {
+  const fs::path dir = temp_dir();
+  const std::string path = write(dir / "tuning" / "scenario.txt", R"(## AutoMoDe scenario
+parameterFile = "../grammar/vanilla.txt"   # relative to this file
+targetRunner <- "./target-runner"
+trainInstancesDir = ""
+trainInstancesFile = "instances # not a comment.txt"
+execDir = "."
+logFile = "logs/irace.Rdata"
+.budget = 1000
+maxExperiments = .budget * 2
+parallel = 2; seed = 123
+deterministic = TRUE
+elitist = 0
+firstTest = 6 ; eachTest = 2
+confidence = 0.99
+softRestartThreshold = 1e-3
+testType = "t-test"
+.automode_mode = "frace"
+.automode_evaluator = 'builtin'
+seed = NA
+)");
+  const Scenario s = read_scenario(path);
+  const std::string base = (dir / "tuning").string();
+  EXPECT_EQ(s.scenario_file, path);
+  EXPECT_EQ(s.parameter_file, (dir / "grammar" / "vanilla.txt").string());
+  EXPECT_EQ(s.target_runner, base + "/target-runner");
+  EXPECT_EQ(s.train_instances_dir, "");
+  EXPECT_EQ(s.train_instances_file, base + "/instances # not a comment.txt");
+  EXPECT_EQ(s.exec_dir, base);
+  EXPECT_EQ(s.log_file, "logs/irace.Rdata");  // relative to execDir, resolved by validate()
+  EXPECT_EQ(s.max_experiments, 2000);
+  EXPECT_EQ(s.parallel, 2);
+  EXPECT_FALSE(s.seed);  // the last assignment wins
+  EXPECT_TRUE(s.deterministic);
+  EXPECT_FALSE(s.elitist);
+  EXPECT_EQ(s.first_test, 6);
+  EXPECT_EQ(s.each_test, 2);
+  EXPECT_EQ(s.confidence, 0.99);
+  EXPECT_EQ(*s.soft_restart_threshold, 1e-3);
+  EXPECT_EQ(s.test_type, "t-test");
+  EXPECT_EQ(s.extras.at(".automode_mode"), "frace");
+  EXPECT_EQ(s.extras.at(".automode_evaluator"), "builtin");
+  EXPECT_EQ(s.extras.at(".budget"), "1000");
+  EXPECT_TRUE(s.set_options.count("maxExperiments"));
+  EXPECT_FALSE(s.set_options.count("mu"));
+
+  Scenario v = s;
+  v.validate();
+  EXPECT_EQ(v.log_file, base + "/logs/irace.Rdata");
+}
+
+TEST(Scenario, BadFilesNameLineAndProblem) {
+  EXPECT_EQ(error_of("maxExperiments = 10\nparametersFile = \"p.txt\"\n"),
+            "/s/scenario.txt:2: unknown scenario option 'parametersFile'");
+  EXPECT_EQ(error_of("maxExperiments = \"many\"\n"),
+            "/s/scenario.txt:1: maxExperiments must be a number, not \"many\"");
+  EXPECT_EQ(error_of("firstTest = 5.5\n"),
+            "/s/scenario.txt:1: firstTest must be an integer, not 5.5");
+  EXPECT_EQ(error_of("elitist = 2\n"), "/s/scenario.txt:1: elitist must be 0 or 1, not 2");
+  EXPECT_EQ(error_of("parameterFile = 3\n"),
+            "/s/scenario.txt:1: parameterFile must be a string in quotes, not 3");
+  EXPECT_EQ(error_of("maxExperiments == 3\n"),
+            "/s/scenario.txt:1: expected an assignment 'name = value', not: maxExperiments == 3");
+  EXPECT_EQ(error_of("mu =\n"), "/s/scenario.txt:1: missing value after 'mu ='");
+  EXPECT_EQ(error_of("mu = 2 *\n"),
+            "/s/scenario.txt:1: syntax error in expression '2 *' at position 4: unexpected end "
+            "of expression");
+  EXPECT_EQ(error_of("mu = x + 1\n"), "/s/scenario.txt:1: object 'x' not found");
+  EXPECT_EQ(error_of("targetRunnerData = \"x\"\n"),
+            "/s/scenario.txt:1: 'targetRunnerData' is an R object that only R irace can use; "
+            "automode cannot read it from a scenario file");
+  EXPECT_EQ(error_of("mu = c(1, 2)\n"), "/s/scenario.txt:1: mu needs a single value, not 1 2");
+  EXPECT_THROW(read_scenario("/nonexistent/scenario.txt"), RaceError);
+}
+
+TEST(Scenario, CommandLineOverrides) {
+  Scenario s = parse_scenario("maxExperiments = 100\n", "/s/scenario.txt");
+  apply_overrides(s, {"--max-experiments",
+                      "2000",
+                      "--parallel",
+                      "2",
+                      "--seed",
+                      "1",
+                      "--first-test",
+                      "10",
+                      "--confidence=0.9",
+                      "--iterations",
+                      "1",
+                      "--min-survival",
+                      "1",
+                      "--num-configurations",
+                      "300",
+                      "--elitist",
+                      "0",
+                      "--elitist-limit",
+                      "0",
+                      "--deterministic",
+                      "1",
+                      "--digits",
+                      "3",
+                      "--test-type",
+                      "F-test",
+                      "--soft-restart",
+                      "0",
+                      "--mu",
+                      "7",
+                      "--each-test",
+                      "2",
+                      "--target-runner-retries",
+                      "3",
+                      "-p",
+                      "params.txt",
+                      "--train-instances-dir",
+                      "",
+                      "--train-instances-file",
+                      "/i/list.txt",
+                      "--exec-dir",
+                      "/tmp",
+                      "--target-runner",
+                      "/bin/runner",
+                      "--log-file",
+                      "out.Rdata",
+                      "--max-time",
+                      "0"});
+  EXPECT_EQ(s.max_experiments, 2000);
+  EXPECT_EQ(s.parallel, 2);
+  EXPECT_EQ(*s.seed, 1);
+  EXPECT_EQ(s.first_test, 10);
+  EXPECT_EQ(s.confidence, 0.9);
+  EXPECT_EQ(s.nb_iterations, 1);
+  EXPECT_EQ(s.min_nb_survival, 1);
+  EXPECT_EQ(s.nb_configurations, 300);
+  EXPECT_FALSE(s.elitist);
+  EXPECT_EQ(s.elitist_limit, 0);
+  EXPECT_TRUE(s.deterministic);
+  EXPECT_EQ(s.digits, 3);
+  EXPECT_EQ(s.test_type, "F-test");
+  EXPECT_FALSE(s.soft_restart);
+  EXPECT_EQ(s.mu, 7);
+  EXPECT_EQ(s.each_test, 2);
+  EXPECT_EQ(s.target_runner_retries, 3);
+  EXPECT_EQ(s.parameter_file, (fs::current_path() / "params.txt").string());
+  EXPECT_EQ(s.train_instances_dir, "");
+  EXPECT_EQ(s.train_instances_file, "/i/list.txt");
+  EXPECT_EQ(s.exec_dir, "/tmp");
+  EXPECT_EQ(s.target_runner, "/bin/runner");
+  EXPECT_EQ(s.log_file, "out.Rdata");
+  s.validate();
+  EXPECT_EQ(s.log_file, "/tmp/out.Rdata");
+
+  try {
+    apply_override(s, "--max-experiment", "10");
+    FAIL();
+  } catch (const RaceError& e) {
+    EXPECT_TRUE(std::string(e.what()).starts_with("unknown option --max-experiment (irace"));
+  }
+  try {
+    apply_override(s, "--parallel", "two");
+    FAIL();
+  } catch (const RaceError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "command line --parallel two: parallel must be a number, not \"two\"");
+  }
+  EXPECT_THROW(apply_overrides(s, {"--mu"}), RaceError);
+  EXPECT_THROW(apply_overrides(s, {"--bogus=1"}), RaceError);
+  apply_override(s, "--seed", "NA");
+  EXPECT_FALSE(s.seed);
+  apply_override(s, "--elitist", "TRUE");
+  EXPECT_TRUE(s.elitist);
+  EXPECT_GE(scenario_flags().size(), 50u);
+}
+
+std::string validate_error(const std::string& text) {
+  Scenario s = parse_scenario("execDir = \"/tmp\"\n" + text, "/s/scenario.txt");
+  try {
+    s.validate();
+  } catch (const RaceError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Scenario, ValidateChecksValuesTogether) {
+  EXPECT_EQ(validate_error("maxExperiments = 100\n"), "no error");
+  EXPECT_EQ(validate_error(""),
+            "/s/scenario.txt: exactly one of maxExperiments (0) and maxTime (0) must be > 0");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nmaxTime = 10\n"),
+            "/s/scenario.txt: exactly one of maxExperiments (100) and maxTime (10) must be > 0");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nfirstTest = 5; eachTest = 2\n"),
+            "/s/scenario.txt: firstTest (5) must be a multiple of eachTest (2)");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nfirstTest = 1\n"),
+            "/s/scenario.txt: firstTest must be > 1, not 1");
+  EXPECT_EQ(validate_error("maxExperiments = 100\ndigits = 16\n"),
+            "/s/scenario.txt: digits must be in 1..15, not 16");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nconfidence = 1\n"),
+            "/s/scenario.txt: confidence must be in (0, 1), not 1");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nparallel = -1\n"),
+            "/s/scenario.txt: parallel must be >= 0, not -1");
+  EXPECT_EQ(validate_error("maxExperiments = 100\ntestType = \"wilcox\"\n"),
+            "/s/scenario.txt: testType 'wilcox' is not one of F-test, t-test, t-test-bonferroni, "
+            "t-test-holm");
+  EXPECT_EQ(validate_error("maxExperiments = 100\ncapping = 1\n"),
+            "/s/scenario.txt: capping needs elitist = 1 and boundMax > 0");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nexecDir = \"/nonexistent-dir\"\n"),
+            "/s/scenario.txt: execDir '/nonexistent-dir' is not an existing directory");
+}
+
+TEST(Instances, FromFileWithCommentsAndDirectoryPrefix) {
+  const fs::path dir = temp_dir();
+  const std::string file = write(dir / "instances.txt",
+                                 "# missions\n"
+                                 "   aggregation.toml   # leading spaces go\n"
+                                 "\n"
+                                 "foraging.toml --time 120\n"
+                                 "   \n");
+  EXPECT_EQ(load_instances("/m", file),
+            (std::vector<std::string>{"/m/aggregation.toml   ", "/m/foraging.toml --time 120"}));
+  EXPECT_EQ(load_instances("", file),
+            (std::vector<std::string>{"aggregation.toml   ", "foraging.toml --time 120"}));
+  const std::string empty = write(dir / "empty.txt", "# nothing\n\n");
+  EXPECT_THROW(load_instances("", empty), RaceError);
+  EXPECT_THROW(load_instances("", (dir / "missing.txt").string()), RaceError);
+}
+
+TEST(Instances, FromDirectoryRecursiveSorted) {
+  const fs::path dir = temp_dir();
+  write(dir / "b.txt", "");
+  write(dir / "a" / "z.txt", "");
+  write(dir / "a" / "c.txt", "");
+  write(dir / "B.txt", "");
+  const std::string d = dir.string();
+  EXPECT_EQ(load_instances(d, ""),
+            (std::vector<std::string>{d + "/B.txt", d + "/a/c.txt", d + "/a/z.txt", d + "/b.txt"}));
+  fs::create_directories(dir / "empty");
+  EXPECT_THROW(load_instances((dir / "empty").string(), ""), RaceError);
+  EXPECT_THROW(load_instances((dir / "none").string(), ""), RaceError);
+  EXPECT_THROW(load_instances("", ""), RaceError);
+
+  Scenario s;
+  s.train_instances_dir = d + "/a";
+  EXPECT_EQ(train_instances(s).size(), 2u);
+  EXPECT_TRUE(test_instances(s).empty());
+  s.test_instances_dir = d;
+  EXPECT_EQ(test_instances(s).size(), 4u);
+}
+
+}  // namespace
+}  // namespace automode::race
