@@ -13,6 +13,8 @@ namespace automode::sim {
 
 namespace {
 
+constexpr std::size_t kBruteForceRobots = 48;
+
 class PlanarPhysics final : public Physics {
  public:
   PlanarPhysics(const Mission& mission, const Model& model, int robots)
@@ -56,32 +58,38 @@ class PlanarPhysics final : public Physics {
     const double diameter2 = 4.0 * r * r;
     double worst = 0.0;
     const std::size_t n = poses.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      grid_.for_each_near(poses[i].x, poses[i].y, [&](int jj) {
-        const auto j = static_cast<std::size_t>(jj);
-        if (j <= i) return;
-        const double dx = poses[j].x - poses[i].x;
-        const double dy = poses[j].y - poses[i].y;
-        const double d2 = dx * dx + dy * dy;
-        if (d2 >= diameter2) return;
-        double d = std::sqrt(d2);
-        double ux, uy;
-        if (d > 1e-12) {
-          ux = dx / d;
-          uy = dy / d;
-        } else {  // coincident centres: separate along x, deterministically
-          ux = 1.0;
-          uy = 0.0;
-          d = 0.0;
-        }
-        const double overlap = 2.0 * r - d;
-        worst = std::max(worst, overlap);
-        const double half = 0.5 * overlap;
-        poses[i].x -= ux * half;
-        poses[i].y -= uy * half;
-        poses[j].x += ux * half;
-        poses[j].y += uy * half;
-      });
+    auto contact = [&](std::size_t i, std::size_t j) {
+      const double dx = poses[j].x - poses[i].x;
+      const double dy = poses[j].y - poses[i].y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= diameter2) return;
+      double d = std::sqrt(d2);
+      double ux, uy;
+      if (d > 1e-12) {
+        ux = dx / d;
+        uy = dy / d;
+      } else {  // coincident centres: separate along x, deterministically
+        ux = 1.0;
+        uy = 0.0;
+        d = 0.0;
+      }
+      const double overlap = 2.0 * r - d;
+      worst = std::max(worst, overlap);
+      const double half = 0.5 * overlap;
+      poses[i].x -= ux * half;
+      poses[i].y -= uy * half;
+      poses[j].x += ux * half;
+      poses[j].y += uy * half;
+    };
+    if (n <= kBruteForceRobots) {  // all pairs beat the grid's bookkeeping for a few robots
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) contact(i, j);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        grid_.for_each_near(poses[i].x, poses[i].y, [&](int j) {
+          if (static_cast<std::size_t>(j) > i) contact(i, static_cast<std::size_t>(j));
+        });
+      }
     }
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p(poses[i].x, poses[i].y);
@@ -113,7 +121,7 @@ class PlanarPhysics final : public Physics {
     if (heading0_.size() != poses.size()) resize(poses.size());
     // Robots move by at most one overlap per pass, far less than a cell: one grid serves
     // all passes of a substep.
-    grid_.build(poses);
+    if (poses.size() > kBruteForceRobots) grid_.build(poses);
     for (int it = 0; it < model_.planar_iterations; ++it) {
       if (resolve_pass(poses) <= model_.planar_tolerance) break;
     }
