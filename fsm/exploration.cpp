@@ -23,14 +23,12 @@ class Exploration final : public Behaviour {
       return turn_left_ ? sim::Wheels{-speed_, speed_} : sim::Wheels{speed_, -speed_};
     }
     const sim::Vec2& p = data.proximity();
-    if (p.norm() >= 0.1) {
-      const double angle = std::atan2(p.y(), p.x());
-      if (angle >= -sim::kPi / 2 && angle <= sim::kPi / 2) {
-        // The detection step itself still drives straight.
-        avoiding_ = true;
-        turns_left_ = static_cast<int>(rng.uniform_int(static_cast<std::uint32_t>(tau_)));
-        turn_left_ = angle < 0.0;
-      }
+    // P's angle in [-pi/2, pi/2] is x >= 0; an angle below 0 is y < 0.
+    if (p.norm() >= 0.1 && p.x() >= 0.0) {
+      // The detection step itself still drives straight.
+      avoiding_ = true;
+      turns_left_ = static_cast<int>(rng.uniform_int(static_cast<std::uint32_t>(tau_)));
+      turn_left_ = p.y() < 0.0;
     }
     return {speed_, speed_};
   }

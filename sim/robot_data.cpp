@@ -16,6 +16,7 @@ void RobotData::reset() {
   std::fill(step_pull_.begin(), step_pull_.end(), Vec2(0, 0));
   window_filled_ = 0;
   window_next_ = 0;
+  black_ = white_ = 0;
   step_ = 0;
   ground_ = 0.5;
   neighbours_ = 0;
@@ -34,17 +35,21 @@ void RobotData::update(const Readings& r) {
   for (const Vec2& v : step_pull_) attraction_unit_ += v;
   neighbours_ = static_cast<int>(r.messages.size());  // routing delivers one per sender
 
-  // Ground vote over the window.
-  for (int k = 0; k < 3; ++k) window_[static_cast<std::size_t>(window_next_ + k)] = r.ground[static_cast<std::size_t>(k)];
+  // Ground vote over the window: counts kept up to date as readings enter and leave.
+  const bool full = window_filled_ == static_cast<int>(window_.size());
+  for (int k = 0; k < 3; ++k) {
+    double& slot = window_[static_cast<std::size_t>(window_next_ + k)];
+    if (full) {
+      black_ -= slot < m.dao_black_below;
+      white_ -= slot > m.dao_white_above;
+    }
+    slot = r.ground[static_cast<std::size_t>(k)];
+    black_ += slot < m.dao_black_below;
+    white_ += slot > m.dao_white_above;
+  }
   window_next_ = (window_next_ + 3) % static_cast<int>(window_.size());
   window_filled_ = std::min(window_filled_ + 3, static_cast<int>(window_.size()));
-  int black = 0, white = 0;
-  for (int k = 0; k < window_filled_; ++k) {
-    const double v = window_[static_cast<std::size_t>(k)];
-    black += v < m.dao_black_below;
-    white += v > m.dao_white_above;
-  }
-  ground_ = black > m.dao_ground_votes ? 0.0 : (white > m.dao_ground_votes ? 1.0 : 0.5);
+  ground_ = black_ > m.dao_ground_votes ? 0.0 : (white_ > m.dao_ground_votes ? 1.0 : 0.5);
 
   Vec2 p(0, 0), l(0, 0);
   bool lit = false;
@@ -62,6 +67,8 @@ void RobotData::update(const Readings& r) {
 }
 
 Wheels wheels_towards(const Vec2& target, double v) {
+  // Through the angle, as the reference does: a target straight behind has y of the order
+  // of 1e-16 either way, and atan2's rounding to exactly pi decides the spin direction.
   const double theta = wrap_unsigned(std::atan2(target.y(), target.x()));
   const double c = std::cos(theta);
   if (theta > 0.0 && theta < kPi) return {v * c, v};

@@ -48,6 +48,7 @@ class RobotData {
   int step_ = 0;
   std::vector<double> window_;  // ring of the last ground_window steps x 3 readings
   int window_filled_ = 0;
+  int black_ = 0, white_ = 0;  // readings of the window below / above the thresholds
   int window_next_ = 0;
   // Per step slot (a ring of message_steps), the sum of unit(bearing) / (1 + range) of
   // that step's messages.

@@ -50,6 +50,8 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   near_centres_.reserve(64);
   neighbours_.resize(static_cast<std::size_t>(n));
   for (auto& list : neighbours_) list.reserve(32);
+  close_.resize(static_cast<std::size_t>(n));
+  for (auto& list : close_) list.reserve(8);
   near_walls_.reserve(16);
   carrying_.assign(static_cast<std::size_t>(n), 0);
   robot_rng_.reserve(static_cast<std::size_t>(n));
@@ -151,7 +153,10 @@ void World::physics_step() {
 
 void World::refresh_neighbours() {
   for (auto& list : neighbours_) list.clear();
+  for (auto& list : close_) list.clear();
   const double reach2 = neighbour_reach_ * neighbour_reach_;
+  const double close_reach = model_.prox_ring_radius + model_.prox_range + model_.radius;
+  const double close2 = close_reach * close_reach;
   auto pair = [&](int i, int j) {
     const Pose& pi = poses_[static_cast<std::size_t>(i)];
     const Pose& pj = poses_[static_cast<std::size_t>(j)];
@@ -160,6 +165,10 @@ void World::refresh_neighbours() {
     if (d2 >= reach2) return;
     neighbours_[static_cast<std::size_t>(i)].push_back({j, dx, dy, d2});
     neighbours_[static_cast<std::size_t>(j)].push_back({i, -dx, -dy, d2});
+    if (d2 <= close2) {
+      close_[static_cast<std::size_t>(i)].push_back({j, dx, dy, d2});
+      close_[static_cast<std::size_t>(j)].push_back({i, -dx, -dy, d2});
+    }
   };
   const int n = robot_count();
   if (n <= kBruteForceRobots) {  // all pairs beat the grid's bookkeeping for a few robots
@@ -251,10 +260,8 @@ void World::gather_near(int i) {
   near_walls_.clear();
   const Pose& pi = poses_[static_cast<std::size_t>(i)];
   const Vec2 p(pi.x, pi.y);
-  const double reach = model_.prox_ring_radius + model_.prox_range + model_.radius;
-  for (const Neighbour& nb : neighbours_[static_cast<std::size_t>(i)]) {
-    if (nb.d2 <= reach * reach) near_centres_.emplace_back(pi.x + nb.dx, pi.y + nb.dy);
-  }
+  for (const Neighbour& nb : close_[static_cast<std::size_t>(i)])
+    near_centres_.emplace_back(pi.x + nb.dx, pi.y + nb.dy);
   const double wall_reach = model_.prox_ring_radius + model_.prox_range;
   for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
     const Wall& wall = mission_.walls[w];

@@ -110,6 +110,7 @@ class World {
   // Per robot, every robot within neighbour_reach_ (range and bearing, proximity, light
   // shadows), rebuilt once per tick after physics.
   std::vector<std::vector<Neighbour>> neighbours_;
+  std::vector<std::vector<Neighbour>> close_;  // the subset within proximity reach
   std::vector<Vec2> near_centres_;  // scratch of sense(): robots in proximity range
   std::vector<int> near_walls_;     // scratch of sense(): walls in proximity range
   double apothem_ = 0.0;
