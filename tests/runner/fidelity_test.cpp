@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "grammar/codec.hpp"
@@ -23,29 +24,27 @@ struct PeerRun {
   std::string pfsm;
 };
 
-std::vector<PeerRun> peer_runs() {
-  std::ifstream in(testing::source_path("tests/data/peer-runs.tsv"));
-  std::vector<PeerRun> rows;
+// Rows of a tab-separated file after its '#' comments and its header line.
+std::vector<std::vector<std::string>> read_tsv(const std::string& relative) {
+  std::ifstream in(testing::source_path(relative));
+  std::vector<std::vector<std::string>> rows;
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
+    if (std::exchange(header, false)) continue;
+    std::vector<std::string> fields;
     std::istringstream f(line);
-    PeerRun r;
-    std::string mean, sd;
-    std::getline(f, r.id, '\t');
-    std::getline(f, r.mission, '\t');
-    std::getline(f, mean, '\t');
-    std::getline(f, sd, '\t');
-    std::getline(f, r.pfsm);
-    r.mean = std::stod(mean);
-    r.sd = std::stod(sd);
-    rows.push_back(r);
+    for (std::string field; std::getline(f, field, '\t');) fields.push_back(field);
+    rows.push_back(fields);
   }
+  return rows;
+}
+
+std::vector<PeerRun> peer_runs() {
+  std::vector<PeerRun> rows;
+  for (const auto& f : read_tsv("tests/data/peer-runs.tsv"))
+    rows.push_back({f.at(0), f.at(1), std::stod(f.at(2)), std::stod(f.at(3)), f.at(4)});
   return rows;
 }
 
@@ -85,27 +84,9 @@ struct KnownDeviation {
 };
 
 std::map<std::string, KnownDeviation> known_deviations() {
-  std::ifstream in(testing::source_path("tests/data/known-deviations.tsv"));
   std::map<std::string, KnownDeviation> out;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::istringstream f(line);
-    std::string id, lo, hi;
-    KnownDeviation d;
-    std::getline(f, id, '\t');
-    std::getline(f, lo, '\t');
-    std::getline(f, hi, '\t');
-    std::getline(f, d.explanation);
-    d.min_mean = std::stod(lo);
-    d.max_mean = std::stod(hi);
-    out[id] = d;
-  }
+  for (const auto& f : read_tsv("tests/data/known-deviations.tsv"))
+    out[f.at(0)] = {std::stod(f.at(1)), std::stod(f.at(2)), f.at(3)};
   return out;
 }
 
