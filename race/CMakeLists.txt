@@ -4,6 +4,15 @@ add_library(automode_race
   expression.cpp
   parameters.cpp
   scenario.cpp
+  random.cpp
+  parallel.cpp
+  evaluator.cpp
+  sampler.cpp
+  race.cpp
+  iterated_race.cpp
+  process_evaluator.cpp
+  journal.cpp
 )
 target_include_directories(automode_race PUBLIC ${AUTOMODE_SOURCE_DIR})
-target_link_libraries(automode_race PUBLIC fmt::fmt Boost::boost)
+target_link_libraries(automode_race PUBLIC fmt::fmt Boost::boost Threads::Threads)
+target_link_libraries(automode_race PUBLIC nlohmann_json::nlohmann_json)

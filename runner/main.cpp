@@ -15,8 +15,10 @@
 #include "fsm/dot.hpp"
 #include "grammar/codec.hpp"
 #include "grammar/irace_parameters.hpp"
+#include "race/error.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/numbers.hpp"
+#include "runner/race_command.hpp"
 #include "sim/error.hpp"
 
 #ifndef AUTOMODE_VERSION
@@ -40,6 +42,7 @@ constexpr const char* kUsage =
     "  dot            print a PFSM as Graphviz DOT\n"
     "  grammar        print the irace parameter file of the PFSM space\n"
     "  bench          time whole runs of the reference PFSMs\n"
+    "  race           tune an irace scenario: iterated race or F-Race (--scenario FILE)\n"
     "\n"
     "Run 'automode <command> --help' for the options of a command.\n";
 
@@ -314,6 +317,7 @@ int dispatch(const Args& args) {
   if (cmd == "dot") return cmd_dot(rest);
   if (cmd == "grammar") return cmd_grammar(rest);
   if (cmd == "bench") return cmd_bench(rest);
+  if (cmd == "race") return cmd_race(rest);
   throw Error(fmt::format("unknown command \"{}\" (try automode --help)", cmd));
 }
 
@@ -324,6 +328,8 @@ int main(int argc, char** argv) {
   try {
     return automode::runner::dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const automode::Error& e) {
+    std::fprintf(stderr, "automode: %s\n", e.what());
+  } catch (const automode::race::RaceError& e) {
     std::fprintf(stderr, "automode: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "automode: internal error: %s\n", e.what());

@@ -1,0 +1,83 @@
+#pragma once
+// irace's iterated race (reference I§4.1-4.2) and Vanilla's F-Race (I§5) over a parameter
+// space, a list of instances and an Evaluator. The arithmetic follows race/budget.hpp; the
+// randomness (instance order, seeds, sampling) comes from one Random seeded by `seed`, and
+// never from the evaluator's threads, so a seed gives the same race with any parallelism.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "race/race.hpp"
+#include "race/scenario.hpp"
+
+namespace automode::race {
+
+enum class Mode { kIrace, kFRace };
+
+struct IteratedRaceOptions {
+  Mode mode = Mode::kIrace;
+  // Lift irace's cap of 1024 configurations per iteration (always lifted in F-Race).
+  bool lift_cap = false;
+  std::uint64_t seed = 0;
+};
+
+// The plan printed up front: what the arithmetic predicts if every race uses its budget.
+struct RacePlan {
+  Mode mode = Mode::kIrace;
+  std::int64_t budget = 0;
+  int dimension = 0;         // d
+  int n_iterations = 0;      // N_iter (a minimum when nbIterations = 0)
+  int min_survivors = 0;     // N_min
+  std::vector<std::int64_t> iteration_budgets;  // B_j estimates, j = 1..N_iter
+  std::int64_t first_configurations = 0;        // N_1
+  std::size_t instances = 0;
+};
+
+// Progress after each race step.
+struct RaceProgress {
+  int iteration = 0;
+  RaceStep step;
+  std::int64_t used = 0;     // experiments of the whole run so far
+  std::int64_t budget = 0;
+  double elapsed = 0.0;      // seconds since the start
+};
+
+struct IterationRecord {
+  int iteration = 0;
+  std::int64_t budget = 0;          // B_j
+  std::int64_t configurations = 0;  // N_j
+  std::int64_t experiments = 0;     // used by its race
+  bool soft_restart = false;
+  std::vector<int> elites;          // IDs after the race, best first
+};
+
+struct IteratedRaceResult {
+  RacePlan plan;
+  std::vector<int> elite_ids;                 // best first
+  std::vector<Configuration> elites;
+  std::vector<double> elite_means;            // mean cost over every experiment of each elite
+  std::vector<int> elite_experiments;         // number of experiments of each elite
+  std::string stop_reason;
+  std::int64_t experiments = 0;               // used
+  std::vector<Candidate> configurations;      // every configuration raced, by ID - 1
+  std::vector<IterationRecord> iterations;
+  std::vector<int> rejected;
+};
+
+// The plan without running anything (also checks the minimum budget: RaceError).
+RacePlan plan_race(const Scenario& scenario, const ParameterSpace& space,
+                   std::size_t n_instances, const IteratedRaceOptions& options);
+
+// Runs the whole tuning. `initial` are the configurations file's rows (raced first);
+// `on_step` (optional) is called after every race step. Throws RaceError (budget too small, sampling, evaluator failures).
+IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace& space,
+                                 const Forbidden& forbidden,
+                                 const std::vector<Configuration>& initial,
+                                 const std::vector<std::string>& instances, Evaluator& evaluator,
+                                 const IteratedRaceOptions& options,
+                                 const std::function<void(const RaceProgress&)>& on_step = {});
+
+}  // namespace automode::race

@@ -1,0 +1,407 @@
+#include "race/journal.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "race/error.hpp"
+
+namespace automode::race {
+namespace {
+
+using nlohmann::json;
+
+// Thrown while decoding one record; the caller adds "FILE:LINE: ".
+struct RecordError {
+  std::string message;
+};
+
+std::string normalize_command_line(const std::string& command_line) {
+  std::string out;
+  for (const auto& word : split_words(command_line)) {
+    if (!out.empty()) out += ' ';
+    out += word;
+  }
+  return out;
+}
+
+json cost_to_json(double cost) {
+  if (std::isfinite(cost)) return cost;
+  if (std::isnan(cost)) return "NaN";
+  return cost > 0 ? "Inf" : "-Inf";
+}
+
+const json& field(const json& record, const char* name) {
+  const auto it = record.find(name);
+  if (it == record.end()) throw RecordError{fmt::format("missing field '{}'", name)};
+  return *it;
+}
+
+std::int64_t integer_field(const json& record, const char* name) {
+  const json& value = field(record, name);
+  if (!value.is_number_integer()) {
+    throw RecordError{fmt::format("field '{}' must be an integer", name)};
+  }
+  return value.get<std::int64_t>();
+}
+
+int int_field(const json& record, const char* name) {
+  const std::int64_t value = integer_field(record, name);
+  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    throw RecordError{fmt::format("field '{}' is out of range", name)};
+  }
+  return static_cast<int>(value);
+}
+
+std::string string_field(const json& record, const char* name) {
+  const json& value = field(record, name);
+  if (!value.is_string()) throw RecordError{fmt::format("field '{}' must be a string", name)};
+  return value.get<std::string>();
+}
+
+double cost_field(const json& record, const char* name) {
+  const json& value = field(record, name);
+  if (value.is_number()) return value.get<double>();
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    if (text == "Inf") return std::numeric_limits<double>::infinity();
+    if (text == "-Inf") return -std::numeric_limits<double>::infinity();
+    if (text == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  }
+  throw RecordError{fmt::format("field '{}' must be a number, \"Inf\" or \"-Inf\"", name)};
+}
+
+JournalHeader decode_header(const json& r) {
+  JournalHeader h;
+  h.version = int_field(r, "version");
+  if (h.version != 1) throw RecordError{fmt::format("unsupported journal version {}", h.version)};
+  h.parameter_file = string_field(r, "parameter_file");
+  h.parameter_hash = string_field(r, "parameter_hash");
+  if (!field(r, "seed").is_null()) h.seed = integer_field(r, "seed");
+  h.max_experiments = integer_field(r, "max_experiments");
+  h.max_time = integer_field(r, "max_time");
+  h.mode = string_field(r, "mode");
+  return h;
+}
+
+JournalExperiment decode_experiment(const json& r) {
+  JournalExperiment e;
+  e.configuration_id = int_field(r, "configuration_id");
+  e.command_line = string_field(r, "command_line");
+  e.instance_index = int_field(r, "instance_index");
+  e.instance = string_field(r, "instance");
+  const std::int64_t seed = integer_field(r, "seed");
+  if (seed < 0 || seed > std::numeric_limits<std::uint32_t>::max()) {
+    throw RecordError{"field 'seed' is out of range"};
+  }
+  e.seed = static_cast<std::uint32_t>(seed);
+  e.result.cost = cost_field(r, "cost");
+  if (!field(r, "time").is_null()) e.result.time = cost_field(r, "time");
+  e.iteration = int_field(r, "iteration");
+  e.step = int_field(r, "step");
+  return e;
+}
+
+JournalIteration decode_iteration(const json& r) {
+  JournalIteration it;
+  it.iteration = int_field(r, "iteration");
+  const json& elites = field(r, "elites");
+  if (!elites.is_array()) throw RecordError{"field 'elites' must be an array"};
+  for (const auto& id : elites) {
+    if (!id.is_number_integer()) throw RecordError{"field 'elites' must hold integers"};
+    it.elites.push_back(id.get<int>());
+  }
+  it.experiments_used = integer_field(r, "experiments_used");
+  return it;
+}
+
+// Parses one line; nullopt when it is not JSON at all (a cut-short line looks like that).
+std::optional<json> parse_line(const std::string& line, std::string* problem) {
+  try {
+    return json::parse(line);
+  } catch (const json::parse_error& error) {
+    if (problem) *problem = error.what();
+    return std::nullopt;
+  }
+}
+
+void write_all(int fd, const std::string& data, const std::string& path) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      throw RaceError(fmt::format("{}: cannot write the journal: {}", path, std::strerror(errno)));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+std::string read_file(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RaceError(fmt::format("{}: cannot open the {}", path, what));
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::string content_hash(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+JournalHeader journal_header(const Scenario& scenario, const std::string& mode) {
+  JournalHeader h;
+  std::error_code ec;
+  const auto path = std::filesystem::absolute(scenario.parameter_file, ec);
+  h.parameter_file =
+      (ec ? std::filesystem::path(scenario.parameter_file) : path).lexically_normal().string();
+  h.parameter_hash = content_hash(read_file(h.parameter_file, "parameter file"));
+  h.seed = scenario.seed;
+  h.max_experiments = scenario.max_experiments;
+  h.max_time = scenario.max_time;
+  h.mode = mode;
+  return h;
+}
+
+void check_journal_header(const JournalHeader& expected, const Journal& journal,
+                          const std::string& path) {
+  if (!journal.header) {
+    throw RaceError(fmt::format("{}: not a resumable journal: it has no header record", path));
+  }
+  const JournalHeader& found = *journal.header;
+  std::vector<std::string> differences;
+  const auto seed_text = [](const std::optional<std::int64_t>& s) {
+    return s ? std::to_string(*s) : std::string("NA");
+  };
+  if (found.parameter_file != expected.parameter_file) {
+    differences.push_back(fmt::format("parameter file '{}' in the journal, '{}' now",
+                                      found.parameter_file, expected.parameter_file));
+  }
+  if (found.parameter_hash != expected.parameter_hash) {
+    differences.push_back(fmt::format("parameter file content {} in the journal, {} now",
+                                      found.parameter_hash, expected.parameter_hash));
+  }
+  if (found.seed != expected.seed) {
+    differences.push_back(fmt::format("seed {} in the journal, {} now", seed_text(found.seed),
+                                      seed_text(expected.seed)));
+  }
+  if (found.max_experiments != expected.max_experiments) {
+    differences.push_back(fmt::format("maxExperiments {} in the journal, {} now",
+                                      found.max_experiments, expected.max_experiments));
+  }
+  if (found.max_time != expected.max_time) {
+    differences.push_back(
+        fmt::format("maxTime {} in the journal, {} now", found.max_time, expected.max_time));
+  }
+  if (found.mode != expected.mode) {
+    differences.push_back(
+        fmt::format("mode '{}' in the journal, '{}' now", found.mode, expected.mode));
+  }
+  if (differences.empty()) return;
+  std::string message =
+      fmt::format("{}: cannot resume: the journal was written for a different setup:", path);
+  for (const auto& d : differences) message += " " + d + ";";
+  message.pop_back();
+  throw RaceError(message);
+}
+
+Journal parse_journal(const std::string& text, const std::string& path) {
+  Journal journal;
+  std::size_t pos = 0;
+  int line_number = 0;
+  bool any_record = false;
+  while (pos < text.size()) {
+    ++line_number;
+    const std::size_t nl = text.find('\n', pos);
+    const bool complete = nl != std::string::npos;
+    const std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
+    pos = complete ? nl + 1 : text.size();
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+
+    std::string problem;
+    const auto record = parse_line(line, &problem);
+    if (!record) {
+      // Only the last line can be cut short by a kill; it held no finished experiment.
+      if (!complete) {
+        journal.truncated_tail = true;
+        break;
+      }
+      throw RaceError(
+          fmt::format("{}:{}: malformed journal line (not JSON: {})", path, line_number, problem));
+    }
+    try {
+      if (!record->is_object()) throw RecordError{"a record must be a JSON object"};
+      const std::string type = string_field(*record, "type");
+      if (type == "header") {
+        if (any_record) throw RecordError{"the header must be the first record"};
+        journal.header = decode_header(*record);
+      } else if (type == "experiment") {
+        journal.experiments.push_back(decode_experiment(*record));
+      } else if (type == "iteration") {
+        journal.iterations.push_back(decode_iteration(*record));
+      } else {
+        throw RecordError{fmt::format("unknown record type '{}'", type)};
+      }
+    } catch (const RecordError& error) {
+      throw RaceError(
+          fmt::format("{}:{}: malformed journal line: {}", path, line_number, error.message));
+    } catch (const json::exception& error) {
+      throw RaceError(
+          fmt::format("{}:{}: malformed journal line: {}", path, line_number, error.what()));
+    }
+    any_record = true;
+  }
+  return journal;
+}
+
+Journal read_journal(const std::string& path) {
+  return parse_journal(read_file(path, "journal"), path);
+}
+
+JournalWriter::JournalWriter(const std::string& path, Mode mode, bool sync)
+    : path_(path), sync_(sync) {
+  int flags = O_WRONLY | O_APPEND | O_CLOEXEC | O_CREAT;
+  if (mode == Mode::kCreate) flags |= O_EXCL;
+  if (mode == Mode::kTruncate) flags |= O_TRUNC;
+  if (mode == Mode::kAppend) flags = (flags & ~O_WRONLY) | O_RDWR;
+  fd_ = ::open(path.c_str(), flags, 0644);
+  if (fd_ < 0) {
+    throw RaceError(
+        fmt::format("{}: cannot open the journal for writing: {}", path, std::strerror(errno)));
+  }
+  if (mode != Mode::kAppend) return;
+  // A line cut short by a kill: drop it so the next record starts on its own line; a complete
+  // record that only lacks its newline gets the newline.
+  const std::string text = read_file(path, "journal");
+  const std::size_t last_nl = text.rfind('\n');
+  const std::size_t tail_start = last_nl == std::string::npos ? 0 : last_nl + 1;
+  if (tail_start == text.size()) return;
+  if (parse_line(text.substr(tail_start), nullptr)) {
+    write_all(fd_, "\n", path_);
+  } else if (::ftruncate(fd_, static_cast<off_t>(tail_start)) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    throw RaceError(fmt::format("{}: cannot truncate the journal: {}", path, std::strerror(error)));
+  }
+}
+
+JournalWriter::~JournalWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void JournalWriter::write_line(const std::string& line) {
+  const std::lock_guard lock(mutex_);
+  write_all(fd_, line + "\n", path_);
+  if (sync_) ::fsync(fd_);
+}
+
+void JournalWriter::write(const JournalHeader& h) {
+  json r = {{"type", "header"},
+            {"version", h.version},
+            {"parameter_file", h.parameter_file},
+            {"parameter_hash", h.parameter_hash},
+            {"seed", h.seed ? json(*h.seed) : json(nullptr)},
+            {"max_experiments", h.max_experiments},
+            {"max_time", h.max_time},
+            {"mode", h.mode}};
+  write_line(r.dump());
+}
+
+void JournalWriter::write(const JournalExperiment& e) {
+  json r = {{"type", "experiment"},
+            {"configuration_id", e.configuration_id},
+            {"command_line", e.command_line},
+            {"instance_index", e.instance_index},
+            {"instance", e.instance},
+            {"seed", e.seed},
+            {"cost", cost_to_json(e.result.cost)},
+            {"time", e.result.time ? cost_to_json(*e.result.time) : json(nullptr)},
+            {"iteration", e.iteration},
+            {"step", e.step}};
+  // Invalid UTF-8 in a path or a value is replaced rather than aborting the race.
+  write_line(r.dump(-1, ' ', false, json::error_handler_t::replace));
+}
+
+void JournalWriter::write(const JournalIteration& it) {
+  json r = {{"type", "iteration"},
+            {"iteration", it.iteration},
+            {"elites", it.elites},
+            {"experiments_used", it.experiments_used}};
+  write_line(r.dump());
+}
+
+JournalEvaluator::JournalEvaluator(Evaluator& inner, JournalWriter& writer,
+                                   const std::vector<JournalExperiment>& known)
+    : inner_(inner), writer_(writer) {
+  for (const auto& e : known) {
+    known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = e.result;
+  }
+}
+
+std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& batch,
+                                               const Listener& on_result) {
+  std::vector<Result> results(batch.size());
+  std::vector<std::size_t> todo;
+  std::vector<Experiment> to_run;
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    const Experiment& e = batch[i];
+    const auto found =
+        known_.find(Key{normalize_command_line(e.command_line), e.instance_index, e.seed});
+    if (found != known_.end()) {
+      results[i] = found->second;
+      ++answered_;
+      if (on_result) on_result(i, found->second);
+    } else {
+      todo.push_back(i);
+      to_run.push_back(e);
+    }
+  }
+  if (to_run.empty()) return results;
+
+  std::vector<bool> recorded(to_run.size(), false);
+  const auto record = [&](std::size_t k, const Result& result) {
+    const Experiment& e = to_run[k];
+    JournalExperiment entry{e.configuration_id, e.command_line, e.instance_index,
+                            e.instance,         e.seed,         result,
+                            iteration_,         step_};
+    writer_.write(entry);
+    known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = result;
+    results[todo[k]] = result;
+    recorded[k] = true;
+    ++run_;
+    if (on_result) on_result(todo[k], result);
+  };
+  std::vector<Result> ran;
+  if (auto* streaming = dynamic_cast<StreamingEvaluator*>(&inner_)) {
+    ran = streaming->evaluate(to_run, record);
+  } else {
+    ran = inner_.evaluate(to_run);
+  }
+  if (ran.size() != to_run.size()) {
+    throw RaceError(fmt::format("the evaluator returned {} results for {} experiments", ran.size(),
+                                to_run.size()));
+  }
+  for (std::size_t k = 0; k < ran.size(); ++k) {
+    if (!recorded[k]) record(k, ran[k]);
+  }
+  return results;
+}
+
+}  // namespace automode::race

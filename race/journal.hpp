@@ -1,0 +1,140 @@
+#pragma once
+// The race journal: an append-only JSON-lines file of every finished experiment, so that an
+// interrupted race (killed, SIGINT, a crashed runner) resumes losing nothing (pain point
+// I§6.4). One JSON object per line, written with a single write() and flushed at once:
+//
+//   {"type":"header","version":1,"parameter_file":"/abs/parameters.txt",
+//    "parameter_hash":"fnv1a64:...","seed":42,"max_experiments":2000,"max_time":0,
+//    "mode":"irace"}
+//   {"type":"experiment","configuration_id":3,"command_line":"--x 1","instance_index":2,
+//    "instance":"/abs/inst2","seed":123,"cost":0.5,"time":null,"iteration":1,"step":4}
+//   {"type":"iteration","iteration":1,"elites":[3,7],"experiments_used":120}
+//
+// A cost of +-Inf (not representable in JSON) is written as the string "Inf" / "-Inf".
+// Reading tolerates a last line cut short (a run killed mid-write: that experiment was not
+// finished); any other malformed line is a RaceError "FILE:LINE: problem".
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "race/evaluator.hpp"
+#include "race/process_evaluator.hpp"
+#include "race/scenario.hpp"
+
+namespace automode::race {
+
+// What a journal belongs to; --resume refuses a journal whose header differs.
+struct JournalHeader {
+  int version = 1;
+  std::string parameter_file;  // absolute path
+  std::string parameter_hash;  // "fnv1a64:<16 hex digits>" of the file's bytes
+  std::optional<std::int64_t> seed;
+  std::int64_t max_experiments = 0;
+  std::int64_t max_time = 0;
+  std::string mode;  // "irace" or "frace"
+
+  bool operator==(const JournalHeader&) const = default;
+};
+
+struct JournalExperiment {
+  int configuration_id = 0;
+  std::string command_line;
+  int instance_index = 0;  // irace's IID (1-based)
+  std::string instance;
+  std::uint32_t seed = 0;
+  Result result;
+  int iteration = 0;
+  int step = 0;  // race step within the iteration (1-based instance position)
+};
+
+struct JournalIteration {
+  int iteration = 0;
+  std::vector<int> elites;            // configuration IDs, best first
+  std::int64_t experiments_used = 0;  // total budget used at the end of the iteration
+};
+
+struct Journal {
+  std::optional<JournalHeader> header;
+  std::vector<JournalExperiment> experiments;  // in file order
+  std::vector<JournalIteration> iterations;    // in file order
+  bool truncated_tail = false;                 // the last line was cut short and ignored
+};
+
+// "fnv1a64:<hex>" of the bytes.
+std::string content_hash(const std::string& bytes);
+// The header of a scenario: reads and hashes its parameter file (RaceError if unreadable).
+JournalHeader journal_header(const Scenario& scenario, const std::string& mode);
+// Throws RaceError naming every field that differs ("journal X was written for a different
+// setup: seed 1 in the journal, 2 now; ...").
+void check_journal_header(const JournalHeader& expected, const Journal& journal,
+                          const std::string& path);
+
+// Reads a journal file (RaceError when it cannot be opened or a line is malformed).
+Journal read_journal(const std::string& path);
+// Same from text; `path` names it in messages.
+Journal parse_journal(const std::string& text, const std::string& path);
+
+// Appends records to a journal file. Thread-safe; each record is one write() of one line.
+class JournalWriter {
+ public:
+  enum class Mode {
+    kCreate,    // a new file; RaceError if it exists
+    kTruncate,  // a new file, replacing any existing one
+    kAppend,    // continue an existing file (created if missing); a cut-short last line
+                // is removed first so the next record starts on a line of its own
+  };
+  // `sync` = fsync after every record (slower; survives a power loss, not just a kill).
+  JournalWriter(const std::string& path, Mode mode, bool sync = false);
+  ~JournalWriter();
+  JournalWriter(const JournalWriter&) = delete;
+  JournalWriter& operator=(const JournalWriter&) = delete;
+
+  void write(const JournalHeader& header);
+  void write(const JournalExperiment& experiment);
+  void write(const JournalIteration& iteration);
+  const std::string& path() const { return path_; }
+
+ private:
+  void write_line(const std::string& line);
+  std::string path_;
+  int fd_ = -1;
+  bool sync_ = false;
+  std::mutex mutex_;
+};
+
+// Answers experiments already in a journal without running them (matched by command line,
+// instance index and seed); runs the others with the wrapped evaluator and appends each to
+// the journal as soon as it finishes (at once when the wrapped evaluator streams results,
+// e.g. ProcessEvaluator; after its batch otherwise). Both references must outlive this.
+class JournalEvaluator final : public StreamingEvaluator {
+ public:
+  JournalEvaluator(Evaluator& inner, JournalWriter& writer,
+                   const std::vector<JournalExperiment>& known = {});
+
+  // The iteration and race step written with the next experiments.
+  void set_position(int iteration, int step) {
+    iteration_ = iteration;
+    step_ = step;
+  }
+  using StreamingEvaluator::evaluate;
+  std::vector<Result> evaluate(const std::vector<Experiment>& batch,
+                               const Listener& on_result) override;
+
+  std::size_t answered_from_journal() const { return answered_; }
+  std::size_t run() const { return run_; }
+
+ private:
+  using Key = std::tuple<std::string, int, std::uint32_t>;
+  Evaluator& inner_;
+  JournalWriter& writer_;
+  std::map<Key, Result> known_;
+  int iteration_ = 0, step_ = 0;
+  std::size_t answered_ = 0, run_ = 0;
+};
+
+}  // namespace automode::race

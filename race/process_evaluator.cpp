@@ -1,0 +1,530 @@
+#include "race/process_evaluator.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <memory>
+
+#include "race/error.hpp"
+
+namespace automode::race {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n'; }
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_hex_digit(char c) {
+  return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+}
+
+// Checks `s` is digits [. digits] (at least one digit) followed by an optional exponent whose
+// marker is one of `exponent_markers`; `digit` tells mantissa digits.
+bool valid_mantissa_exponent(std::string_view s, bool (*digit)(char),
+                             std::string_view exponent_markers) {
+  std::size_t i = 0, digits = 0;
+  while (i < s.size() && digit(s[i])) ++i, ++digits;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && digit(s[i])) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i == s.size()) return true;
+  if (exponent_markers.find(s[i]) == std::string_view::npos) return false;
+  ++i;
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t exponent_digits = 0;
+  while (i < s.size() && is_digit(s[i])) ++i, ++exponent_digits;
+  return exponent_digits > 0 && i == s.size();
+}
+
+// The last `n` lines of `text`, each indented, or "(empty)".
+std::string tail_lines(const std::string& text, int n, bool cut) {
+  std::vector<std::string_view> lines;
+  std::string_view t = text;
+  while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.remove_suffix(1);
+  if (t.empty()) return "    (empty)\n";
+  for (std::size_t pos = 0;;) {
+    const std::size_t nl = t.find('\n', pos);
+    lines.push_back(
+        t.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos));
+    if (nl == std::string_view::npos) break;
+    pos = nl + 1;
+  }
+  const std::size_t first = lines.size() > static_cast<std::size_t>(n) ? lines.size() - n : 0;
+  std::string out = first > 0 || cut ? "    ...\n" : "";
+  for (std::size_t i = first; i < lines.size(); ++i) {
+    out += "    | ";
+    out += lines[i];
+    out += '\n';
+  }
+  return out;
+}
+
+std::string describe_status(int status) {
+  if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    const char* name = sigabbrev_np(sig);
+    return fmt::format("killed by signal {}{}", sig, name ? fmt::format(" (SIG{})", name) : "");
+  }
+  return fmt::format("wait status {}", status);
+}
+
+void close_fd(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+}
+
+// One attempt of one experiment.
+struct Child {
+  std::size_t index = 0;
+  int attempt = 0;  // 0 = first call
+  pid_t pid = -1;
+  int out = -1, err = -1, pidfd = -1;
+  std::string out_text, err_text;
+  bool out_overflow = false, err_cut = false;
+  bool has_deadline = false, timed_out = false;
+  Clock::time_point deadline;
+};
+
+// The running children; the destructor kills and reaps whatever is still running, so an
+// exception (a failed call, an interruption) never leaves a child or a zombie behind.
+class Pool {
+ public:
+  explicit Pool(const ProcessEvaluatorOptions& options) : options_(options) {}
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
+  ~Pool() {
+    for (auto& c : children) {
+      if (c->pid > 0) {
+        ::kill(-c->pid, SIGKILL);
+        int status = 0;
+        while (::waitpid(c->pid, &status, 0) < 0 && errno == EINTR) {
+        }
+      }
+      close_fd(c->out);
+      close_fd(c->err);
+      close_fd(c->pidfd);
+    }
+  }
+
+  // Reads what is available; closes the descriptor at end of file.
+  void drain(Child& c, int& fd, bool is_stdout) {
+    char buffer[65536];
+    while (fd >= 0) {
+      const ssize_t got = ::read(fd, buffer, sizeof buffer);
+      if (got > 0) {
+        if (is_stdout) {
+          if (c.out_text.size() + static_cast<std::size_t>(got) > options_.stdout_limit) {
+            c.out_overflow = true;
+          } else {
+            c.out_text.append(buffer, static_cast<std::size_t>(got));
+          }
+        } else {
+          c.err_text.append(buffer, static_cast<std::size_t>(got));
+          // Keep only the tail, trimming in large steps to stay linear.
+          if (c.err_text.size() > 2 * options_.stderr_limit) {
+            c.err_text.erase(0, c.err_text.size() - options_.stderr_limit);
+            c.err_cut = true;
+          }
+        }
+        continue;
+      }
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+      close_fd(fd);  // end of file or a read error
+    }
+  }
+
+  std::vector<std::unique_ptr<Child>> children;
+
+ private:
+  const ProcessEvaluatorOptions& options_;
+};
+
+}  // namespace
+
+std::vector<std::string> split_words(std::string_view text) {
+  std::vector<std::string> words;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && is_blank(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !is_blank(text[i])) ++i;
+    if (i > start) words.emplace_back(text.substr(start, i - start));
+  }
+  return words;
+}
+
+std::string shell_quote(const std::vector<std::string>& argv) {
+  std::string out;
+  for (const auto& word : argv) {
+    if (!out.empty()) out += ' ';
+    const bool safe = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || is_digit(c) ||
+             std::string_view("_./=:,+-@%").find(c) != std::string_view::npos;
+    });
+    if (safe) {
+      out += word;
+      continue;
+    }
+    out += '\'';
+    for (char c : word) {
+      if (c == '\'') {
+        out += "'\\''";
+      } else {
+        out += c;
+      }
+    }
+    out += '\'';
+  }
+  return out;
+}
+
+std::optional<double> parse_r_number(std::string_view token) {
+  if (token.empty()) return std::nullopt;
+  bool negative = false;
+  if (token.front() == '+' || token.front() == '-') {
+    negative = token.front() == '-';
+    token.remove_prefix(1);
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  if (iequals(token, "inf") || iequals(token, "infinity")) return negative ? -inf : inf;
+
+  const bool hex = token.size() > 2 && token[0] == '0' && (token[1] == 'x' || token[1] == 'X');
+  std::string_view body = hex ? token.substr(2) : token;
+  if (!valid_mantissa_exponent(body, hex ? is_hex_digit : is_digit, hex ? "pP" : "eE")) {
+    return std::nullopt;
+  }
+  double value = 0.0;
+  const auto format = hex ? std::chars_format::hex : std::chars_format::general;
+  const auto [end, ec] = std::from_chars(body.data(), body.data() + body.size(), value, format);
+  if (ec == std::errc::result_out_of_range) {
+    // R gives Inf for 1e999 and 0 for 1e-999, as strtod does (the text is validated above).
+    value = std::strtod(std::string(token).c_str(), nullptr);
+  } else if (ec != std::errc() || end != body.data() + body.size()) {
+    return std::nullopt;
+  }
+  return negative ? -value : value;
+}
+
+Result parse_runner_output(std::string_view output, bool require_time, double min_measurable_time) {
+  const auto words = split_words(output);
+  if (words.empty()) {
+    throw RaceError("output should be one or two numbers (cost [time]), got nothing on stdout");
+  }
+  std::vector<double> numbers;
+  for (const auto& word : words) {
+    const auto number = parse_r_number(word);
+    if (!number) {
+      throw RaceError(fmt::format(
+          "output should be one or two numbers (cost [time]), but '{}' is not a number", word));
+    }
+    numbers.push_back(*number);
+  }
+  if (numbers.size() > 2) {
+    throw RaceError(fmt::format("output should be one or two numbers (cost [time]), got {} numbers",
+                                numbers.size()));
+  }
+  Result result;
+  result.cost = numbers[0];
+  if (numbers.size() == 2) {
+    if (numbers[1] < 0) {
+      throw RaceError(
+          fmt::format("the time printed by the target runner is negative: {}", words[1]));
+    }
+    result.time = std::max(numbers[1], min_measurable_time);
+  } else if (require_time) {
+    throw RaceError(
+        "output should be two numbers (cost time) because maxTime > 0, got only one number");
+  }
+  return result;
+}
+
+ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout_seconds) {
+  ProcessEvaluatorOptions options;
+  options.target_runner = scenario.target_runner;
+  options.exec_dir = scenario.exec_dir;
+  options.retries = scenario.target_runner_retries;
+  options.parallel = std::max(1, scenario.parallel);
+  options.bound_max = scenario.bound_max;
+  options.timeout_seconds = timeout_seconds;
+  options.require_time = scenario.max_time > 0;
+  options.min_measurable_time = scenario.min_measurable_time;
+  return options;
+}
+
+ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options) : options_(std::move(options)) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (options_.target_runner.empty()) throw RaceError("targetRunner is empty");
+  const fs::path runner = fs::absolute(options_.target_runner, ec);
+  if (ec || !fs::is_regular_file(runner, ec)) {
+    throw RaceError(fmt::format("targetRunner '{}' is not a file", options_.target_runner));
+  }
+  if (::access(runner.c_str(), X_OK) != 0) {
+    throw RaceError(
+        fmt::format("targetRunner '{}' is not executable (chmod +x it)", runner.string()));
+  }
+  options_.target_runner = runner.lexically_normal().string();
+  const fs::path dir = fs::absolute(options_.exec_dir.empty() ? "." : options_.exec_dir, ec);
+  if (ec || !fs::is_directory(dir, ec)) {
+    throw RaceError(fmt::format("execDir '{}' is not a directory", options_.exec_dir));
+  }
+  options_.exec_dir = dir.lexically_normal().string();
+  if (options_.retries < 0) throw RaceError("targetRunnerRetries must be >= 0");
+  if (options_.timeout_seconds < 0) throw RaceError("the target runner timeout must be >= 0");
+  options_.parallel = std::max(1, options_.parallel);
+}
+
+std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const {
+  std::vector<std::string> argv{options_.target_runner, std::to_string(e.configuration_id),
+                                std::to_string(e.instance_index), std::to_string(e.seed)};
+  for (auto& word : split_words(e.instance)) argv.push_back(std::move(word));
+  if (options_.bound_max > 0) argv.push_back(std::to_string(options_.bound_max));
+  for (auto& word : split_words(e.command_line)) argv.push_back(std::move(word));
+  return argv;
+}
+
+std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& batch,
+                                               const Listener& on_result) {
+  std::vector<Result> results(batch.size());
+  std::vector<std::vector<std::string>> argvs;
+  argvs.reserve(batch.size());
+  for (const auto& e : batch) argvs.push_back(arguments(e));
+  // What went wrong in each earlier attempt of an experiment, for the final message.
+  std::vector<std::vector<std::string>> failures(batch.size());
+
+  // (index, attempt) still to start; retries go to the front so they finish early.
+  std::deque<std::pair<std::size_t, int>> pending;
+  for (std::size_t i = 0; i < batch.size(); ++i) pending.emplace_back(i, 0);
+  Pool pool(options_);
+  const auto timeout = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options_.timeout_seconds));
+
+  const auto start = [&](std::size_t index, int attempt) {
+    auto child = std::make_unique<Child>();
+    child->index = index;
+    child->attempt = attempt;
+    int out_pipe[2], err_pipe[2];
+    if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
+      throw RaceError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
+    }
+    if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
+      ::close(out_pipe[0]);
+      ::close(out_pipe[1]);
+      throw RaceError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
+    }
+    child->out = out_pipe[0];
+    child->err = err_pipe[0];
+
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, out_pipe[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, err_pipe[1], 2);
+    posix_spawn_file_actions_addchdir_np(&actions, options_.exec_dir.c_str());
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    // Own process group (so a timeout kills the runner's children too), default signals.
+    posix_spawnattr_setflags(
+        &attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    posix_spawnattr_setpgroup(&attr, 0);
+    sigset_t mask;
+    sigemptyset(&mask);
+    posix_spawnattr_setsigmask(&attr, &mask);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    for (int sig : {SIGINT, SIGTERM, SIGQUIT, SIGHUP, SIGPIPE}) sigaddset(&defaults, sig);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+
+    std::vector<char*> argv;
+    for (auto& word : argvs[index]) argv.push_back(const_cast<char*>(word.c_str()));
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc =
+        ::posix_spawn(&pid, options_.target_runner.c_str(), &actions, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    ::close(out_pipe[1]);
+    ::close(err_pipe[1]);
+    if (rc != 0) {
+      close_fd(child->out);
+      close_fd(child->err);
+      return std::optional<std::string>(fmt::format("cannot start: {}", std::strerror(rc)));
+    }
+    child->pid = pid;
+    ::fcntl(child->out, F_SETFL, ::fcntl(child->out, F_GETFL) | O_NONBLOCK);
+    ::fcntl(child->err, F_SETFL, ::fcntl(child->err, F_GETFL) | O_NONBLOCK);
+    // A pidfd makes poll() wake up when the child exits even if a grandchild keeps the
+    // pipes open; without one (old kernels) poll() falls back to a short period.
+    child->pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+    if (child->pidfd < 0) child->pidfd = -1;
+    if (options_.timeout_seconds > 0) {
+      child->has_deadline = true;
+      child->deadline = Clock::now() + timeout;
+    }
+    pool.children.push_back(std::move(child));
+    return std::optional<std::string>();
+  };
+
+  // A failed attempt: retry, or throw the full story of the call.
+  const auto fail = [&](std::size_t index, int attempt, const std::string& what,
+                        const std::string& out, bool out_cut, const std::string& err,
+                        bool err_cut) {
+    failures[index].push_back(what);
+    if (attempt < options_.retries) {
+      pending.emplace_front(index, attempt + 1);
+      return;
+    }
+    const Experiment& e = batch[index];
+    std::string message = fmt::format(
+        "target runner failed for configuration {} on instance {} (seed {}){}: {}\n"
+        "  call: {}\n  cwd: {}\n",
+        e.configuration_id, e.instance_index, e.seed,
+        attempt > 0 ? fmt::format(" after {} attempts", attempt + 1) : "", what,
+        shell_quote(argvs[index]), options_.exec_dir);
+    const auto& tried = failures[index];
+    if (std::adjacent_find(tried.begin(), tried.end(), std::not_equal_to<>()) != tried.end()) {
+      message += "  attempts:";
+      for (std::size_t k = 0; k < failures[index].size(); ++k) {
+        message += fmt::format(" {}) {};", k + 1, failures[index][k]);
+      }
+      message.back() = '\n';
+    }
+    message += fmt::format("  stderr (last {} lines):\n", options_.tail_lines);
+    message += tail_lines(err, options_.tail_lines, err_cut);
+    message += fmt::format("  stdout (last {} lines):\n", options_.tail_lines);
+    message += tail_lines(out, options_.tail_lines, out_cut);
+    message.pop_back();
+    throw RaceError(message);
+  };
+
+  const auto finish = [&](Child& c, int status) {
+    std::string what;
+    Result result;
+    if (c.timed_out) {
+      what = fmt::format("timed out after {} s (process group killed)", options_.timeout_seconds);
+    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      what = describe_status(status);
+    } else if (c.out_overflow) {
+      what = fmt::format("more than {} bytes on stdout", options_.stdout_limit);
+    } else {
+      try {
+        result =
+            parse_runner_output(c.out_text, options_.require_time, options_.min_measurable_time);
+      } catch (const RaceError& error) {
+        what = error.what();
+      }
+    }
+    if (what.empty()) {
+      results[c.index] = result;
+      if (on_result) on_result(c.index, result);
+      return;
+    }
+    fail(c.index, c.attempt, what, c.out_text, c.out_overflow, c.err_text, c.err_cut);
+  };
+
+  std::vector<pollfd> fds;
+  while (!pending.empty() || !pool.children.empty()) {
+    if (stop_ && stop_->load()) {
+      throw RaceError(
+          fmt::format("interrupted: {} target runner call(s) killed", pool.children.size()));
+    }
+    while (!pending.empty() && pool.children.size() < static_cast<std::size_t>(options_.parallel)) {
+      const auto [index, attempt] = pending.front();
+      pending.pop_front();
+      if (auto error = start(index, attempt)) fail(index, attempt, *error, "", false, "", false);
+    }
+    if (pool.children.empty()) continue;
+
+    // Sleep until output, an exit, the nearest deadline or (stop flag) a periodic check.
+    fds.clear();
+    int wait_ms = -1;
+    const auto now = Clock::now();
+    for (const auto& c : pool.children) {
+      if (c->out >= 0) fds.push_back({c->out, POLLIN, 0});
+      if (c->err >= 0) fds.push_back({c->err, POLLIN, 0});
+      if (c->pidfd >= 0) {
+        fds.push_back({c->pidfd, POLLIN, 0});
+      } else {
+        wait_ms = wait_ms < 0 ? 10 : std::min(wait_ms, 10);
+      }
+      if (c->has_deadline && !c->timed_out) {
+        const auto left = std::chrono::ceil<std::chrono::milliseconds>(c->deadline - now);
+        const int ms = static_cast<int>(std::max<std::int64_t>(0, left.count()));
+        wait_ms = wait_ms < 0 ? ms : std::min(wait_ms, ms);
+      }
+    }
+    if (stop_) wait_ms = wait_ms < 0 ? 100 : std::min(wait_ms, 100);
+    if (::poll(fds.data(), fds.size(), wait_ms) < 0 && errno != EINTR) {
+      throw RaceError(fmt::format("poll failed: {}", std::strerror(errno)));
+    }
+
+    for (std::size_t k = 0; k < pool.children.size();) {
+      Child& c = *pool.children[k];
+      pool.drain(c, c.out, true);
+      pool.drain(c, c.err, false);
+      if (c.has_deadline && !c.timed_out && Clock::now() >= c.deadline) {
+        ::kill(-c.pid, SIGKILL);
+        c.timed_out = true;
+      }
+      int status = 0;
+      pid_t done = ::waitpid(c.pid, &status, WNOHANG);
+      if (done == 0 || (done < 0 && errno == EINTR)) {
+        ++k;
+        continue;
+      }
+      // Exited: whatever it wrote is in the pipes now; grandchildren may keep them open,
+      // so read what is there and stop listening.
+      pool.drain(c, c.out, true);
+      pool.drain(c, c.err, false);
+      close_fd(c.out);
+      close_fd(c.err);
+      close_fd(c.pidfd);
+      c.pid = -1;
+      std::unique_ptr<Child> owned = std::move(pool.children[k]);
+      pool.children.erase(pool.children.begin() + static_cast<std::ptrdiff_t>(k));
+      if (done < 0) {
+        fail(owned->index, owned->attempt,
+             fmt::format("cannot wait for the process: {}", std::strerror(errno)), owned->out_text,
+             owned->out_overflow, owned->err_text, owned->err_cut);
+      } else {
+        finish(*owned, status);
+      }
+    }
+  }
+  return results;
+}
+
+}  // namespace automode::race

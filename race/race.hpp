@@ -1,0 +1,94 @@
+#pragma once
+// One race (reference I§4.5): the configurations are run instance by instance (pairs of an
+// instance and a seed), and statistically worse ones are discarded, until N_min remain, the
+// budget would be exceeded, elitistLimit tests pass without elimination, or the pairs run out.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "race/evaluator.hpp"
+#include "race/sampler.hpp"
+#include "race/statistics.hpp"
+
+namespace automode::race {
+
+enum class TestType { kFriedman, kTTest, kTTestHolm, kTTestBonferroni };
+
+// The scenario's testType ("" and "F-test" = Friedman, "t-test", "t-test-holm",
+// "t-test-bonferroni"); RaceError otherwise.
+TestType parse_test_type(const std::string& name);
+
+// One (instance, seed) pair of irace's list. `instance` is 0-based in the instance list.
+struct InstanceSeed {
+  int instance = 0;
+  std::uint32_t seed = 0;
+};
+
+// The costs of all experiments so far, by configuration ID and pair index.
+class ResultStore {
+ public:
+  // NaN when not run.
+  double get(int id, std::size_t pair) const;
+  bool has(int id, std::size_t pair) const;
+  void set(int id, std::size_t pair, double cost);
+  // Mean over the pairs the configuration was run on (NaN if none); count in `n`.
+  double mean(int id, int* n = nullptr) const;
+  // 1 + the largest pair index with a result (the rows of irace's experiments matrix).
+  std::size_t pairs_used() const { return pairs_used_; }
+
+ private:
+  std::map<int, std::vector<double>> costs_;
+  std::size_t pairs_used_ = 0;
+};
+
+struct RaceSettings {
+  int first_test = 5;
+  int each_test = 1;
+  double confidence = 0.95;
+  TestType test = TestType::kFriedman;
+  bool elitist = true;
+  int elitist_limit = 2;  // 0 = no limit
+  int min_survivors = 1;  // N_min
+  std::int64_t max_experiments = 0;
+};
+
+// What the race needs from the outside; none of it is owned.
+struct RaceContext {
+  const ParameterSpace* space = nullptr;
+  const std::vector<std::string>* instances = nullptr;
+  const std::vector<InstanceSeed>* pairs = nullptr;
+  Evaluator* evaluator = nullptr;
+};
+
+// One line of irace's race table, reported after every step.
+struct RaceStep {
+  int step = 0;            // t (1-based row of the race)
+  std::size_t pair = 0;    // index in the global pair list (0-based)
+  char marker = 'x';       // x no test, - discarded, = none discarded, ! elites kept, . nothing run
+  int alive = 0;
+  int best_id = 0;
+  double best_mean = 0.0;  // mean of the best over the rows of this race
+  std::int64_t experiments = 0;  // used by this race so far
+  int run = 0;             // experiments run at this step
+};
+
+struct RaceOutcome {
+  std::vector<int> alive;       // IDs of the surviving configurations, best first
+  std::vector<int> rejected;    // IDs rejected for an infinite cost
+  std::int64_t experiments = 0;
+  int steps = 0;                // rows reached
+  std::string stop;             // why the race ended
+};
+
+// Races `candidates` (elites first; `elite` marks them) over the pair indices `rows` in that
+// order. Pre-existing results in `store` are reused (elitist racing); new ones are stored.
+// `on_step` (optional) is called after every step.
+RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t>& rows,
+                     const std::vector<const Candidate*>& candidates,
+                     const std::vector<bool>& elite, ResultStore& store,
+                     const RaceContext& context,
+                     const std::function<void(const RaceStep&)>& on_step = {});
+
+}  // namespace automode::race

@@ -1,0 +1,48 @@
+#include "runner/builtin_evaluator.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+
+#include "grammar/codec.hpp"
+#include "race/parallel.hpp"
+#include "runner/evaluate.hpp"
+#include "runner/numbers.hpp"
+#include "sim/error.hpp"
+
+namespace automode::runner {
+
+BuiltinEvaluator::BuiltinEvaluator(int threads, sim::Model model)
+    : threads_(threads < 1 ? 1 : threads), model_(std::move(model)) {}
+
+const sim::Mission& BuiltinEvaluator::mission(const std::string& path) {
+  std::lock_guard lock(mutex_);
+  auto it = missions_.find(path);
+  if (it == missions_.end())
+    it = missions_.emplace(path, std::make_unique<sim::Mission>(sim::load_mission(path))).first;
+  return *it->second;
+}
+
+std::vector<race::Result> BuiltinEvaluator::evaluate(const std::vector<race::Experiment>& batch) {
+  // Load the missions first, on this thread, so the workers only read them.
+  std::vector<const sim::Mission*> missions;
+  missions.reserve(batch.size());
+  for (const race::Experiment& e : batch) missions.push_back(&mission(e.instance));
+  std::vector<race::Result> results(batch.size());
+  race::parallel_for(batch.size(), threads_, [&](std::size_t i) {
+    const race::Experiment& e = batch[i];
+    fsm::Spec spec;
+    try {
+      spec = grammar::parse(std::string_view(e.command_line));
+    } catch (const Error& error) {
+      throw Error(fmt::format("configuration {}: {} (command line: {})", e.configuration_id,
+                              error.what(), e.command_line));
+    }
+    const double score = runner::evaluate(spec, *missions[i], model_, e.seed).score;
+    // The value target-runner prints, read back: the same double either way.
+    results[i].cost = std::strtod(format_number(-score).c_str(), nullptr);
+  });
+  return results;
+}
+
+}  // namespace automode::runner

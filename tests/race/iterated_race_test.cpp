@@ -1,0 +1,201 @@
+// race/iterated_race: the whole tuning on a noisy synthetic target (I§4), F-Race (I§5), the
+// budget, determinism across thread counts, and the minimum-budget check on vanilla.txt.
+#include "race/iterated_race.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "race/budget.hpp"
+#include "race/error.hpp"
+
+namespace automode::race {
+namespace {
+
+// 1 + quadratic in x and y + a categorical penalty; algo "c" adds a term in a conditional
+// log-real z whose optimum is z = 0.1. Optimum cost 1 at x = 1, y = -2, algo c, z = 0.1.
+const char* kSpace =
+    "x    \"--x \"    r (-5, 5)\n"
+    "y    \"--y \"    r (-5, 5)\n"
+    "algo \"--algo \" c (a, b, c)\n"
+    "z    \"--z \"    r,log (0.001, 10) | algo == \"c\"\n";
+
+double true_cost(const Configuration& c) {
+  const double x = c[0].number, y = c[1].number;
+  double cost = 1.0 + 0.2 * ((x - 1) * (x - 1) + (y + 2) * (y + 2));
+  if (c[2].string == "a") cost += 0.3;
+  if (c[2].string == "b") cost += 0.6;
+  if (c[2].string == "c") cost += 0.2 * std::pow(std::log(c[3].number / 0.1), 2);
+  return cost;
+}
+
+// Multiplicative noise, from the pair's seed and the configuration only (thread-independent).
+double noise_cost(const Experiment& e) {
+  Random r(e.seed * 1000003ULL + static_cast<std::uint64_t>(e.configuration_id));
+  return true_cost(*e.configuration) * (1.0 + 0.1 * r.normal());
+}
+Result noisy_cost(const Experiment& e) { return Result{noise_cost(e), {}}; }
+
+Scenario synthetic_scenario(std::int64_t budget) {
+  Scenario s;
+  s.max_experiments = budget;
+  s.train_instances_dir = "";
+  return s;
+}
+
+std::vector<std::string> instance_names(int n) {
+  std::vector<std::string> out;
+  for (int i = 1; i <= n; ++i) out.push_back("inst" + std::to_string(i));
+  return out;
+}
+
+TEST(IteratedRace, ReachesTheOptimumOnMostSeeds) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  const auto instances = instance_names(20);
+  int good = 0;
+  std::string costs;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    CallbackEvaluator eval(noisy_cost, 2);
+    IteratedRaceOptions options;
+    options.seed = seed;
+    const IteratedRaceResult r = iterated_race(synthetic_scenario(3000), space, {}, {}, instances,
+                                               eval, options);
+    ASSERT_FALSE(r.elites.empty());
+    EXPECT_LE(r.experiments, 3000);
+    const double c = true_cost(r.elites.front());
+    costs += " " + std::to_string(c);
+    if (c <= 1.05) ++good;
+  }
+  EXPECT_GE(good, 8) << "true costs of the best:" << costs;
+}
+
+TEST(IteratedRace, PlanMatchesTheArithmetic) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  const RacePlan plan = plan_race(synthetic_scenario(300), space, 5, {});
+  EXPECT_EQ(plan.n_iterations, 4);
+  EXPECT_EQ(plan.min_survivors, 4);
+  EXPECT_EQ(plan.iteration_budgets.front(), 75);
+  EXPECT_EQ(plan.first_configurations, 12);
+}
+
+TEST(IteratedRace, NeverExceedsTheBudget) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  for (std::int64_t budget : {180, 257, 600, 1111}) {
+    for (bool elitist : {true, false}) {
+      std::atomic<std::int64_t> calls{0};
+      CallbackEvaluator eval([&](const Experiment& e) {
+        ++calls;
+        return noisy_cost(e);
+      });
+      Scenario s = synthetic_scenario(budget);
+      s.elitist = elitist;
+      IteratedRaceOptions options;
+      options.seed = static_cast<std::uint64_t>(budget);
+      if (!elitist && budget < 360) continue;  // below the non-elitist minimum budget
+      const IteratedRaceResult r =
+          iterated_race(s, space, {}, {}, instance_names(7), eval, options);
+      EXPECT_LE(r.experiments, budget);
+      EXPECT_EQ(r.experiments, calls.load());
+      EXPECT_FALSE(r.stop_reason.empty());
+    }
+  }
+}
+
+TEST(IteratedRace, SameSeedSameElitesWithOneAndTwoThreads) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  IteratedRaceOptions options;
+  options.seed = 99;
+  CallbackEvaluator one(noisy_cost, 1), two(noisy_cost, 2);
+  const auto a = iterated_race(synthetic_scenario(1000), space, {}, {}, instance_names(9), one,
+                               options);
+  const auto b = iterated_race(synthetic_scenario(1000), space, {}, {}, instance_names(9), two,
+                               options);
+  EXPECT_EQ(a.elite_ids, b.elite_ids);
+  ASSERT_EQ(a.elites.size(), b.elites.size());
+  for (std::size_t k = 0; k < a.elites.size(); ++k)
+    EXPECT_EQ(space.command_line(a.elites[k]), space.command_line(b.elites[k]));
+  EXPECT_EQ(a.elite_means, b.elite_means);
+  EXPECT_EQ(a.experiments, b.experiments);
+}
+
+TEST(IteratedRace, ConfigurationsFileComesFirst) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  Configuration best = space.empty_configuration();
+  best[0] = Scalar{false, 1.0, ""};
+  best[1] = Scalar{false, -2.0, ""};
+  best[2] = Scalar{false, 0, "c"};
+  best[3] = Scalar{false, 0.1, ""};
+  CallbackEvaluator eval(noisy_cost, 1);
+  IteratedRaceOptions options;
+  options.seed = 4;
+  const auto r = iterated_race(synthetic_scenario(600), space, {}, {best}, instance_names(5),
+                               eval, options);
+  ASSERT_FALSE(r.configurations.empty());
+  EXPECT_EQ(space.command_line(r.configurations.front().configuration),
+            "--x 1 --y -2 --algo c --z 0.1");
+}
+
+TEST(FRace, UsesTheBudgetWhileSeveralCandidatesLive) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  for (std::int64_t budget : {600, 1200, 3000}) {
+    for (bool flat : {true, false}) {
+      // flat: every configuration has the same expected cost, so few are discarded.
+      CallbackEvaluator eval([&](const Experiment& e) {
+        Random r(e.seed * 1000003ULL + static_cast<std::uint64_t>(e.configuration_id));
+        return Result{flat ? r.normal() : noise_cost(e), {}};
+      });
+      Scenario s = synthetic_scenario(budget);
+      s.nb_iterations = 1;
+      s.min_nb_survival = 1;
+      s.elitist = false;
+      IteratedRaceOptions options;
+      options.mode = Mode::kFRace;
+      options.seed = 7;
+      const auto r = iterated_race(s, space, {}, {}, instance_names(10), eval, options);
+      EXPECT_EQ(r.plan.first_configurations, budget / 6);
+      EXPECT_EQ(r.iterations.size(), 1u);
+      EXPECT_EQ(r.iterations.front().configurations, budget / 6);
+      EXPECT_LE(r.experiments, budget);
+      if (r.stop_reason != "F-Race ended with a single survivor") {
+        EXPECT_GE(r.experiments, 0.95 * static_cast<double>(budget))
+            << budget << " " << r.stop_reason;
+      }
+      EXPECT_EQ(r.elite_ids.size(), 1u);
+    }
+  }
+}
+
+TEST(FRace, NoCapAbove6144) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  IteratedRaceOptions options;
+  options.mode = Mode::kFRace;
+  Scenario s = synthetic_scenario(10000);
+  EXPECT_EQ(plan_race(s, space, 1, options).first_configurations, 1666);
+  options.mode = Mode::kIrace;
+  s.nb_iterations = 1;
+  s.min_nb_survival = 1;
+  s.elitist = false;
+  EXPECT_EQ(plan_race(s, space, 1, options).first_configurations, 1024);
+  options.lift_cap = true;
+  EXPECT_EQ(plan_race(s, space, 1, options).first_configurations, 1666);
+}
+
+TEST(IteratedRace, MinimumBudgetOnVanilla) {
+  const ParameterSpace space =
+      read_parameters(std::string(AUTOMODE_SOURCE_DIR) + "/grammar/vanilla.txt", 2);
+  CallbackEvaluator eval([](const Experiment&) { return Result{0.0, {}}; });
+  const auto expected = check_minimum_budget(1349, BudgetSettings{}, 9, 9);
+  ASSERT_TRUE(expected.has_value());
+  try {
+    iterated_race(synthetic_scenario(1349), space, {}, {}, instance_names(1), eval, {});
+    FAIL() << "no error below 1350";
+  } catch (const RaceError& e) {
+    EXPECT_EQ(std::string(e.what()), *expected);
+    EXPECT_NE(std::string(e.what()).find("1350"), std::string::npos);
+  }
+  EXPECT_NO_THROW(plan_race(synthetic_scenario(1350), space, 1, {}));
+}
+
+}  // namespace
+}  // namespace automode::race
