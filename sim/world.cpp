@@ -263,7 +263,11 @@ void World::gather_near(int i) {
   for (const Neighbour& nb : close_[static_cast<std::size_t>(i)])
     near_centres_.emplace_back(pi.x + nb.dx, pi.y + nb.dy);
   const double wall_reach = model_.prox_ring_radius + model_.prox_range;
-  for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
+  // p . n <= |p| for every wall: far from the rim no arena wall can be in reach.
+  const double rim = apothem_ - mission_.wall_thickness / 2.0 - wall_reach;
+  const std::size_t first =
+      rim > 0.0 && p.squaredNorm() < rim * rim ? static_cast<std::size_t>(mission_.arena_sides) : 0;
+  for (std::size_t w = first; w < mission_.walls.size(); ++w) {
     const Wall& wall = mission_.walls[w];
     if (w < static_cast<std::size_t>(mission_.arena_sides)) {
       // Distance to the inner face's line.
@@ -304,7 +308,10 @@ bool World::light_blocked(int i, const Eigen::Vector3d& light) const {
     }
   }
   const double wall_reach = reach_for(mission_.wall_height);
-  for (std::size_t w = 0; w < mission_.walls.size(); ++w) {
+  const double rim = apothem_ - mission_.wall_thickness / 2.0 - wall_reach;
+  const std::size_t first =
+      rim > 0.0 && p.squaredNorm() < rim * rim ? static_cast<std::size_t>(mission_.arena_sides) : 0;
+  for (std::size_t w = first; w < mission_.walls.size(); ++w) {
     const Wall& wall = mission_.walls[w];
     if (w < static_cast<std::size_t>(mission_.arena_sides)) {
       if (apothem_ - wall.half_thickness - p.dot(wall_normals_[w]) > wall_reach) continue;
