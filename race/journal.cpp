@@ -91,6 +91,7 @@ JournalHeader decode_header(const json& r) {
   h.max_experiments = integer_field(r, "max_experiments");
   h.max_time = integer_field(r, "max_time");
   h.mode = string_field(r, "mode");
+  if (r.contains("setup")) h.setup = string_field(r, "setup");
   return h;
 }
 
@@ -214,6 +215,11 @@ void check_journal_header(const JournalHeader& expected, const Journal& journal,
     differences.push_back(
         fmt::format("mode '{}' in the journal, '{}' now", found.mode, expected.mode));
   }
+  if (found.setup != expected.setup) {
+    differences.push_back(fmt::format("scenario settings {} in the journal, {} now",
+                                      found.setup.empty() ? "(none)" : found.setup,
+                                      expected.setup.empty() ? "(none)" : expected.setup));
+  }
   if (differences.empty()) return;
   std::string message =
       fmt::format("{}: cannot resume: the journal was written for a different setup:", path);
@@ -321,6 +327,7 @@ void JournalWriter::write(const JournalHeader& h) {
             {"max_experiments", h.max_experiments},
             {"max_time", h.max_time},
             {"mode", h.mode}};
+  if (!h.setup.empty()) r["setup"] = h.setup;
   write_line(r.dump());
 }
 

@@ -37,6 +37,9 @@ struct JournalHeader {
   std::int64_t max_experiments = 0;
   std::int64_t max_time = 0;
   std::string mode;  // "irace" or "frace"
+  // The caller's fingerprint of everything else that shapes the race (instances, race
+  // settings, ...); "" = none (not written, not compared).
+  std::string setup;
 
   bool operator==(const JournalHeader&) const = default;
 };

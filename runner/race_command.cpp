@@ -1,26 +1,30 @@
 #include "runner/race_command.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
+#include <sstream>
 
 #include "race/error.hpp"
 #include "race/iterated_race.hpp"
+#include "race/journal.hpp"
 #include "race/parameters.hpp"
 #include "race/scenario.hpp"
 #include "runner/builtin_evaluator.hpp"
 #include "runner/numbers.hpp"
 
-#if __has_include("race/process_evaluator.hpp")
 #include "race/process_evaluator.hpp"
-#define AUTOMODE_HAS_PROCESS_EVALUATOR 1
-#endif
 
 namespace automode::runner {
 namespace {
@@ -43,6 +47,15 @@ constexpr const char* kHelp =
     "  --no-cap                lift irace's cap of 1024 configurations per iteration\n"
     "  --verbose               print irace's race table (one row per step) on stderr\n"
     "  --summary FILE.json     write a JSON summary (elites, mean costs, stop reason, budget)\n"
+    "  --journal FILE.jsonl    record every finished experiment (and the iterations) in a new\n"
+    "                          journal, so an interrupted run can be resumed\n"
+    "  --resume FILE.jsonl     continue the run of that journal: give the same --scenario and\n"
+    "                          overrides (--parallel and --evaluator may change); experiments\n"
+    "                          in the journal are not run again, new ones are appended\n"
+    "  --timeout SECONDS       process evaluator: kill a target-runner call after this long\n"
+    "\n"
+    "Ctrl-C stops the race cleanly (exit status 130): finished experiments stay in the\n"
+    "journal and the command to resume is printed. A second Ctrl-C kills at once.\n"
     "\n"
     "irace options override the scenario file, with irace's names: --max-experiments N,\n"
     "--parallel N, --seed S, --first-test N, --each-test N, --confidence X, --iterations N,\n"
@@ -73,7 +86,8 @@ std::string duration_text(double seconds) {
 }
 
 struct Options {
-  std::string scenario, mode, evaluator, summary;
+  std::string scenario, mode, evaluator, summary, journal, resume;
+  double timeout = 0.0;
   bool verbose = false, no_cap = false, help = false;
   std::vector<std::string> overrides;
 };
@@ -104,6 +118,16 @@ Options parse_options(const std::vector<std::string>& args) {
       o.evaluator = take();
     } else if (flag == "--summary") {
       o.summary = take();
+    } else if (flag == "--journal") {
+      o.journal = take();
+    } else if (flag == "--resume") {
+      o.resume = take();
+    } else if (flag == "--timeout") {
+      const std::string t = take();
+      char* end = nullptr;
+      o.timeout = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0' || !(o.timeout >= 0))
+        throw race::RaceError(fmt::format("race: --timeout \"{}\" is not a number of seconds", t));
     } else if (flag == "--verbose" || flag == "-v") {
       o.verbose = true;
     } else if (flag == "--no-cap") {
@@ -115,9 +139,84 @@ Options parse_options(const std::vector<std::string>& args) {
   return o;
 }
 
+// Finished experiments in the journal: those read at the start plus those run since.
+std::size_t journal_count(const race::JournalEvaluator& e,
+                          const std::optional<race::Journal>& read) {
+  return (read ? read->experiments.size() : 0) + e.run();
+}
+
 std::string extra(const race::Scenario& s, const std::string& name) {
   auto it = s.extras.find(name);
   return it == s.extras.end() ? std::string() : it->second;
+}
+
+// The first SIGINT raises this; the evaluators check it and the race stops cleanly.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+// Installs the handler for the command's lifetime; SA_RESETHAND makes a second Ctrl-C kill.
+class SigintGuard {
+ public:
+  SigintGuard() {
+    g_stop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    installed_ = ::sigaction(SIGINT, &sa, &old_) == 0;
+  }
+  ~SigintGuard() {
+    if (installed_) ::sigaction(SIGINT, &old_, nullptr);
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  struct sigaction old_ {};
+  bool installed_ = false;
+};
+
+// A fingerprint of what shapes the race besides the header's own fields: the instances and
+// the race settings (not --parallel, not the evaluator: they do not change results).
+std::string setup_fingerprint(const race::Scenario& s, const std::vector<std::string>& instances,
+                              const std::vector<race::Configuration>& initial,
+                              const race::ParameterSpace& space, bool no_cap) {
+  std::string text;
+  for (const auto& i : instances) text += "instance " + i + "\n";
+  for (const auto& c : initial) text += "initial " + space.command_line(c) + "\n";
+  text += fmt::format(
+      "first_test {} each_test {} confidence {} test_type '{}' elitist {} elitist_limit {} "
+      "elitist_new_instances {} min_nb_survival {} nb_iterations {} nb_configurations {} "
+      "nb_experiments_per_iteration {} mu {} soft_restart {} digits {} sample_instances {} "
+      "deterministic {} no_cap {}\n",
+      s.first_test, s.each_test, s.confidence, s.test_type, s.elitist, s.elitist_limit,
+      s.elitist_new_instances, s.min_nb_survival, s.nb_iterations, s.nb_configurations,
+      s.nb_experiments_per_iteration, s.mu, s.soft_restart, s.digits, s.sample_instances,
+      s.deterministic, no_cap);
+  if (!s.forbidden_file.empty()) {
+    std::ifstream in(s.forbidden_file, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    text += "forbidden " + bytes.str();
+  }
+  return race::content_hash(text);
+}
+
+// The arguments again, for the "resume with" line (shell-quoted).
+std::string resume_command(const std::vector<std::string>& args, const std::string& journal) {
+  std::vector<std::string> argv{"automode", "race", "--resume", journal};
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--journal" || a == "--resume") {
+      ++i;
+      continue;
+    }
+    if (a.rfind("--journal=", 0) == 0 || a.rfind("--resume=", 0) == 0) continue;
+    argv.push_back(a);
+  }
+  return race::shell_quote(argv);
 }
 
 }  // namespace
@@ -128,7 +227,12 @@ int cmd_race(const std::vector<std::string>& args) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  if (o.scenario.empty()) throw race::RaceError("race: missing --scenario FILE");
+  if (o.scenario.empty())
+    throw race::RaceError(o.resume.empty()
+                              ? "race: missing --scenario FILE"
+                              : "race: --resume needs the run's --scenario FILE (and overrides)");
+  if (!o.journal.empty() && !o.resume.empty() && o.journal != o.resume)
+    throw race::RaceError("race: --resume appends to its journal; do not give --journal too");
   race::Scenario scenario = race::read_scenario(o.scenario);
   race::apply_overrides(scenario, o.overrides);
   scenario.validate();
@@ -170,20 +274,58 @@ int cmd_race(const std::vector<std::string>& args) {
     }
   }
   const std::vector<std::string> instances = race::train_instances(scenario);
+  // Resuming: read the journal first (a seed drawn at random is taken from its header).
+  std::optional<race::Journal> journal;
+  if (!o.resume.empty()) {
+    journal = race::read_journal(o.resume);
+    if (!scenario.seed && journal->header && journal->header->seed)
+      scenario.seed = journal->header->seed;
+  }
   options.seed = scenario.seed ? static_cast<std::uint64_t>(*scenario.seed)
                                : static_cast<std::uint64_t>(std::random_device{}() & 0x7fffffff);
+  const std::string journal_path = !o.resume.empty() ? o.resume : o.journal;
+  std::unique_ptr<race::JournalWriter> writer;
+  if (!journal_path.empty()) {
+    // The seed goes in the header even when drawn, so a resume replays the same race.
+    race::Scenario seeded = scenario;
+    seeded.seed = static_cast<std::int64_t>(options.seed);
+    race::JournalHeader header =
+        race::journal_header(seeded, options.mode == race::Mode::kFRace ? "frace" : "irace");
+    header.setup = setup_fingerprint(scenario, instances, initial, space, o.no_cap);
+    if (journal) {
+      race::check_journal_header(header, *journal, o.resume);
+      writer = std::make_unique<race::JournalWriter>(o.resume, race::JournalWriter::Mode::kAppend);
+    } else {
+      if (std::filesystem::exists(o.journal))
+        throw race::RaceError(fmt::format(
+            "race: journal {} exists (continue it with --resume {}, or remove it)", o.journal,
+            o.journal));
+      writer = std::make_unique<race::JournalWriter>(o.journal, race::JournalWriter::Mode::kCreate);
+      writer->write(header);
+    }
+  }
 
+  SigintGuard sigint;
   std::unique_ptr<race::Evaluator> evaluator;
   const int threads = std::max(1, scenario.parallel);
   if (evaluator_name == "builtin") {
-    evaluator = std::make_unique<BuiltinEvaluator>(threads);
+    auto builtin = std::make_unique<BuiltinEvaluator>(threads);
+    builtin->set_stop_flag(&g_stop);
+    evaluator = std::move(builtin);
   } else {
-#ifdef AUTOMODE_HAS_PROCESS_EVALUATOR
-    evaluator = std::make_unique<race::ProcessEvaluator>(race::process_options(scenario));
-#else
-    throw race::RaceError("race: process evaluator not available yet (use --evaluator builtin)");
-#endif
+    auto process =
+        std::make_unique<race::ProcessEvaluator>(race::process_options(scenario, o.timeout));
+    process->set_stop_flag(&g_stop);
+    evaluator = std::move(process);
   }
+  std::unique_ptr<race::JournalEvaluator> journaled;
+  if (writer) {
+    static const std::vector<race::JournalExperiment> kNone;
+    journaled = std::make_unique<race::JournalEvaluator>(
+        *evaluator, *writer, journal ? journal->experiments : kNone);
+    journaled->set_position(1, 1);
+  }
+  race::Evaluator& used_evaluator = journaled ? *journaled : *evaluator;
 
   // The plan, up front.
   const race::RacePlan plan = race::plan_race(scenario, space, instances.size(), options);
@@ -207,6 +349,7 @@ int cmd_race(const std::vector<std::string>& args) {
     std::fputs("# iteration step marker  alive  best  best-mean  experiments  elapsed\n", stderr);
 
   auto on_step = [&](const race::RaceProgress& p) {
+    if (journaled) journaled->set_position(p.iteration, p.step.step + 1);
     const double eta = p.used > 0 ? p.elapsed * static_cast<double>(p.budget - p.used) /
                                         static_cast<double>(p.used)
                                   : NAN;
@@ -225,8 +368,43 @@ int cmd_race(const std::vector<std::string>& args) {
                    .c_str(),
                stderr);
   };
-  const race::IteratedRaceResult result = race::iterated_race(
-      scenario, space, forbidden, initial, instances, *evaluator, options, on_step);
+  race::IteratedRaceResult result;
+  try {
+    result = race::iterated_race(scenario, space, forbidden, initial, instances, used_evaluator,
+                                 options, on_step);
+  } catch (const std::exception&) {
+    if (!g_stop.load()) throw;
+    std::fflush(stdout);
+    if (journaled)
+      std::fputs(fmt::format("automode race: interrupted; {} finished experiments are in {}; "
+                             "resume with: {}\n",
+                             journal_count(*journaled, journal), journal_path,
+                             resume_command(args, journal_path))
+                     .c_str(),
+                 stderr);
+    else
+      std::fputs("automode race: interrupted (no --journal was given: nothing to resume)\n",
+                 stderr);
+    return 130;
+  }
+  std::size_t from_journal = 0, run_now = static_cast<std::size_t>(result.experiments);
+  if (journaled) {
+    from_journal = journaled->answered_from_journal();
+    run_now = journaled->run();
+    // The iteration records, once the race is over (those of a resumed run are not repeated).
+    std::int64_t total = 0;
+    for (const race::IterationRecord& r : result.iterations) {
+      total += r.experiments;
+      bool known = false;
+      if (journal)
+        for (const auto& k : journal->iterations) known = known || k.iteration == r.iteration;
+      if (!known) writer->write(race::JournalIteration{r.iteration, r.elites, total});
+    }
+    std::fputs(fmt::format("# Journal {}: {} experiments answered from the journal, {} run\n",
+                           journal_path, from_journal, run_now)
+                   .c_str(),
+               stderr);
+  }
 
   std::fputs(fmt::format("# Stop: {}\n# Experiments used: {} of {}\n", result.stop_reason,
                          result.experiments, plan.budget)
@@ -276,6 +454,10 @@ int cmd_race(const std::vector<std::string>& args) {
                             {"soft_restart", r.soft_restart},
                             {"elites", r.elites}});
     j["iterations"] = iterations;
+    j["evaluator"] = evaluator_name;
+    j["from_journal"] = from_journal;
+    j["run"] = run_now;
+    if (!journal_path.empty()) j["journal"] = journal_path;
     write_atomically(o.summary, j.dump(2) + "\n");
   }
   return 0;
