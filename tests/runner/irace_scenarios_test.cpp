@@ -1,0 +1,103 @@
+// The shipped irace scenarios (irace_scenarios/*/scenario.txt) complete with `automode race`
+// at small budgets, print irace's commandlines section, and the best PFSM runs with
+// `automode run` on the scenario's mission.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/cli.hpp"
+
+namespace automode::testing {
+namespace {
+
+struct Scenario {
+  std::string name, mission;
+  std::vector<std::string> overrides;
+};
+
+// Vanilla (one F-Race): 150 experiments. Chocolate (iterated race with irace's defaults)
+// needs >= 1350 experiments by irace's minimum-budget rule for the 133 parameters, so these
+// runs override the iterations and survivors as a user would; 42 = (2 + 1) x 2 x 7 is the
+// smallest budget the check then accepts.
+const std::vector<Scenario>& scenarios() {
+  static const std::vector<Scenario> all = {
+      {"vanilla-aggregation", "aggregation.toml", {"--max-experiments", "150"}},
+      {"vanilla-foraging", "foraging.toml", {"--max-experiments", "150"}},
+      {"chocolate-aggregation",
+       "aggregation.toml",
+       {"--max-experiments", "42", "--iterations", "2", "--min-survival", "2"}},
+      {"chocolate-foraging",
+       "foraging.toml",
+       {"--max-experiments", "42", "--iterations", "2", "--min-survival", "2"}},
+  };
+  return all;
+}
+
+std::string scenario_file(const std::string& name) {
+  return std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/" + name + "/scenario.txt";
+}
+
+// The PFSM of the first line after "# Best configurations as commandlines" (ID removed).
+std::vector<std::string> best_pfsm(const std::string& out) {
+  const std::size_t header = out.find("# Best configurations as commandlines");
+  if (header == std::string::npos) return {};
+  std::istringstream lines(out.substr(header));
+  std::string line;
+  std::getline(lines, line);
+  if (!std::getline(lines, line)) return {};
+  std::vector<std::string> tokens = words(line);
+  if (!tokens.empty()) tokens.erase(tokens.begin());
+  return tokens;
+}
+
+TEST(IraceScenarios, AutomodeRaceCompletesEveryScenarioAndTheBestRuns) {
+  for (const Scenario& s : scenarios()) {
+    SCOPED_TRACE(s.name);
+    std::vector<std::string> args = {"race", "--scenario", scenario_file(s.name), "--seed", "1",
+                                     "--parallel", "2"};
+    args.insert(args.end(), s.overrides.begin(), s.overrides.end());
+    const CliResult r = run_cli(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("# Stop:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("# Experiments used:"), std::string::npos) << r.err;
+    const std::vector<std::string> pfsm = best_pfsm(r.out);
+    ASSERT_GT(pfsm.size(), 2u) << r.out;
+    EXPECT_EQ(pfsm.front(), "--nstates") << r.out;
+
+    std::vector<std::string> run = {
+        "run", "--mission",
+        std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/" + s.mission, "--seed",
+        "7", "--fsm-config"};
+    run.insert(run.end(), pfsm.begin(), pfsm.end());
+    const CliResult score = run_cli(run);
+    ASSERT_EQ(score.status, 0) << score.err;
+    EXPECT_EQ(score.out.rfind("Score ", 0), 0u) << score.out;
+  }
+}
+
+TEST(IraceScenarios, ChocolateKeepsIracesMinimumBudgetRule) {
+  // irace's defaults on the 133-parameter space: at least 1350 experiments.
+  const CliResult r = run_cli({"race", "--scenario", scenario_file("chocolate-aggregation"),
+                               "--max-experiments", "1349"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("at least 1350"), std::string::npos) << r.err;
+  // With the small-run overrides, one experiment below the accepted minimum is refused.
+  const CliResult small =
+      run_cli({"race", "--scenario", scenario_file("chocolate-foraging"), "--max-experiments",
+               "41", "--iterations", "2", "--min-survival", "2"});
+  EXPECT_EQ(small.status, 1);
+  EXPECT_NE(small.err.find("at least 42"), std::string::npos) << small.err;
+}
+
+TEST(IraceScenarios, EveryScenarioShipsAnExecutableTargetRunner) {
+  for (const Scenario& s : scenarios()) {
+    const std::string dir = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/" + s.name;
+    EXPECT_EQ(access((dir + "/target-runner").c_str(), X_OK), 0) << dir;
+    EXPECT_EQ(read_all(dir + "/instances.txt"), s.mission + "\n") << dir;
+  }
+}
+
+}  // namespace
+}  // namespace automode::testing
