@@ -39,19 +39,6 @@ std::string scenario_file(const std::string& name) {
   return std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/" + name + "/scenario.txt";
 }
 
-// The PFSM of the first line after "# Best configurations as commandlines" (ID removed).
-std::vector<std::string> best_pfsm(const std::string& out) {
-  const std::size_t header = out.find("# Best configurations as commandlines");
-  if (header == std::string::npos) return {};
-  std::istringstream lines(out.substr(header));
-  std::string line;
-  std::getline(lines, line);
-  if (!std::getline(lines, line)) return {};
-  std::vector<std::string> tokens = words(line);
-  if (!tokens.empty()) tokens.erase(tokens.begin());
-  return tokens;
-}
-
 TEST(IraceScenarios, AutomodeRaceCompletesEveryScenarioAndTheBestRuns) {
   for (const Scenario& s : scenarios()) {
     SCOPED_TRACE(s.name);

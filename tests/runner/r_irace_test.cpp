@@ -4,7 +4,6 @@
 // explicitly on a machine without R. Install R with `scripts/setup --with-r`.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -22,33 +21,6 @@ const char* const kIrace = "/usr/lib/R/site-library/irace/bin/irace";
 bool env_is(const char* name, const char* value) {
   const char* v = std::getenv(name);
   return v != nullptr && std::string(v) == value;
-}
-
-// Runs `program args...` in `cwd` with AUTOMODE_BIN set; stdout and stderr together.
-CliResult run_program(const std::string& program, const std::vector<std::string>& args,
-                      const std::string& cwd) {
-  const std::string out_path = "/tmp/automode-r-irace-" + std::to_string(getpid()) + ".out";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen(out_path.c_str(), "w", stdout)) _exit(127);
-    if (dup2(fileno(stdout), fileno(stderr)) < 0) _exit(127);
-    if (chdir(cwd.c_str()) != 0) _exit(127);
-    setenv("AUTOMODE_BIN", AUTOMODE_BINARY, 1);
-    std::vector<std::string> copy = args;
-    std::string bin = program;
-    std::vector<char*> argv = {bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
-  }
-  int wstatus = 0;
-  waitpid(pid, &wstatus, 0);
-  CliResult r;
-  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
-  r.out = read_all(out_path);
-  std::remove(out_path.c_str());
-  return r;
 }
 
 // Mean of the "Score X" lines of `automode run --runs 20` from seed 1.
@@ -88,27 +60,24 @@ TEST(RIrace, VanillaAggregationBestBeatsExplorationAlone) {
   const std::string exec_dir = exec_template;
   const std::string scenario =
       std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/vanilla-aggregation/scenario.txt";
+  RunOptions options;
+  options.cwd = exec_dir;
+  options.env = {{"AUTOMODE_BIN", AUTOMODE_BINARY}};
+  options.merge_stderr = true;
   const CliResult r = run_program(kIrace,
                                   {"--scenario", scenario, "--max-experiments", "200", "--seed",
                                    "1", "--parallel", "2", "--exec-dir", exec_dir},
-                                  exec_dir);
+                                  options);
   std::remove((exec_dir + "/irace.Rdata").c_str());
   rmdir(exec_dir.c_str());
   ASSERT_EQ(r.status, 0) << r.out;
-  const std::size_t header = r.out.find("# Best configurations as commandlines");
-  ASSERT_NE(header, std::string::npos) << r.out;
-  std::istringstream lines(r.out.substr(header));
-  std::string line;
-  std::getline(lines, line);
-  ASSERT_TRUE(std::getline(lines, line)) << r.out;
-  std::vector<std::string> pfsm = words(line);
-  ASSERT_GT(pfsm.size(), 2u) << line;
-  pfsm.erase(pfsm.begin());  // the configuration ID
-  ASSERT_EQ(pfsm.front(), "--nstates") << line;
+  const std::vector<std::string> pfsm = best_pfsm(r.out);
+  ASSERT_GT(pfsm.size(), 1u) << r.out;
+  ASSERT_EQ(pfsm.front(), "--nstates") << r.out;
 
   const double best = mean_score(pfsm);
   const double exploration = mean_score({"--nstates", "1", "--s0", "0", "--rwm0", "50"});
-  EXPECT_GT(best, exploration) << "irace's best: " << line;
+  EXPECT_GT(best, exploration) << "irace's best: " << ::testing::PrintToString(pfsm);
 }
 
 }  // namespace

@@ -28,15 +28,8 @@ TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
   EXPECT_NE(r.err.find("# plan:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("iteration 1 step 1:"), std::string::npos);
   EXPECT_NE(r.err.find("# Stop:"), std::string::npos);
-  const std::size_t header = r.out.find("# Best configurations as commandlines");
-  ASSERT_NE(header, std::string::npos) << r.out;
-  std::istringstream lines(r.out.substr(header));
-  std::string line;
-  std::getline(lines, line);
-  ASSERT_TRUE(std::getline(lines, line)) << r.out;
-  std::vector<std::string> tokens = words(line);
-  ASSERT_GT(tokens.size(), 2u);
-  tokens.erase(tokens.begin());  // the configuration ID
+  std::vector<std::string> tokens = best_pfsm(r.out);
+  ASSERT_GT(tokens.size(), 1u) << r.out;
   const std::string json = read_all(summary);
   EXPECT_NE(json.find("\"stop_reason\""), std::string::npos);
   std::remove(summary.c_str());

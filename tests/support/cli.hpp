@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace automode::testing {
@@ -23,8 +24,16 @@ inline std::string read_all(const std::string& path) {
   return s.str();
 }
 
-// Runs AUTOMODE_BINARY with `args` (no shell: arguments pass through unchanged).
-inline CliResult run_cli(const std::vector<std::string>& args) {
+// Where and how run_program starts the child.
+struct RunOptions {
+  std::string cwd;                                        // empty: the test's cwd
+  std::vector<std::pair<std::string, std::string>> env;   // extra environment variables
+  bool merge_stderr = false;                              // stderr into out, like irace's logs
+};
+
+// Runs `program` with `args` (no shell: arguments pass through unchanged).
+inline CliResult run_program(const std::string& program, const std::vector<std::string>& args,
+                             const RunOptions& options = {}) {
   static int counter = 0;
   const std::string base = "/tmp/automode-cli-" + std::to_string(getpid()) + "-" +
                            std::to_string(counter++);
@@ -32,9 +41,15 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid == 0) {
     if (!std::freopen(out_path.c_str(), "w", stdout)) _exit(127);
-    if (!std::freopen(err_path.c_str(), "w", stderr)) _exit(127);
+    if (options.merge_stderr) {
+      if (dup2(fileno(stdout), fileno(stderr)) < 0) _exit(127);
+    } else if (!std::freopen(err_path.c_str(), "w", stderr)) {
+      _exit(127);
+    }
+    if (!options.cwd.empty() && chdir(options.cwd.c_str()) != 0) _exit(127);
+    for (const auto& [name, value] : options.env) setenv(name.c_str(), value.c_str(), 1);
     std::vector<char*> argv;
-    std::string bin = AUTOMODE_BINARY;
+    std::string bin = program;
     argv.push_back(bin.data());
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());
@@ -47,10 +62,15 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
   CliResult r;
   r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
   r.out = read_all(out_path);
-  r.err = read_all(err_path);
+  if (!options.merge_stderr) r.err = read_all(err_path);
   std::remove(out_path.c_str());
   std::remove(err_path.c_str());
   return r;
+}
+
+// Runs AUTOMODE_BINARY with `args`.
+inline CliResult run_cli(const std::vector<std::string>& args) {
+  return run_program(AUTOMODE_BINARY, args);
 }
 
 // Splits a PFSM string into tokens.
@@ -59,6 +79,20 @@ inline std::vector<std::string> words(const std::string& text) {
   std::vector<std::string> out;
   for (std::string w; in >> w;) out.push_back(w);
   return out;
+}
+
+// The PFSM on the first line after "# Best configurations as commandlines" (the
+// configuration ID removed); empty when there is none.
+inline std::vector<std::string> best_pfsm(const std::string& out) {
+  const std::size_t header = out.find("# Best configurations as commandlines");
+  if (header == std::string::npos) return {};
+  std::istringstream lines(out.substr(header));
+  std::string line;
+  std::getline(lines, line);
+  if (!std::getline(lines, line)) return {};
+  std::vector<std::string> tokens = words(line);
+  if (!tokens.empty()) tokens.erase(tokens.begin());
+  return tokens;
 }
 
 }  // namespace automode::testing
