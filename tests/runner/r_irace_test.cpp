@@ -18,11 +18,6 @@ namespace {
 
 const char* const kIrace = "/usr/lib/R/site-library/irace/bin/irace";
 
-bool env_is(const char* name, const char* value) {
-  const char* v = std::getenv(name);
-  return v != nullptr && std::string(v) == value;
-}
-
 // Mean of the "Score X" lines of `automode run --runs 20` from seed 1.
 double mean_score(const std::vector<std::string>& pfsm) {
   std::vector<std::string> run = {"run", "--mission",
@@ -47,14 +42,7 @@ double mean_score(const std::vector<std::string>& pfsm) {
 }
 
 TEST(RIrace, VanillaAggregationBestBeatsExplorationAlone) {
-  if (access(kIrace, X_OK) != 0) {
-    if (env_is("CI", "true"))
-      FAIL() << "R irace not found at " << kIrace
-             << " (CI=true): install it with scripts/setup --with-r";
-    if (env_is("AUTOMODE_SKIP_R", "1")) GTEST_SKIP() << "AUTOMODE_SKIP_R=1: R irace not run";
-    FAIL() << "R irace not found at " << kIrace
-           << ": install it with scripts/setup --with-r, or set AUTOMODE_SKIP_R=1 to skip";
-  }
+  AUTOMODE_REQUIRE_TOOL(kIrace, "R irace");
   char exec_template[] = "/tmp/automode-r-irace-XXXXXX";
   ASSERT_NE(mkdtemp(exec_template), nullptr);
   const std::string exec_dir = exec_template;

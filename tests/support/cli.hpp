@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -95,4 +96,24 @@ inline std::vector<std::string> best_pfsm(const std::string& out) {
   return tokens;
 }
 
+inline bool env_is(const char* name, const char* value) {
+  const char* v = std::getenv(name);
+  return v != nullptr && std::string(v) == value;
+}
+
 }  // namespace automode::testing
+
+// For a test that needs an optional tool (R, irace) at `path`: if it is missing the test
+// fails (always with CI=true); AUTOMODE_SKIP_R=1 skips it explicitly, saying so.
+#define AUTOMODE_REQUIRE_TOOL(path, what)                                                   \
+  do {                                                                                      \
+    if (access((path), X_OK) != 0) {                                                        \
+      if (::automode::testing::env_is("CI", "true"))                                        \
+        FAIL() << what << " not found at " << (path)                                        \
+               << " (CI=true): install it with scripts/setup --with-r";                    \
+      if (::automode::testing::env_is("AUTOMODE_SKIP_R", "1"))                              \
+        GTEST_SKIP() << "AUTOMODE_SKIP_R=1: " << what << " not run";                        \
+      FAIL() << what << " not found at " << (path)                                          \
+             << ": install it with scripts/setup --with-r, or set AUTOMODE_SKIP_R=1 to skip"; \
+    }                                                                                       \
+  } while (false)
