@@ -17,6 +17,7 @@
 #include "grammar/irace_parameters.hpp"
 #include "race/error.hpp"
 #include "runner/evaluate.hpp"
+#include "runner/evostick_command.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_command.hpp"
 #include "sim/error.hpp"
@@ -43,6 +44,7 @@ constexpr const char* kUsage =
     "  grammar        print the irace parameter file of the PFSM space\n"
     "  bench          time whole runs of the reference PFSMs\n"
     "  race           tune an irace scenario: iterated race or F-Race (--scenario FILE)\n"
+    "  evostick       EvoStick, the neuro-evolution baseline: design, run, target-runner, ...\n"
     "\n"
     "Run 'automode <command> --help' for the options of a command.\n";
 
@@ -318,6 +320,7 @@ int dispatch(const Args& args) {
   if (cmd == "grammar") return cmd_grammar(rest);
   if (cmd == "bench") return cmd_bench(rest);
   if (cmd == "race") return cmd_race(rest);
+  if (cmd == "evostick") return cmd_evostick(rest);
   throw Error(fmt::format("unknown command \"{}\" (try automode --help)", cmd));
 }
 

@@ -37,3 +37,8 @@ file(GLOB RACE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/race/*_test.c
 if(RACE_TESTS AND TARGET automode_race)
   automode_test(race_tests SOURCES ${RACE_TESTS} LIBS automode_race)
 endif()
+
+file(GLOB EVOSTICK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/evostick/*_test.cpp)
+if(EVOSTICK_TESTS AND TARGET automode_evostick)
+  automode_test(evostick_tests SOURCES ${EVOSTICK_TESTS} LIBS automode_evostick automode_race)
+endif()

@@ -1,0 +1,435 @@
+#include "runner/evostick_command.hpp"
+
+#include <fmt/format.h>
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <optional>
+#include <thread>
+
+#include "evostick/evolution.hpp"
+#include "evostick/genome.hpp"
+#include "evostick/irace_parameters.hpp"
+#include "evostick/perceptron.hpp"
+#include "runner/evaluate.hpp"
+#include "runner/numbers.hpp"
+#include "sim/error.hpp"
+#include "sim/mission.hpp"
+#include "sim/world.hpp"
+
+namespace automode::runner {
+namespace {
+
+using Args = std::vector<std::string>;
+
+constexpr const char* kUsage =
+    "Usage: automode evostick <command> [options]\n"
+    "\n"
+    "EvoStick, the neuro-evolution baseline: a perceptron with 24 inputs and a bias driving\n"
+    "the two wheels (50 weights in [-5, 5]), evolved by an elitist evolutionary algorithm.\n"
+    "\n"
+    "Commands:\n"
+    "  design         evolve a genome for a mission within a budget of simulation runs\n"
+    "  run            simulate a genome on a mission and print its score\n"
+    "  target-runner  irace's target-runner protocol: ID IID SEED INSTANCE [BOUND] --w0 X ... "
+    "--w49 X\n"
+    "  grammar        print the irace parameter file of the 50 weights (evostick/evostick.txt)\n"
+    "  random-genome  write a genome drawn uniformly in [-5, 5]\n"
+    "\n"
+    "A genome file is one line of 50 numbers, weight w[o*25 + i] for output o (0 left,\n"
+    "1 right) and input i (0-7 proximity, 8-15 light, 16-18 ground, 19 neighbours, 20-23\n"
+    "attraction projections, 24 bias).\n"
+    "Run 'automode evostick <command> --help' for the options of a command.\n";
+
+// --- Helpers shared in spirit with runner/main.cpp (whose copies are file-local there).
+
+// Parses CLI11 options; returns false when help was printed.
+bool parse_cli(CLI::App& app, Args args) {
+  std::reverse(args.begin(), args.end());
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return false;
+  } catch (const CLI::ParseError& e) {
+    throw Error(fmt::format("{}: {}", app.get_name(), e.what()));
+  }
+  return true;
+}
+
+// The summary line of `automode run --runs K`: n, mean, sd, min, median, max.
+std::string summary_line(std::vector<double> v) {
+  const double n = static_cast<double>(v.size());
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const double sd = v.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  const double median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+  return fmt::format("n {} mean {} sd {} min {} median {} max {}\n", v.size(), format_number(mean),
+                     format_number(sd), format_number(v.front()), format_number(median),
+                     format_number(v.back()));
+}
+
+bool is_bare_number(const std::string& s) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && s.rfind("--", 0) != 0;
+}
+
+std::string duration_text(double seconds) {
+  if (!std::isfinite(seconds)) return "?";
+  if (seconds < 60) return fmt::format("{:.1f}s", seconds);
+  if (seconds < 3600)
+    return fmt::format("{}m{:02}s", static_cast<int>(seconds) / 60, static_cast<int>(seconds) % 60);
+  return fmt::format("{}h{:02}m", static_cast<int>(seconds) / 3600,
+                     (static_cast<int>(seconds) % 3600) / 60);
+}
+
+// The first SIGINT raises this; the evaluations stop between runs and the design ends with
+// the best genome so far in its file.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_evostick_sigint(int) { g_stop.store(true); }
+
+// Installs the handler for the command's lifetime; SA_RESETHAND makes a second Ctrl-C kill.
+class SigintGuard {
+ public:
+  SigintGuard() {
+    g_stop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_evostick_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    installed_ = ::sigaction(SIGINT, &sa, &old_) == 0;
+  }
+  ~SigintGuard() {
+    if (installed_) ::sigaction(SIGINT, &old_, nullptr);
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  struct sigaction old_ {};
+  bool installed_ = false;
+};
+
+// --- design
+
+std::int64_t parse_budget(const std::string& text) {
+  std::int64_t v = 0;
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (!digits || ec != std::errc() || ptr != text.data() + text.size())
+    throw Error(fmt::format("--budget: \"{}\" is not a number of runs (an integer)", text));
+  try {
+    evostick::split_budget(v);
+  } catch (const Error& e) {
+    throw Error(fmt::format("--budget: {}", e.what()));
+  }
+  return v;
+}
+
+nlohmann::json genome_json(const evostick::Genome& g) { return nlohmann::json(g); }
+
+int cmd_design(const Args& args) {
+  CLI::App app(
+      "Evolves an EvoStick genome for a mission (SPEC section 7): population 100, 20 elites, "
+      "80 mutated offspring per generation, every genome evaluated on the same 10 seeds per "
+      "generation, then the last population post-evaluated on common fresh seeds in "
+      "[2^31, 2^32). The budget is split as in the paper's Table 2 (10000: 8 generations + "
+      "20 post-evaluation runs per genome; 50000: 40 + 100; 200000: 150 + 500), otherwise "
+      "G = max(1, floor(0.8 B / 1000)) generations and floor((B - 1000 G) / 100) "
+      "post-evaluation runs. Progress goes to stderr; the best genome so far is written to "
+      "--out after every generation, the post-evaluation winner at the end. Ctrl-C stops "
+      "(exit status 130) leaving the best genome so far in --out.",
+      "automode evostick design");
+  std::string mission_path, model_path, budget_text, seed_text, out_path, parallel_text, log_path;
+  bool quiet = false;
+  app.add_option("--mission", mission_path, "mission file (TOML)")->required();
+  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.add_option("--budget", budget_text, "simulation runs, at least 1100")->required();
+  app.add_option("--seed", seed_text, "design seed, an integer in [0, 2^32)")->required();
+  app.add_option("--out", out_path, "genome file to write")->required();
+  app.add_option("--parallel", parallel_text, "threads (default: all hardware threads)");
+  app.add_option("--log", log_path, "write one JSON line per generation to this file");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.footer(
+      "Example: automode evostick design --mission irace_scenarios/missions/"
+      "aggregation.toml --budget 10000 --seed 1 --out genome.txt");
+  if (!parse_cli(app, args)) return 0;
+  const std::uint32_t seed = parse_seed(seed_text, "--seed");
+  const std::int64_t budget = parse_budget(budget_text);
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads =
+      parallel_text.empty() ? hardware : parse_count(parallel_text, "--parallel", 4096);
+  const sim::Mission mission = sim::load_mission(mission_path);
+  const sim::Model model = load_model_or_reference(model_path);
+  {
+    // Fail now, not after the first generation, when --out cannot be written.
+    const std::string probe = out_path + ".tmp";
+    if (!std::ofstream(probe, std::ios::binary | std::ios::trunc))
+      throw Error(fmt::format("--out: {}: cannot write genome file", out_path));
+    std::remove(probe.c_str());
+  }
+  std::optional<std::ofstream> log;
+  if (!log_path.empty()) {
+    log.emplace(log_path, std::ios::binary | std::ios::trunc);
+    if (!*log) throw Error(fmt::format("--log: {}: cannot write file", log_path));
+  }
+
+  evostick::EvolutionSettings settings;
+  settings.budget = budget;
+  settings.seed = seed;
+  settings.threads = threads;
+  settings.stop = &g_stop;
+  evostick::Evolution evolution(settings, [&](const evostick::Genome& g, std::uint32_t s) {
+    return sim::run(mission, model, evostick::perceptron_factory(g), s).score;
+  });
+  const evostick::BudgetSplit split = evolution.split();
+  auto say = [&](const std::string& line) {
+    if (!quiet) std::fputs(line.c_str(), stderr);
+  };
+  say(
+      fmt::format("# automode evostick design: budget {} runs = {} generations x 100 genomes x "
+                  "10 seeds + post-evaluation of 100 genomes x {} seeds ({} runs); seed {}; {} "
+                  "thread{}\n",
+                  budget, split.generations, split.post_runs, split.runs(), seed, threads,
+                  threads == 1 ? "" : "s"));
+
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  SigintGuard sigint;
+  const evostick::Outcome outcome = evolution.run([&](const evostick::GenerationReport& r) {
+    evostick::write_genome(out_path, r.best_genome);
+    const double t = elapsed();
+    const double eta = t * static_cast<double>(r.budget - r.runs) /
+                       static_cast<double>(std::max<std::int64_t>(r.runs, 1));
+    say(fmt::format(
+        "generation {}/{}: best {} (genome {}), mean {}, budget {}/{} runs, elapsed "
+        "{}, ETA {}\n",
+        r.generation, r.generations, format_number(r.best_fitness), r.best,
+        format_number(r.mean_fitness), r.runs, r.budget, duration_text(t), duration_text(eta)));
+    if (log) {
+      nlohmann::json line = {{"generation", r.generation},
+                             {"generations", r.generations},
+                             {"seeds", r.seeds},
+                             {"fitness", r.fitness},
+                             {"best", r.best},
+                             {"best_fitness", r.best_fitness},
+                             {"mean_fitness", r.mean_fitness},
+                             {"runs", r.runs},
+                             {"budget", r.budget},
+                             {"elapsed_s", t},
+                             {"best_genome", genome_json(r.best_genome)}};
+      *log << line.dump() << '\n' << std::flush;
+    }
+  });
+
+  if (outcome.interrupted) {
+    if (log)
+      *log << nlohmann::json(
+                  {{"interrupted", true}, {"generations_done", outcome.generations_done}})
+                  .dump()
+           << '\n'
+           << std::flush;
+    if (outcome.has_best)
+      std::fputs(fmt::format("automode evostick design: interrupted after {} of {} generations; "
+                             "the best genome of generation {} (mean {}) is in {}\n",
+                             outcome.generations_done, split.generations, outcome.generations_done,
+                             format_number(outcome.best_fitness), out_path)
+                     .c_str(),
+                 stderr);
+    else
+      std::fputs(
+          "automode evostick design: interrupted before the first generation finished; "
+          "no genome written\n",
+          stderr);
+    return 130;
+  }
+  evostick::write_genome(out_path, outcome.best);
+  if (log) {
+    nlohmann::json line = {{"post_evaluation",
+                            {{"first_seed", outcome.post_first_seed},
+                             {"seeds", split.post_runs},
+                             {"fitness", outcome.post_fitness},
+                             {"winner", outcome.winner},
+                             {"winner_fitness", outcome.best_fitness},
+                             {"winner_generation_fitness", outcome.winner_generation_fitness}}},
+                           {"runs", outcome.runs},
+                           {"elapsed_s", elapsed()},
+                           {"genome", genome_json(outcome.best)}};
+    *log << line.dump() << '\n' << std::flush;
+  }
+  say(
+      fmt::format("post-evaluation: 100 genomes x {} seeds from {}: winner genome {} of "
+                  "generation {} (mean {} there)\n",
+                  split.post_runs, outcome.post_first_seed, outcome.winner, split.generations,
+                  format_number(outcome.winner_generation_fitness)));
+  say(fmt::format(
+      "done: {} runs in {}; post-evaluation mean of the winner {}; genome written to "
+      "{}\n",
+      outcome.runs, duration_text(elapsed()), format_number(outcome.best_fitness), out_path));
+  return 0;
+}
+
+// --- run
+
+int cmd_run(const Args& args) {
+  CLI::App app(
+      "Simulates an EvoStick genome on a mission and prints \"Score <value>\", like "
+      "`automode run`.",
+      "automode evostick run");
+  std::string mission_path, model_path, genome_path, seed_text, runs_text = "1";
+  bool quiet = false;
+  app.add_option("--mission", mission_path, "mission file (TOML)")->required();
+  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.add_option("--genome", genome_path, "genome file (one line of 50 weights)")->required();
+  app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
+  app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
+  app.add_flag("--quiet", quiet, "print bare numbers");
+  app.footer(
+      "Example: automode evostick run --mission irace_scenarios/missions/aggregation.toml "
+      "--genome genome.txt --seed 2147483648 --runs 30");
+  if (!parse_cli(app, args)) return 0;
+  const std::uint32_t seed = parse_seed(seed_text, "--seed");
+  const int runs = parse_count(runs_text, "--runs", 1000000);
+  if (static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(runs) - 1 > 4294967295ULL)
+    throw Error("--runs: seeds beyond 4294967295");
+  const evostick::Genome genome = evostick::read_genome(genome_path);
+  const sim::Mission mission = sim::load_mission(mission_path);
+  const sim::Model model = load_model_or_reference(model_path);
+  const sim::ControllerFactory factory = evostick::perceptron_factory(genome);
+  std::vector<double> scores;
+  for (int k = 0; k < runs; ++k) {
+    const double score =
+        sim::run(mission, model, factory, seed + static_cast<std::uint32_t>(k)).score;
+    scores.push_back(score);
+    std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
+    std::fflush(stdout);
+  }
+  if (runs > 1) std::fputs(summary_line(scores).c_str(), stderr);
+  return 0;
+}
+
+// --- target-runner
+
+int cmd_target_runner(const Args& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::fputs(
+        "Usage: automode evostick target-runner ID IID SEED INSTANCE [BOUND] --w0 X ... --w49 X\n"
+        "irace's target-runner protocol for EvoStick genomes (parameter file\n"
+        "evostick/evostick.txt, printed by `automode evostick grammar`): simulates the genome\n"
+        "of the 50 weights on the mission file INSTANCE with SEED and prints the negated score\n"
+        "(irace minimises) as the only output. BOUND is irace's boundMax, present when the\n"
+        "fifth argument is a bare number; it is ignored. On error: one line on stderr, exit\n"
+        "status 1.\n",
+        stdout);
+    return 0;
+  }
+  if (args.size() < 5)
+    throw Error(
+        fmt::format("evostick target-runner: expected ID IID SEED INSTANCE [BOUND] --w0 X "
+                    "... --w49 X, got {} argument{}",
+                    args.size(), args.size() == 1 ? "" : "s"));
+  const std::uint32_t seed = parse_seed(args[2], "evostick target-runner: SEED");
+  const std::string& instance = args[3];
+  std::size_t first = 4;
+  if (is_bare_number(args[4])) ++first;
+  const Args tokens(args.begin() + static_cast<std::ptrdiff_t>(first), args.end());
+  evostick::Genome genome{};
+  try {
+    genome = evostick::parse_weight_options(tokens);
+  } catch (const Error& e) {
+    throw Error(fmt::format("evostick target-runner: {}", e.what()));
+  }
+  const sim::Mission mission = sim::load_mission(instance);
+  const sim::Model model = sim::reference_model();
+  const double score = sim::run(mission, model, evostick::perceptron_factory(genome), seed).score;
+  std::fputs((format_number(-score) + "\n").c_str(), stdout);
+  return 0;
+}
+
+// --- grammar, random-genome
+
+int cmd_grammar(const Args& args) {
+  CLI::App app(
+      "Prints the irace parameter file of the 50 EvoStick weights (the checked-in "
+      "copy is evostick/evostick.txt).",
+      "automode evostick grammar");
+  std::string output;
+  app.add_option("--output", output, "write to this file instead of stdout");
+  if (!parse_cli(app, args)) return 0;
+  const std::string text = evostick::irace_parameters();
+  if (output.empty()) {
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  }
+  const std::string tmp = output + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out || !(out << text) || !out.flush())
+      throw Error(fmt::format("{}: cannot write file", output));
+  }
+  if (std::rename(tmp.c_str(), output.c_str()) != 0)
+    throw Error(fmt::format("{}: cannot write file", output));
+  return 0;
+}
+
+int cmd_random_genome(const Args& args) {
+  CLI::App app(
+      "Draws a genome with every weight uniform in [-5, 5): the first genome of the "
+      "initial population of `automode evostick design --seed S`.",
+      "automode evostick random-genome");
+  std::string seed_text, out_path;
+  app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
+  app.add_option("--out", out_path, "genome file to write (default: stdout)");
+  if (!parse_cli(app, args)) return 0;
+  sim::Rng rng(parse_seed(seed_text, "--seed"), evostick::kEvolutionStream);
+  const evostick::Genome genome = evostick::random_genome(rng);
+  if (out_path.empty()) {
+    std::fputs(evostick::format_genome(genome).c_str(), stdout);
+  } else {
+    evostick::write_genome(out_path, genome);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int cmd_evostick(const Args& args) {
+  if (args.empty()) {
+    std::fputs(kUsage, stderr);
+    return 1;
+  }
+  const std::string& cmd = args[0];
+  const Args rest(args.begin() + 1, args.end());
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (cmd == "design") return cmd_design(rest);
+  if (cmd == "run") return cmd_run(rest);
+  if (cmd == "target-runner") return cmd_target_runner(rest);
+  if (cmd == "grammar") return cmd_grammar(rest);
+  if (cmd == "random-genome") return cmd_random_genome(rest);
+  throw Error(fmt::format("evostick: unknown command \"{}\" (try automode evostick --help)", cmd));
+}
+
+}  // namespace automode::runner

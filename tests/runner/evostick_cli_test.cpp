@@ -1,0 +1,427 @@
+// End-to-end tests of `automode evostick`: exit codes, exact stdout, one-line errors, the
+// design's files, Ctrl-C, and (Slow) that a budget-7000 design beats the best of 100 random
+// genomes on fresh seeds.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "evostick/evolution.hpp"
+#include "evostick/genome.hpp"
+#include "evostick/irace_parameters.hpp"
+#include "evostick/parallel.hpp"
+#include "evostick/perceptron.hpp"
+#include "runner/numbers.hpp"
+#include "sim/mission.hpp"
+#include "sim/model.hpp"
+#include "sim/world.hpp"
+#include "tests/support/cli.hpp"
+#include "tests/support/scenes.hpp"
+
+namespace automode::runner {
+namespace {
+
+using testing::CliResult;
+using testing::mission_path;
+using testing::read_all;
+using testing::run_cli;
+
+std::string temp_path(const std::string& name) {
+  return "/tmp/automode-evostick-cli-" + std::to_string(getpid()) + "-" + name;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+void expect_one_line_error(const CliResult& r, const std::string& needle) {
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("automode: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const std::string path = temp_path(name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+evostick::Genome genome_of_seed(std::uint32_t seed) {
+  sim::Rng rng(seed, 4242);
+  return evostick::random_genome(rng);
+}
+
+std::string genome_file(const std::string& name, const evostick::Genome& g) {
+  const std::string path = temp_path(name);
+  evostick::write_genome(path, g);
+  return path;
+}
+
+double in_process(const evostick::Genome& g, const std::string& mission, std::uint32_t seed) {
+  return sim::run(sim::load_mission(mission_path(mission)), sim::reference_model(),
+                  evostick::perceptron_factory(g), seed)
+      .score;
+}
+
+std::vector<std::string> weight_tokens(const evostick::Genome& g) {
+  std::vector<std::string> tokens;
+  for (std::size_t k = 0; k < evostick::kWeights; ++k) {
+    std::string name = "--w";
+    name += std::to_string(k);
+    tokens.push_back(name);
+    tokens.push_back(evostick::format_weight(g[k]));
+  }
+  return tokens;
+}
+
+std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// The aggregation mission cut to `seconds`, so a design takes well under a second.
+std::string short_mission(double seconds) {
+  std::string text = read_all(mission_path("aggregation"));
+  const std::string key = "duration = 250.0";
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "duration = " + std::to_string(seconds));
+  return write_text("short-" + std::to_string(seconds) + ".toml", text);
+}
+
+std::vector<double> numbers_of(const std::string& out) {
+  std::istringstream in(out);
+  std::vector<double> v;
+  for (double x; in >> x;) v.push_back(x);
+  return v;
+}
+
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+TEST(EvostickCli, HelpAndUsage) {
+  const CliResult top = run_cli({"--help"});
+  EXPECT_NE(top.out.find("evostick"), std::string::npos);
+  const CliResult help = run_cli({"evostick", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_EQ(help.err, "");
+  for (const char* cmd : {"design", "run", "target-runner", "grammar", "random-genome"}) {
+    EXPECT_NE(help.out.find(cmd), std::string::npos) << cmd;
+    const CliResult h = run_cli({"evostick", cmd, "--help"});
+    EXPECT_EQ(h.status, 0) << cmd;
+    EXPECT_GT(h.out.size(), 80u) << cmd;
+    EXPECT_EQ(h.err, "") << cmd;
+  }
+  const CliResult none = run_cli({"evostick"});
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.err.find("Usage: automode evostick"), std::string::npos);
+  expect_one_line_error(run_cli({"evostick", "evolve"}), "unknown command \"evolve\"");
+}
+
+TEST(EvostickCli, GrammarIsTheCheckedInParameterFile) {
+  const CliResult g = run_cli({"evostick", "grammar"});
+  EXPECT_EQ(g.status, 0);
+  EXPECT_EQ(g.err, "");
+  EXPECT_EQ(g.out, read_all(testing::source_path("evostick/evostick.txt")))
+      << "regenerate with `automode evostick grammar --output evostick/evostick.txt`";
+  EXPECT_EQ(g.out, evostick::irace_parameters());
+  const std::string path = temp_path("evostick.txt");
+  const CliResult w = run_cli({"evostick", "grammar", "--output", path});
+  EXPECT_EQ(w.status, 0);
+  EXPECT_EQ(w.out, "");
+  EXPECT_EQ(read_all(path), g.out);
+  std::remove(path.c_str());
+}
+
+TEST(EvostickCli, RandomGenomeIsTheFirstOfTheDesignsInitialPopulation) {
+  sim::Rng rng(17, evostick::kEvolutionStream);
+  const std::string expected = evostick::format_genome(evostick::random_genome(rng));
+  const CliResult r = run_cli({"evostick", "random-genome", "--seed", "17"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, expected);
+  const std::string path = temp_path("random.txt");
+  EXPECT_EQ(run_cli({"evostick", "random-genome", "--seed", "17", "--out", path}).status, 0);
+  EXPECT_EQ(read_all(path), expected);
+  std::remove(path.c_str());
+}
+
+TEST(EvostickCli, RunPrintsTheScoreOfEachSeed) {
+  const evostick::Genome g = genome_of_seed(1);
+  const std::string path = genome_file("run.txt", g);
+  const CliResult one = run_cli({"evostick", "run", "--mission", mission_path("aggregation"),
+                                 "--genome", path, "--seed", "3"});
+  EXPECT_EQ(one.status, 0);
+  EXPECT_EQ(one.err, "");
+  EXPECT_EQ(one.out, "Score " + format_number(in_process(g, "aggregation", 3)) + "\n");
+
+  const CliResult quiet = run_cli({"evostick", "run", "--quiet", "--mission",
+                                   mission_path("foraging"), "--genome", path, "--seed", "0"});
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.out, format_number(in_process(g, "foraging", 0)) + "\n");
+
+  const CliResult runs = run_cli({"evostick", "run", "--mission", mission_path("aggregation"),
+                                  "--genome", path, "--seed", "5", "--runs", "3"});
+  EXPECT_EQ(runs.status, 0);
+  std::string expected;
+  for (std::uint32_t s = 5; s < 8; ++s)
+    expected += "Score " + format_number(in_process(g, "aggregation", s)) + "\n";
+  EXPECT_EQ(runs.out, expected);
+  EXPECT_EQ(runs.err.rfind("n 3 mean ", 0), 0u) << runs.err;
+  EXPECT_EQ(lines(runs.err), 1);
+  std::remove(path.c_str());
+}
+
+TEST(EvostickCli, TargetRunnerPrintsExactlyTheNegatedScore) {
+  const evostick::Genome g = genome_of_seed(2);
+  const double score = in_process(g, "aggregation", 11);
+  const CliResult r =
+      run_cli(cat({"evostick", "target-runner", "7", "2", "11", mission_path("aggregation")},
+                  weight_tokens(g)));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, format_number(-score) + "\n");
+  // irace's boundMax as a fifth, bare-number argument is skipped.
+  const CliResult b =
+      run_cli(cat({"evostick", "target-runner", "7", "2", "11", mission_path("aggregation"), "250"},
+                  weight_tokens(g)));
+  EXPECT_EQ(b.status, 0);
+  EXPECT_EQ(b.out, r.out);
+  // Zero weights: no robot moves, foraging scores 0, printed "0" (never "-0").
+  const CliResult zero =
+      run_cli(cat({"evostick", "target-runner", "1", "1", "4", mission_path("foraging")},
+                  weight_tokens(evostick::Genome{})));
+  EXPECT_EQ(zero.status, 0);
+  EXPECT_EQ(zero.out, "0\n");
+}
+
+TEST(EvostickCli, BadInputsAreOneLineErrors) {
+  const std::string mission = mission_path("aggregation");
+  const std::string good = genome_file("good.txt", genome_of_seed(3));
+  std::string text = evostick::format_genome(genome_of_seed(3));
+  const std::string short_genome = write_text("short.txt", text.substr(0, text.rfind(' ')) + "\n");
+  const std::string word = write_text("word.txt", "abc " + text.substr(text.find(' ') + 1));
+  const std::string range = write_text("range.txt", "5.5 " + text.substr(text.find(' ') + 1));
+  const std::string missing = temp_path("missing.txt");
+  auto run = [&](const std::string& genome) {
+    return run_cli({"evostick", "run", "--mission", mission, "--genome", genome, "--seed", "1"});
+  };
+  expect_one_line_error(run(missing), missing + ": cannot read genome file");
+  expect_one_line_error(run(short_genome), "expected 50 weights (one line of numbers), found 49");
+  expect_one_line_error(run(word), "weight 0: \"abc\" is not a number");
+  expect_one_line_error(run(range), "weight 0: 5.5 is outside [-5, 5]");
+  expect_one_line_error(
+      run_cli({"evostick", "run", "--mission", mission, "--genome", good, "--seed", "-1"}),
+      "--seed");
+  expect_one_line_error(run_cli({"evostick", "run", "--mission", mission, "--seed", "1"}),
+                        "--genome");
+  expect_one_line_error(run_cli({"evostick", "run", "--mission", temp_path("nowhere.toml"),
+                                 "--genome", good, "--seed", "1"}),
+                        "nowhere.toml");
+  expect_one_line_error(run_cli({"evostick", "run", "--mission", mission, "--genome", good,
+                                 "--seed", "4294967295", "--runs", "2"}),
+                        "--runs: seeds beyond 4294967295");
+
+  const std::string out = temp_path("never.txt");
+  auto design = [&](std::vector<std::string> extra) {
+    return run_cli(cat({"evostick", "design"}, extra));
+  };
+  expect_one_line_error(
+      design({"--mission", mission, "--budget", "1099", "--seed", "1", "--out", out}),
+      "--budget: budget 1099 is too small");
+  expect_one_line_error(
+      design({"--mission", mission, "--budget", "10k", "--seed", "1", "--out", out}),
+      "--budget: \"10k\" is not a number of runs");
+  expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--seed", "1"}), "--out");
+  expect_one_line_error(design({"--budget", "2000", "--seed", "1", "--out", out}), "--mission");
+  expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--out", out}), "--seed");
+  expect_one_line_error(design({"--mission", mission, "--seed", "1", "--out", out}), "--budget");
+  expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--seed", "1", "--out",
+                                out, "--parallel", "0"}),
+                        "--parallel");
+  expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--seed", "1", "--out",
+                                "/nonexistent-dir/g.txt"}),
+                        "--out: /nonexistent-dir/g.txt: cannot write genome file");
+  EXPECT_FALSE(std::ifstream(out).good());
+
+  const std::vector<std::string> head{"evostick", "target-runner", "1", "1", "1", mission};
+  std::vector<std::string> weights = weight_tokens(genome_of_seed(4));
+  std::vector<std::string> t = weights;
+  t.erase(t.begin() + 2 * 9, t.begin() + 2 * 9 + 2);
+  expect_one_line_error(run_cli(cat(head, t)),
+                        "evostick target-runner: --w9: missing (every weight --w0 ... --w49 is "
+                        "required)");
+  t = cat(weights, {"--w9", "0"});
+  expect_one_line_error(run_cli(cat(head, t)), "evostick target-runner: --w9: given twice");
+  t = weights;
+  t[2 * 30 + 1] = "-6";
+  expect_one_line_error(run_cli(cat(head, t)),
+                        "evostick target-runner: --w30: -6 is outside [-5, 5]");
+  t[2 * 30 + 1] = "one";
+  expect_one_line_error(run_cli(cat(head, t)), "--w30: \"one\" is not a number");
+  expect_one_line_error(run_cli(cat(head, cat(weights, {"--w50", "1"}))), "--w50: no such weight");
+  expect_one_line_error(
+      run_cli({"evostick", "target-runner", "1", "1", "1"}),
+      "expected ID IID SEED INSTANCE [BOUND] --w0 X ... --w49 X, got 3 arguments");
+  expect_one_line_error(
+      run_cli(cat({"evostick", "target-runner", "1", "1", "x", mission}, weights)), "SEED");
+  for (const std::string& p : {good, short_genome, word, range}) std::remove(p.c_str());
+}
+
+TEST(EvostickCli, DesignWritesTheWinnerAndIsTheSameOnAnyThreadCount) {
+  const std::string mission = short_mission(1.0);
+  const std::string one = temp_path("design-1.txt"), two = temp_path("design-2.txt");
+  const std::string log = temp_path("design.jsonl");
+  const CliResult a = run_cli({"evostick", "design", "--mission", mission, "--budget", "1300",
+                               "--seed", "9", "--out", one, "--parallel", "1", "--log", log});
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, "");
+  EXPECT_NE(a.err.find("1 generations x 100 genomes x 10 seeds + post-evaluation of 100 genomes x "
+                       "3 seeds (1300 runs)"),
+            std::string::npos)
+      << a.err;
+  EXPECT_NE(a.err.find("generation 1/1: best "), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("budget 1000/1300 runs"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("post-evaluation mean of the winner "), std::string::npos) << a.err;
+  EXPECT_NO_THROW(evostick::read_genome(one));
+  EXPECT_EQ(lines(read_all(log)), 2);  // one generation, then the post-evaluation
+  EXPECT_NE(read_all(log).find("\"post_evaluation\""), std::string::npos);
+
+  const CliResult b = run_cli({"evostick", "design", "--mission", mission, "--budget", "1300",
+                               "--seed", "9", "--out", two, "--parallel", "3", "--quiet"});
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(b.err, "");
+  EXPECT_EQ(read_all(two), read_all(one));
+  // The winner's post-evaluation mean, as printed, is its mean over the post-evaluation seeds.
+  const std::string err = a.err;
+  const std::string key = "post-evaluation mean of the winner ";
+  const double printed = std::stod(err.substr(err.find(key) + key.size()));
+  const std::string first_key = "seeds from ";
+  const auto first =
+      static_cast<std::uint32_t>(std::stoul(err.substr(err.find(first_key) + first_key.size())));
+  const CliResult assess = run_cli({"evostick", "run", "--quiet", "--mission", mission, "--genome",
+                                    one, "--seed", std::to_string(first), "--runs", "3"});
+  ASSERT_EQ(assess.status, 0) << assess.err;
+  EXPECT_NEAR(mean(numbers_of(assess.out)), printed, 1e-12);
+  EXPECT_GE(first, 2147483648u);
+  for (const std::string& p : {one, two, log, mission}) std::remove(p.c_str());
+}
+
+TEST(EvostickCli, CtrlCLeavesTheBestGenomeSoFar) {
+  const std::string mission = short_mission(1.0);
+  const std::string out = temp_path("interrupted.txt");
+  const std::string err_path = temp_path("interrupted.err");
+  std::remove(out.c_str());
+  const std::vector<std::string> args{"evostick", "design",  "--mission",  mission,
+                                      "--budget", "1000000", "--seed",     "2",
+                                      "--out",    out,       "--parallel", "2"};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
+    if (!std::freopen(err_path.c_str(), "w", stderr)) _exit(127);
+    std::vector<std::string> copy = args;
+    std::string bin = AUTOMODE_BINARY;
+    std::vector<char*> argv{bin.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Wait for the second generation's progress line (the first genome is then written).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int wstatus = 0;
+  bool exited = false;
+  while (read_all(err_path).find("generation 2/800") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &wstatus, WNOHANG) == pid) {
+      exited = true;  // failed early: the checks below show its stderr
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!exited) {
+    ::kill(pid, SIGINT);
+    ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+  }
+  const std::string err = read_all(err_path);
+  ASSERT_TRUE(WIFEXITED(wstatus)) << err;
+  EXPECT_EQ(WEXITSTATUS(wstatus), 130) << err;
+  const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
+  EXPECT_NE(last.find("interrupted after"), std::string::npos) << err;
+  EXPECT_NE(last.find(out), std::string::npos) << err;
+  EXPECT_NO_THROW(evostick::read_genome(out)) << read_all(out);
+  EXPECT_FALSE(std::ifstream(out + ".tmp").good());
+  for (const std::string& p : {out, err_path, mission}) std::remove(p.c_str());
+}
+
+// About 90 s on 2 cores: 7000 design runs, 1000 runs of the random baseline, 60 assessments.
+TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {
+  const std::string mission = mission_path("aggregation");
+  const std::string evolved = temp_path("evolved-7000.txt");
+  const CliResult design = run_cli({"evostick", "design", "--mission", mission, "--budget", "7000",
+                                    "--seed", "1", "--out", evolved});
+  ASSERT_EQ(design.status, 0) << design.err;
+  EXPECT_NE(design.err.find("5 generations x 100 genomes x 10 seeds + post-evaluation of 100 "
+                            "genomes x 20 seeds (7000 runs)"),
+            std::string::npos)
+      << design.err;
+
+  // The best of 100 random genomes U(-5, 5), each evaluated on 10 seeds.
+  const sim::Mission m = sim::load_mission(mission);
+  const sim::Model model = sim::reference_model();
+  sim::Rng rng(2024, 7);
+  std::vector<evostick::Genome> genomes(100);
+  for (evostick::Genome& g : genomes) g = evostick::random_genome(rng);
+  std::vector<double> scores(genomes.size() * 10);
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  evostick::parallel_for(scores.size(), threads, [&](std::size_t t) {
+    scores[t] = sim::run(m, model, evostick::perceptron_factory(genomes[t / 10]),
+                         static_cast<std::uint32_t>(t % 10 + 1))
+                    .score;
+  });
+  std::size_t best = 0;
+  double best_mean = -1.0;
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const double mi =
+        std::accumulate(scores.begin() + static_cast<std::ptrdiff_t>(10 * i),
+                        scores.begin() + static_cast<std::ptrdiff_t>(10 * i + 10), 0.0) /
+        10.0;
+    if (mi > best_mean) {
+      best_mean = mi;
+      best = i;
+    }
+  }
+  const std::string random = genome_file("random-best.txt", genomes[best]);
+
+  // Both on the same 30 fresh seeds, through the command line.
+  auto assess = [&](const std::string& genome) {
+    const CliResult r = run_cli({"evostick", "run", "--quiet", "--mission", mission, "--genome",
+                                 genome, "--seed", "2147483648", "--runs", "30"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    const std::vector<double> v = numbers_of(r.out);
+    EXPECT_EQ(v.size(), 30u);
+    return v.empty() ? 0.0 : mean(v);
+  };
+  const double evolved_mean = assess(evolved), random_mean = assess(random);
+  std::printf(
+      "evolved (budget 7000, seed 1): %.4f; best of 100 random genomes: %.4f (%.4f on "
+      "its 10 seeds)\n",
+      evolved_mean, random_mean, best_mean);
+  EXPECT_GT(evolved_mean, random_mean);
+  for (const std::string& p : {evolved, random}) std::remove(p.c_str());
+}
+
+}  // namespace
+}  // namespace automode::runner
