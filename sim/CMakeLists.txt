@@ -2,6 +2,7 @@ add_library(automode_sim
   bullet_physics.cpp
   mission.cpp
   model.cpp
+  perturbation.cpp
   planar_physics.cpp
   robot_data.cpp
   rng.cpp

@@ -14,10 +14,11 @@ struct Mission;
 class Physics {
  public:
   virtual ~Physics() = default;
-  // Sets the poses of all robots (a fresh start: velocities zero).
+  // Sets the poses of all robots (a fresh start: velocities and lagged wheel speeds zero).
   virtual void reset(std::span<const Pose> poses) = 0;
   // Advances one tick of Model::control_step seconds with the given wheel speeds (m/s,
-  // already noisy); writes the new poses.
+  // already noisy); writes the new poses. With Model::motor_lag > 0 the engine's own wheel
+  // speeds follow these per substep (v += (v_cmd - v) dt / motor_lag); reset() zeroes them.
   virtual void step(std::span<const Wheels> wheels, std::span<Pose> poses) = 0;
 };
 

@@ -1,6 +1,7 @@
 // The planar engine: differential-drive kinematics for disc robots, then position-based
 // resolution of overlaps (robot-wall: project out along the wall normal; robot-robot:
 // push both apart along the centre line, half each).
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -28,19 +29,28 @@ class PlanarPhysics final : public Physics {
     grid_.configure(extent + model.radius, std::max(4.0 * model.radius, 0.1), robots);
   }
 
-  void reset(std::span<const Pose>) override {}
+  void reset(std::span<const Pose> poses) override { actual_.assign(poses.size(), Wheels{}); }
 
   void step(std::span<const Wheels> wheels, std::span<Pose> poses) override {
     const int substeps = model_.planar_substeps;
     const double dt = model_.control_step / substeps;
     const std::size_t n = poses.size();
+    const bool lag = model_.motor_lag > 0.0;
+    const double follow = lag ? std::min(1.0, dt / model_.motor_lag) : 1.0;
+    if (lag && actual_.size() != n) actual_.assign(n, Wheels{});
     // The linear motion follows the heading at the start of the tick (as dynamics2d).
     for (int s = 0; s < substeps; ++s) {
       for (std::size_t i = 0; i < n; ++i) {
         Pose& p = poses[i];
         if (s == 0) heading0_[i] = p.theta;
-        const double v = 0.5 * (wheels[i].left + wheels[i].right);
-        const double w = (wheels[i].right - wheels[i].left) / model_.wheel_separation;
+        const Wheels* ws = &wheels[i];
+        if (lag) {  // first-order motor lag, per substep
+          actual_[i].left += (wheels[i].left - actual_[i].left) * follow;
+          actual_[i].right += (wheels[i].right - actual_[i].right) * follow;
+          ws = &actual_[i];
+        }
+        const double v = 0.5 * (ws->left + ws->right);
+        const double w = (ws->right - ws->left) / model_.wheel_separation;
         p.x += v * std::cos(heading0_[i]) * dt;
         p.y += v * std::sin(heading0_[i]) * dt;
         p.theta = wrap_signed(p.theta + w * dt);
@@ -133,6 +143,7 @@ class PlanarPhysics final : public Physics {
   const Model& model_;
   Grid grid_;
   std::vector<double> heading0_;
+  std::vector<Wheels> actual_;  // wheel speeds under motor lag (Model::motor_lag > 0)
 };
 
 }  // namespace

@@ -15,7 +15,12 @@ std::string TomlReader::key_path(std::string_view key) const {
 }
 
 void TomlReader::fail(std::string_view key, const std::string& problem) const {
-  throw Error(file_ + ": " + key_path(key) + ": " + problem);
+  // Through an inherit chain, the key may have been written by another file than file_.
+  std::string file = file_;
+  if (const toml::node* n = table_->at_path(key).node()) {
+    if (const auto& src = n->source().path; src && !src->empty()) file = *src;
+  }
+  throw Error(file + ": " + key_path(key) + ": " + problem);
 }
 
 bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
@@ -87,6 +92,12 @@ long long TomlReader::integer(std::string_view key, long long fallback) {
   return has(key) ? integer(key) : (node(key), fallback);
 }
 
+bool TomlReader::boolean(std::string_view key) {
+  auto b = require(key).as_boolean();
+  if (!b) fail(key, "must be true or false");
+  return b->get();
+}
+
 bool TomlReader::boolean(std::string_view key, bool fallback) {
   if (!has(key)) return (node(key), fallback);
   auto b = require(key).as_boolean();
@@ -112,6 +123,25 @@ std::vector<double> TomlReader::numbers(std::string_view key) {
     double v = 0.0;
     if (!as_number(el, v) || !std::isfinite(v)) fail(key, "must be an array of numbers");
     out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> TomlReader::rows(std::string_view key, std::size_t width) {
+  const std::string shape = "must be an array of arrays of " + std::to_string(width) + " numbers";
+  auto arr = require(key).as_array();
+  if (!arr) fail(key, shape);
+  std::vector<std::vector<double>> out;
+  for (const auto& row : *arr) {
+    auto r = row.as_array();
+    if (!r || r->size() != width) fail(key, shape);
+    std::vector<double> values;
+    for (const auto& el : *r) {
+      double v = 0.0;
+      if (!as_number(el, v) || !std::isfinite(v)) fail(key, shape);
+      values.push_back(v);
+    }
+    out.push_back(std::move(values));
   }
   return out;
 }
@@ -154,6 +184,53 @@ toml::table parse_toml_file(const std::string& path) {
     throw Error(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
                 ": " + std::string(e.description()));
   }
+}
+
+namespace {
+
+// Lays `over` onto `base`: tables merge key by key, anything else replaces. Nodes are moved,
+// so each keeps the source (file) it was parsed from.
+void merge_into(toml::table& base, toml::table& over) {
+  for (auto&& [key, value] : over) {
+    toml::node* mine = base.get(key.str());
+    if (mine != nullptr && mine->is_table() && value.is_table()) {
+      merge_into(*mine->as_table(), *value.as_table());
+    } else {
+      base.insert_or_assign(key.str(), std::move(value));
+    }
+  }
+}
+
+toml::table parse_inheriting(const std::string& path, std::vector<std::string>& chain) {
+  toml::table own = parse_toml_file(path);
+  const toml::node* inherit = own.get("inherit");
+  if (inherit == nullptr) return own;
+  TomlReader r(path, own);
+  const auto* name = inherit->as_string();
+  if (name == nullptr) r.fail("inherit", "must be a string (a path relative to this file)");
+  namespace fs = std::filesystem;
+  const fs::path base_path = fs::path(path).parent_path() / name->get();
+  std::error_code ec;
+  if (!fs::is_regular_file(base_path, ec))
+    r.fail("inherit", "cannot open \"" + base_path.string() + "\"");
+  const std::string canonical = fs::weakly_canonical(base_path, ec).string();
+  for (const std::string& seen : chain) {
+    if (seen == canonical)
+      r.fail("inherit", "inherits itself through \"" + base_path.string() + "\"");
+  }
+  chain.push_back(canonical);
+  toml::table base = parse_inheriting(base_path.string(), chain);
+  own.erase("inherit");
+  merge_into(base, own);
+  return base;
+}
+
+}  // namespace
+
+toml::table parse_toml_file_inheriting(const std::string& path) {
+  std::error_code ec;
+  std::vector<std::string> chain{std::filesystem::weakly_canonical(path, ec).string()};
+  return parse_inheriting(path, chain);
 }
 
 }  // namespace automode::sim

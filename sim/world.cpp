@@ -57,6 +57,23 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   robot_rng_.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) robot_rng_.push_back(Rng::for_stream(seed, StreamKind::kRobot, i));
 
+  // Fixed perturbations: each robot from its own stream, so they never shift another
+  // stream's draws (and the reference model draws none).
+  perturbed_ = switches_of(model.perturbation);
+  perturbations_.assign(static_cast<std::size_t>(n), Perturbation{});
+  if (perturbed_.any()) {
+    for (int i = 0; i < n; ++i) {
+      Rng rng = Rng::for_stream(seed, StreamKind::kPerturbation, i);
+      perturbations_[static_cast<std::size_t>(i)] = draw_perturbation(model.perturbation, rng);
+    }
+  }
+  sensors_perturbed_ = perturbed_.ground_affine || perturbed_.light_affine ||
+                       perturbed_.proximity_affine || perturbed_.proximity_map;
+  wheels_perturbed_ = perturbed_.wheel_map || perturbed_.wheel_gain;
+  rab_perturbed_ = perturbed_.rab_range_map || perturbed_.rab_range_gain ||
+                   perturbed_.rab_bearing_offset || model.rab_bearing_noise > 0.0 ||
+                   model.rab_position_noise > 0.0 || model.rab_range_noise.enabled;
+
   double extent = 0.0;
   for (const Wall& w : mission.walls) extent = std::max({extent, w.a.norm(), w.b.norm()});
   // One cell covers the range-and-bearing range, so the 3 x 3 cells around a robot hold
@@ -137,6 +154,17 @@ void World::set_controllers(const ControllerFactory& factory) {
 }
 
 void World::command(int i, Wheels w) {
+  if (wheels_perturbed_) {
+    const Perturbation& pt = perturbations_[static_cast<std::size_t>(i)];
+    if (perturbed_.wheel_map) {
+      w.left = distort(w.left, pt.wheel_map[0], model_.max_wheel_speed);
+      w.right = distort(w.right, pt.wheel_map[1], model_.max_wheel_speed);
+    }
+    if (perturbed_.wheel_gain) {
+      w.left *= pt.wheel_gain[0];
+      w.right *= pt.wheel_gain[1];
+    }
+  }
   if (noise_.wheels && model_.wheel_noise > 0.0) {
     Rng& rng = robot_rng_[static_cast<std::size_t>(i)];
     w.left *= 1.0 + rng.normal(0.0, model_.wheel_noise);
@@ -187,19 +215,43 @@ void World::refresh_neighbours() {
 
 void World::route_messages() {
   Section s(profiling_, profile_.sensors);
+  // The reference's loop carries no test of the pseudo-reality features.
+  if (rab_perturbed_ || perturbed_.rab_loss_offset || !model_.rab_loss_by_distance.empty()) {
+    route<true>();
+  } else {
+    route<false>();
+  }
+}
+
+template <bool kPerturbed>
+void World::route() {
   const double range2 = model_.rab_range * model_.rab_range;
   const double r2 = model_.radius * model_.radius;
-  const bool lossy = noise_.rab_loss && model_.rab_loss > 0.0;
+  const bool by_distance = kPerturbed && !model_.rab_loss_by_distance.empty();
+  const bool reference_lossy = noise_.rab_loss && model_.rab_loss > 0.0;
   for (int i = 0; i < robot_count(); ++i) {
     auto& box = inbox_[static_cast<std::size_t>(i)];
     box.clear();
     const Pose& pi = poses_[static_cast<std::size_t>(i)];
     const auto& near = neighbours_[static_cast<std::size_t>(i)];
+    double loss = model_.rab_loss;
+    bool lossy = reference_lossy;
+    if constexpr (kPerturbed) {
+      if (perturbed_.rab_loss_offset)
+        loss = clamp01(loss + perturbations_[static_cast<std::size_t>(i)].rab_loss_offset);
+      lossy = noise_.rab_loss && (loss > 0.0 || by_distance);
+    }
     for (const Neighbour& nb : near) {
       if (nb.d2 >= range2) continue;
       // Loss is independent of line of sight: draw it first and skip the geometry of the
       // messages that are lost anyway.
-      if (lossy && medium_rng_.bernoulli(model_.rab_loss)) continue;
+      if constexpr (kPerturbed) {
+        if (lossy &&
+            medium_rng_.bernoulli(by_distance ? loss_probability(i, std::sqrt(nb.d2)) : loss))
+          continue;
+      } else {
+        if (lossy && medium_rng_.bernoulli(loss)) continue;
+      }
       // Only robots closer than the sender can stand between it and the receiver.
       bool blocked = false;
       for (const Neighbour& k : near) {
@@ -221,10 +273,89 @@ void World::route_messages() {
         }
       }
       if (blocked) continue;
+      if constexpr (kPerturbed) {
+        if (rab_perturbed_) {
+          box.push_back(perturbed_message(i, nb));
+          continue;
+        }
+      }
       box.push_back({nb.id, 100.0 * std::sqrt(nb.d2) - model_.rab_range_offset,
                      wrap_signed(std::atan2(nb.dy, nb.dx) - pi.theta)});
     }
   }
+}
+
+double World::loss_probability(int receiver, double distance) const {
+  const auto& points = model_.rab_loss_by_distance;
+  double p = points.back()[1];
+  if (distance <= points.front()[0]) {
+    p = points.front()[1];
+  } else {
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      if (distance < points[k][0]) {
+        const auto& a = points[k - 1];
+        const auto& b = points[k];
+        p = a[1] + (b[1] - a[1]) * (distance - a[0]) / (b[0] - a[0]);
+        break;
+      }
+    }
+  }
+  if (perturbed_.rab_loss_offset)
+    p += perturbations_[static_cast<std::size_t>(receiver)].rab_loss_offset;
+  return clamp01(p);
+}
+
+namespace {
+
+// ARGoS's Interpolate (R§5.5): linear through the table's column `col`, the first and last
+// segments extended beyond the ends.
+double interpolate(const std::vector<std::array<double, 3>>& table, std::size_t col, double x) {
+  std::size_t k = 1;
+  while (k + 1 < table.size() && table[k][0] < x) ++k;
+  const auto& a = table[k - 1];
+  const auto& b = table[k];
+  return a[col] + (b[col] - a[col]) * (x - a[0]) / (b[0] - a[0]);
+}
+
+}  // namespace
+
+// The reference message, then in this order (each only when on): the sender's position
+// jitter, the empirical range noise, the receiver's range map and range gain, its bearing
+// offset and the bearing noise. Per-packet draws come from the medium's stream.
+RabMessage World::perturbed_message(int i, const Neighbour& nb) {
+  const Perturbation& pt = perturbations_[static_cast<std::size_t>(i)];
+  double x = nb.dx, y = nb.dy, distance = 0.0;
+  if (model_.rab_position_noise > 0.0) {
+    const double length = medium_rng_.normal(0.0, model_.rab_position_noise);
+    const double inclination = medium_rng_.uniform(0.0, kPi);
+    const double azimuth = medium_rng_.uniform(0.0, 2.0 * kPi);
+    x += length * std::sin(inclination) * std::cos(azimuth);
+    y += length * std::sin(inclination) * std::sin(azimuth);
+    const double z = length * std::cos(inclination);
+    distance = std::sqrt(x * x + y * y + z * z);
+  } else {
+    distance = std::sqrt(nb.d2);
+  }
+  double range = 100.0 * distance - model_.rab_range_offset;
+  if (model_.rab_range_noise.enabled) {
+    const RangeNoiseModel& rn = model_.rab_range_noise;
+    const double mu = interpolate(rn.table, 1, range);
+    const double sigma = interpolate(rn.table, 2, range);
+    const double power = std::exp(medium_rng_.normal(mu, sigma));
+    range = std::max(std::exp(rn.a + rn.b * power), 0.0);
+  }
+  if (perturbed_.rab_range_map) range = distort(range, pt.rab_range_map, 100.0);
+  if (perturbed_.rab_range_gain) range *= pt.rab_range_gain;
+  double bearing = std::atan2(y, x) - poses_[static_cast<std::size_t>(i)].theta;
+  if (perturbed_.rab_bearing_offset) bearing += pt.rab_bearing_offset;
+  if (model_.rab_bearing_noise > 0.0) {
+    double noise = 0.0;
+    do {
+      noise = medium_rng_.normal(0.0, model_.rab_bearing_noise);
+    } while (std::abs(noise) > model_.rab_bearing_noise_limit);
+    bearing += noise;
+  }
+  return {nb.id, range, wrap_signed(bearing)};
 }
 
 // The arena is a convex polygon and the robots are inside: a ray from inside leaves it
@@ -325,20 +456,42 @@ bool World::light_blocked(int i, const Eigen::Vector3d& light) const {
 
 void World::sense(int i, Readings& out) {
   Section s(profiling_, profile_.sensors);
+  // The reference's loops carry no test of the pseudo-reality features.
+  if (sensors_perturbed_) {
+    sense_robot<true>(i, out);
+  } else {
+    sense_robot<false>(i, out);
+  }
+}
+
+// Gains and offsets act on the noisy reading before clamping (SPEC §10): with kPerturbed,
+// v = clamp(gain v + offset) where the reference has v = clamp(v).
+template <bool kPerturbed>
+void World::sense_robot(int i, Readings& out) {
   const Pose& pi = poses_[static_cast<std::size_t>(i)];
   Rng& rng = robot_rng_[static_cast<std::size_t>(i)];
+  const Perturbation& pt = perturbations_[static_cast<std::size_t>(i)];
   const Vec2 p(pi.x, pi.y);
   const double c = std::cos(pi.theta), sn = std::sin(pi.theta);
+  auto bias = [](bool on, double v, double gain, double offset) {
+    return on ? gain * v + offset : v;
+  };
 
   // Sensors update in ARGoS's alphabetical order (ground, light, proximity): only the
   // order of the noise draws depends on it.
-  for (int k = 0; k < 3; ++k) {
-    const Vec2& o = model_.ground_offsets[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec2& o = model_.ground_offsets[k];
     const Vec2 q(p.x() + c * o.x() - sn * o.y(), p.y() + sn * o.x() + c * o.y());
     double v = mission_.floor_at(q);
-    if (noise_.ground && model_.ground_noise > 0.0)
-      v = clamp01(v + rng.uniform(-model_.ground_noise, model_.ground_noise));
-    out.ground[static_cast<std::size_t>(k)] = v;
+    if constexpr (kPerturbed) {
+      if (noise_.ground && model_.ground_noise > 0.0)
+        v += rng.uniform(-model_.ground_noise, model_.ground_noise);
+      v = clamp01(bias(perturbed_.ground_affine, v, pt.ground_gain[k], pt.ground_offset[k]));
+    } else {
+      if (noise_.ground && model_.ground_noise > 0.0)
+        v = clamp01(v + rng.uniform(-model_.ground_noise, model_.ground_noise));
+    }
+    out.ground[k] = v;
   }
 
   out.light.fill(0.0);
@@ -355,9 +508,12 @@ void World::sense(int i, Readings& out) {
       if (diff < kPi / 2.0) out.light[k] += base * (1.0 - 2.0 * diff / kPi);
     }
   }
-  for (double& v : out.light) {
+  for (std::size_t k = 0; k < 8; ++k) {
+    double& v = out.light[k];
     if (noise_.light && model_.light_noise > 0.0)
       v += rng.uniform(-model_.light_noise, model_.light_noise);
+    if constexpr (kPerturbed)
+      v = bias(perturbed_.light_affine, v, pt.light_gain[k], pt.light_offset[k]);
     v = clamp01(v);
   }
 
@@ -367,8 +523,17 @@ void World::sense(int i, Readings& out) {
     const Vec2 dir(c * rd.x() - sn * rd.y(), sn * rd.x() + c * rd.y());
     const Vec2 origin = p + model_.prox_ring_radius * dir;
     double v = proximity_ray(origin, dir);
-    if (noise_.proximity && model_.prox_noise > 0.0)
-      v = clamp01(v + rng.uniform(-model_.prox_noise, model_.prox_noise));
+    if constexpr (kPerturbed) {
+      // The map distorts the sensor's response, so it comes before the noise.
+      if (perturbed_.proximity_map) v = distort(v, pt.proximity_map[k], 1.0);
+      if (noise_.proximity && model_.prox_noise > 0.0)
+        v += rng.uniform(-model_.prox_noise, model_.prox_noise);
+      v = clamp01(
+          bias(perturbed_.proximity_affine, v, pt.proximity_gain[k], pt.proximity_offset[k]));
+    } else {
+      if (noise_.proximity && model_.prox_noise > 0.0)
+        v = clamp01(v + rng.uniform(-model_.prox_noise, model_.prox_noise));
+    }
     out.proximity[k] = v;
   }
 

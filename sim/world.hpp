@@ -11,13 +11,16 @@
 #include "sim/grid.hpp"
 #include "sim/mission.hpp"
 #include "sim/model.hpp"
+#include "sim/perturbation.hpp"
 #include "sim/physics.hpp"
 #include "sim/readings.hpp"
 #include "sim/rng.hpp"
 
 namespace automode::sim {
 
-// Switches for tests: turn the noise of single devices off.
+// Switches for tests: turn the noise of single devices off. `rab_loss` covers every loss
+// (constant, by distance, per-robot offsets); the other pseudo-reality features are model
+// keys (Model, Model::perturbation) and are not switched here.
 struct Noise {
   bool wheels = true;
   bool proximity = true;
@@ -33,8 +36,9 @@ struct Profile {
 
 class World {
  public:
-  // Places the robots (uniform in the mission's disc, redrawn on overlap); throws Error if
-  // a robot cannot be placed. `mission` and `model` must outlive the world.
+  // Places the robots (uniform in the mission's disc, redrawn on overlap) and draws each
+  // robot's fixed perturbations (Model::perturbation, nothing for the reference model);
+  // throws Error if a robot cannot be placed. `mission` and `model` must outlive the world.
   World(const Mission& mission, const Model& model, std::uint32_t seed, Noise noise = {});
   ~World();
   World(const World&) = delete;
@@ -60,8 +64,11 @@ class World {
 
   // Sensor readings of robot i at the current poses (draws its noise); for tests.
   void sense(int i, Readings& out);
-  // The wheel speeds that act on the next tick (already noisy).
+  // Sets the wheel speeds that act on the next tick from the controller's command: the
+  // robot's wheel distortion maps, then its wheel gains, then the wheel noise.
   void command(int i, Wheels commanded);
+  // The speeds set by the last command (m/s), as the physics engine receives them.
+  Wheels wheels(int i) const { return wheels_[static_cast<std::size_t>(i)]; }
   // Range-and-bearing routing on the current poses (draws the medium's losses).
   void route_messages();
   const std::vector<RabMessage>& messages_of(int i) const { return inbox_[i]; }
@@ -77,6 +84,10 @@ class World {
   const Mission& mission() const { return mission_; }
   const Model& model() const { return model_; }
   Rng& robot_rng(int i) { return robot_rng_[static_cast<std::size_t>(i)]; }
+  // Robot i's fixed perturbations of this run (the identity for the reference model).
+  const Perturbation& perturbation(int i) const {
+    return perturbations_[static_cast<std::size_t>(i)];
+  }
 
  private:
   void place_robots(Rng& rng);
@@ -86,6 +97,13 @@ class World {
   std::optional<double> arena_exit(const Vec2& origin, const Vec2& dir, int wall) const;
   void gather_near(int i);
   void refresh_neighbours();
+  struct Neighbour;
+  double loss_probability(int receiver, double distance) const;
+  RabMessage perturbed_message(int receiver, const Neighbour& sender);
+  template <bool kPerturbed>
+  void sense_robot(int i, Readings& out);
+  template <bool kPerturbed>
+  void route();
 
   const Mission& mission_;
   const Model& model_;
@@ -101,9 +119,16 @@ class World {
   double neighbour_reach_ = 0.0;
   std::vector<Rng> robot_rng_;
   Rng medium_rng_;
+  std::vector<Perturbation> perturbations_;  // per robot, drawn at construction
+  PerturbationSwitches perturbed_;
+  bool sensors_perturbed_ = false;  // some sensor gain, offset or map is on
+  bool wheels_perturbed_ = false;   // some wheel gain or map is on
+  // Some range-and-bearing feature beyond the reference is on (per-packet noise, per-robot
+  // range or bearing perturbation): messages take the slower path.
+  bool rab_perturbed_ = false;
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<std::vector<RabMessage>> inbox_;
-  struct Neighbour {
+  struct Neighbour {  // declared above
     int id;
     double dx, dy, d2;  // position relative to the receiver, squared distance
   };

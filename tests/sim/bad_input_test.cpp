@@ -111,6 +111,48 @@ const Case kCases[] = {
     {"ModelWrongType", Load::kModel, kModel, "control_step = 0.1", "control_step = [0.1]",
      "control_step", "must be a number"},
     {"ModelSyntaxError", Load::kModel, kModel, "[body]", "[body", "", "", true},
+    // Pseudo-reality keys (SPEC §10).
+    {"GainRangeReversed", Load::kModel, kModel, "wheel_gain_left = [1.0, 1.0]",
+     "wheel_gain_left = [1.1, 0.9]", "perturbation.wheel_gain_left", "lo <= hi"},
+    {"GainOfOneNumber", Load::kModel, kModel, "proximity_gain = [1.0, 1.0]",
+     "proximity_gain = [1.0]", "perturbation.proximity_gain", "array of 2 numbers"},
+    {"OffsetBeyondOne", Load::kModel, kModel, "ground_offset = [0.0, 0.0]",
+     "ground_offset = [0.0, 1.5]", "perturbation.ground_offset", "must lie within"},
+    {"UnknownPerturbationKey", Load::kModel, kModel, "rab_loss_offset = [0.0, 0.0]",
+     "rab_loss_offset = [0.0, 0.0]\nwheel_gain = [1.0, 1.0]", "perturbation.wheel_gain",
+     "unknown key"},
+    {"BadDistortionShape", Load::kModel, kModel,
+     "wheel_distortion = { shape = \"none\"", "wheel_distortion = { shape = \"wavy\"",
+     "perturbation.wheel_distortion.shape", "\"wavy\""},
+    {"BadDistortionFactor", Load::kModel, kModel,
+     "rab_range_distortion = { shape = \"none\", alpha = 0.0, factor = \"fixed\"",
+     "rab_range_distortion = { shape = \"none\", alpha = 0.0, factor = \"shared\"",
+     "perturbation.rab_range_distortion.factor", "\"shared\""},
+    {"DistortionAlphaAboveOne", Load::kModel, kModel,
+     "proximity_distortion = { shape = \"none\", alpha = 0.0",
+     "proximity_distortion = { shape = \"convex\", alpha = 1.5",
+     "perturbation.proximity_distortion.alpha", "must be in [0, 1]"},
+    {"MissingPerturbationKey", Load::kModel, kModel, "light_gain = [1.0, 1.0]\n", "",
+     "perturbation.light_gain", "missing"},
+    {"NegativeMotorLag", Load::kModel, kModel, "motor_lag = 0.0", "motor_lag = -0.1",
+     "wheels.motor_lag", "must be >= 0"},
+    {"RobotFrictionWord", Load::kModel, kModel, "robot_friction = \"product\"",
+     "robot_friction = \"sum\"", "bullet.robot_friction", "\"product\" or a number"},
+    {"LossByDistanceBackwards", Load::kModel, kModel, "loss_by_distance = []",
+     "loss_by_distance = [[0.5, 0.9], [0.1, 0.8]]", "range_and_bearing.loss_by_distance",
+     "distances must increase"},
+    {"LossByDistanceOfSingles", Load::kModel, kModel, "loss_by_distance = []",
+     "loss_by_distance = [0.8, 0.9]", "range_and_bearing.loss_by_distance",
+     "arrays of 2 numbers"},
+    {"ZeroBearingNoiseLimit", Load::kModel, kModel, "bearing_noise_limit_deg = 180.0",
+     "bearing_noise_limit_deg = 0.0", "range_and_bearing.bearing_noise_limit_deg",
+     "must be > 0"},
+    {"RangeNoiseNotABoolean", Load::kModel, kModel, "enabled = false", "enabled = 0",
+     "range_and_bearing.empirical_range_noise.enabled", "true or false"},
+    {"InheritNotAString", Load::kModel, kModel, "control_step = 0.1", "inherit = 1\ncontrol_step = 0.1",
+     "inherit", "must be a string"},
+    {"InheritMissingFile", Load::kModel, kModel, "control_step = 0.1",
+     "inherit = \"no-such-model.toml\"\ncontrol_step = 0.1", "inherit", "cannot open"},
 };
 
 std::string read_text(const std::string& path) {
@@ -198,6 +240,12 @@ TEST(GoodInput, RepositoryFilesLoad) {
     EXPECT_NO_THROW(load_mission(testing::mission_path(name))) << name;
   }
   EXPECT_NO_THROW(load_model(reference_model_path()));
+  for (const char* name :
+       {"pr1-noise", "pr2-distortions", "pr3-biases", "pr4-physics", "pr5-rab"}) {
+    EXPECT_NO_THROW(load_model(
+        testing::source_path(std::string("sim/models/pseudo-reality/") + name + ".toml")))
+        << name;
+  }
 }
 
 }  // namespace
