@@ -12,6 +12,8 @@ add_library(automode_race
   iterated_race.cpp
   process_evaluator.cpp
   journal.cpp
+  progress.cpp
+  r_print.cpp
 )
 target_include_directories(automode_race PUBLIC ${AUTOMODE_SOURCE_DIR})
 target_link_libraries(automode_race PUBLIC fmt::fmt Boost::boost Threads::Threads)

@@ -85,7 +85,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
                                  const std::vector<Configuration>& initial,
                                  const std::vector<std::string>& instances, Evaluator& evaluator,
                                  const IteratedRaceOptions& options,
-                                 const std::function<void(const RaceProgress&)>& on_step) {
+                                 const std::function<void(const RaceProgress&)>& on_step,
+                                 const std::function<void(const IterationRecord&)>& on_iteration) {
   if (instances.empty()) throw RaceError("no training instances");
   const Settings s = settings_of(scenario, space, options);
   const auto start = std::chrono::steady_clock::now();
@@ -255,9 +256,14 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     record.budget = budget_j;
     record.configurations = n_j;
     record.experiments = out.experiments;
+    record.experiments_used = used;
     record.soft_restart = restarted;
-    for (const Candidate* e : next) record.elites.push_back(e->id);
+    for (const Candidate* e : next) {
+      record.elites.push_back(e->id);
+      record.elite_means.push_back(store.mean(e->id));
+    }
     result.iterations.push_back(record);
+    if (on_iteration) on_iteration(record);
     if (next.empty()) {
       stop = "All configurations were rejected";
       elites.clear();

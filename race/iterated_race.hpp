@@ -54,11 +54,13 @@ struct RaceProgress {
 
 struct IterationRecord {
   int iteration = 0;
-  std::int64_t budget = 0;          // B_j
-  std::int64_t configurations = 0;  // N_j
-  std::int64_t experiments = 0;     // used by its race
+  std::int64_t budget = 0;            // B_j
+  std::int64_t configurations = 0;    // N_j
+  std::int64_t experiments = 0;       // used by its race
+  std::int64_t experiments_used = 0;  // used by the whole run at the end of this iteration
   bool soft_restart = false;
   std::vector<int> elites;          // IDs after the race, best first
+  std::vector<double> elite_means;  // each elite's mean cost over all its experiments so far
 };
 
 struct IteratedRaceResult {
@@ -79,12 +81,14 @@ RacePlan plan_race(const Scenario& scenario, const ParameterSpace& space,
                    std::size_t n_instances, const IteratedRaceOptions& options);
 
 // Runs the whole tuning. `initial` are the configurations file's rows (raced first);
-// `on_step` (optional) is called after every race step. Throws RaceError (budget too small, sampling, evaluator failures).
-IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace& space,
-                                 const Forbidden& forbidden,
-                                 const std::vector<Configuration>& initial,
-                                 const std::vector<std::string>& instances, Evaluator& evaluator,
-                                 const IteratedRaceOptions& options,
-                                 const std::function<void(const RaceProgress&)>& on_step = {});
+// `on_step` (optional) is called after every race step, `on_iteration` (optional) when an
+// iteration ends, with its record (the one also returned in `iterations`); an exception it
+// throws ends the tuning. Throws RaceError (budget too small, sampling, evaluator failures).
+IteratedRaceResult iterated_race(
+    const Scenario& scenario, const ParameterSpace& space, const Forbidden& forbidden,
+    const std::vector<Configuration>& initial, const std::vector<std::string>& instances,
+    Evaluator& evaluator, const IteratedRaceOptions& options,
+    const std::function<void(const RaceProgress&)>& on_step = {},
+    const std::function<void(const IterationRecord&)>& on_iteration = {});
 
 }  // namespace automode::race

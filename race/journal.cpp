@@ -69,8 +69,8 @@ std::string string_field(const json& record, const char* name) {
   return value.get<std::string>();
 }
 
-double cost_field(const json& record, const char* name) {
-  const json& value = field(record, name);
+// A cost (or a mean cost): a JSON number, or "Inf", "-Inf", "NaN"; `name` is for messages.
+double cost_value(const json& value, const char* name) {
   if (value.is_number()) return value.get<double>();
   if (value.is_string()) {
     const std::string text = value.get<std::string>();
@@ -79,6 +79,10 @@ double cost_field(const json& record, const char* name) {
     if (text == "NaN") return std::numeric_limits<double>::quiet_NaN();
   }
   throw RecordError{fmt::format("field '{}' must be a number, \"Inf\" or \"-Inf\"", name)};
+}
+
+double cost_field(const json& record, const char* name) {
+  return cost_value(field(record, name), name);
 }
 
 JournalHeader decode_header(const json& r) {
@@ -121,6 +125,11 @@ JournalIteration decode_iteration(const json& r) {
   for (const auto& id : elites) {
     if (!id.is_number_integer()) throw RecordError{"field 'elites' must hold integers"};
     it.elites.push_back(id.get<int>());
+  }
+  if (r.contains("elite_means")) {
+    const json& means = r["elite_means"];
+    if (!means.is_array()) throw RecordError{"field 'elite_means' must be an array"};
+    for (const auto& m : means) it.elite_means.push_back(cost_value(m, "elite_means"));
   }
   it.experiments_used = integer_field(r, "experiments_used");
   return it;
@@ -277,6 +286,55 @@ Journal parse_journal(const std::string& text, const std::string& path) {
   return journal;
 }
 
+namespace {
+
+std::string iteration_text(const JournalIteration& it) {
+  std::string elites;
+  for (std::size_t k = 0; k < it.elites.size(); ++k) {
+    if (k > 0) elites += ", ";
+    elites += std::to_string(it.elites[k]);
+    if (k < it.elite_means.size()) elites += fmt::format(" (mean {})", it.elite_means[k]);
+  }
+  return fmt::format("elites [{}] after {} experiments", elites, it.experiments_used);
+}
+
+}  // namespace
+
+void check_journal_iterations(const Journal& journal, const std::string& path) {
+  std::int64_t used = 0;
+  for (std::size_t k = 0; k < journal.iterations.size(); ++k) {
+    const JournalIteration& it = journal.iterations[k];
+    if (it.iteration != static_cast<int>(k) + 1)
+      throw RaceError(
+          fmt::format("{}: cannot resume: iteration record {} is for iteration {} (expected {})",
+                      path, k + 1, it.iteration, k + 1));
+    if (it.experiments_used < used)
+      throw RaceError(fmt::format(
+          "{}: cannot resume: iteration {} used {} experiments in all, fewer than the {} before",
+          path, it.iteration, it.experiments_used, used));
+    if (!it.elite_means.empty() && it.elite_means.size() != it.elites.size())
+      throw RaceError(fmt::format("{}: cannot resume: iteration {} has {} elites but {} means",
+                                  path, it.iteration, it.elites.size(), it.elite_means.size()));
+    used = it.experiments_used;
+  }
+}
+
+bool check_journal_iteration(const Journal& journal, const JournalIteration& now,
+                             const std::string& path) {
+  for (const JournalIteration& old : journal.iterations) {
+    if (old.iteration != now.iteration) continue;
+    // Journals without means are compared on what they have.
+    const bool same = old.elites == now.elites && old.experiments_used == now.experiments_used &&
+                      (old.elite_means.empty() || old.elite_means == now.elite_means);
+    if (same) return true;
+    throw RaceError(fmt::format(
+        "{}: the resumed run left the journal's path in iteration {}: the journal has {}, the "
+        "replay {} (is the target-runner deterministic for a given seed?)",
+        path, now.iteration, iteration_text(old), iteration_text(now)));
+  }
+  return false;
+}
+
 Journal read_journal(const std::string& path) {
   return parse_journal(read_file(path, "journal"), path);
 }
@@ -347,9 +405,12 @@ void JournalWriter::write(const JournalExperiment& e) {
 }
 
 void JournalWriter::write(const JournalIteration& it) {
+  json means = json::array();
+  for (double m : it.elite_means) means.push_back(cost_to_json(m));
   json r = {{"type", "iteration"},
             {"iteration", it.iteration},
             {"elites", it.elites},
+            {"elite_means", means},
             {"experiments_used", it.experiments_used}};
   write_line(r.dump());
 }

@@ -8,7 +8,12 @@
 //    "mode":"irace"}
 //   {"type":"experiment","configuration_id":3,"command_line":"--x 1","instance_index":2,
 //    "instance":"/abs/inst2","seed":123,"cost":0.5,"time":null,"iteration":1,"step":4}
-//   {"type":"iteration","iteration":1,"elites":[3,7],"experiments_used":120}
+//   {"type":"iteration","iteration":1,"elites":[3,7],"elite_means":[0.41,0.52],
+//    "experiments_used":120}
+//
+// An iteration record is appended as soon as its iteration ends, so the journal shows how far
+// a run got; a resumed run replays the race (the journal answers the finished experiments)
+// and checks that every iteration the journal records ends the same way again.
 //
 // A cost of +-Inf (not representable in JSON) is written as the string "Inf" / "-Inf".
 // Reading tolerates a last line cut short (a run killed mid-write: that experiment was not
@@ -59,6 +64,9 @@ struct JournalIteration {
   int iteration = 0;
   std::vector<int> elites;            // configuration IDs, best first
   std::int64_t experiments_used = 0;  // total budget used at the end of the iteration
+  std::vector<double> elite_means;    // the elites' mean costs (absent in older journals)
+
+  bool operator==(const JournalIteration&) const = default;
 };
 
 struct Journal {
@@ -76,6 +84,18 @@ JournalHeader journal_header(const Scenario& scenario, const std::string& mode);
 // setup: seed 1 in the journal, 2 now; ...").
 void check_journal_header(const JournalHeader& expected, const Journal& journal,
                           const std::string& path);
+
+// Checks the iteration records of a journal to resume: numbered 1, 2, ... in file order, the
+// budget used never decreasing, one mean per elite when means are present (RaceError
+// "FILE: ..." otherwise).
+void check_journal_iterations(const Journal& journal, const std::string& path);
+// Compares the record of an iteration that has just ended again in a resumed run with the
+// journal's: true when the journal holds it and agrees (nothing to write), false when the
+// journal has no record of that iteration (the run was interrupted in it: append it), and
+// RaceError naming both when they differ (a target that is not deterministic, or a journal
+// of another run). Means are compared exactly: the same costs give the same means.
+bool check_journal_iteration(const Journal& journal, const JournalIteration& now,
+                             const std::string& path);
 
 // Reads a journal file (RaceError when it cannot be opened or a line is malformed).
 Journal read_journal(const std::string& path);

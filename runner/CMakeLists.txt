@@ -3,7 +3,8 @@ target_link_libraries(automode_runner_lib PUBLIC automode_grammar PRIVATE fmt::f
 # EvoStick's end-to-end tests (tests/runner/evostick_cli_test.cpp) also simulate genomes in-process.
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)
 
-add_executable(automode main.cpp race_command.cpp builtin_evaluator.cpp evostick_command.cpp)
+add_executable(automode main.cpp cli_support.cpp race_command.cpp builtin_evaluator.cpp
+               evostick_command.cpp)
 target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar automode_race automode_evostick
                       nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
 target_compile_definitions(automode PRIVATE AUTOMODE_VERSION="${PROJECT_VERSION}"

@@ -1,7 +1,6 @@
 #include "runner/evostick_command.hpp"
 
 #include <fmt/format.h>
-#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -22,6 +21,8 @@
 #include "evostick/genome.hpp"
 #include "evostick/irace_parameters.hpp"
 #include "evostick/perceptron.hpp"
+#include "race/progress.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/numbers.hpp"
 #include "sim/error.hpp"
@@ -32,6 +33,7 @@ namespace automode::runner {
 namespace {
 
 using Args = std::vector<std::string>;
+using race::duration_text;
 
 constexpr const char* kUsage =
     "Usage: automode evostick <command> [options]\n"
@@ -51,82 +53,6 @@ constexpr const char* kUsage =
     "1 right) and input i (0-7 proximity, 8-15 light, 16-18 ground, 19 neighbours, 20-23\n"
     "attraction projections, 24 bias).\n"
     "Run 'automode evostick <command> --help' for the options of a command.\n";
-
-// --- Helpers shared in spirit with runner/main.cpp (whose copies are file-local there).
-
-// Parses CLI11 options; returns false when help was printed.
-bool parse_cli(CLI::App& app, Args args) {
-  std::reverse(args.begin(), args.end());
-  try {
-    app.parse(args);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return false;
-  } catch (const CLI::ParseError& e) {
-    throw Error(fmt::format("{}: {}", app.get_name(), e.what()));
-  }
-  return true;
-}
-
-// The summary line of `automode run --runs K`: n, mean, sd, min, median, max.
-std::string summary_line(std::vector<double> v) {
-  const double n = static_cast<double>(v.size());
-  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
-  double ss = 0.0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  const double sd = v.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  const double median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-  return fmt::format("n {} mean {} sd {} min {} median {} max {}\n", v.size(), format_number(mean),
-                     format_number(sd), format_number(v.front()), format_number(median),
-                     format_number(v.back()));
-}
-
-bool is_bare_number(const std::string& s) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && s.rfind("--", 0) != 0;
-}
-
-std::string duration_text(double seconds) {
-  if (!std::isfinite(seconds)) return "?";
-  if (seconds < 60) return fmt::format("{:.1f}s", seconds);
-  if (seconds < 3600)
-    return fmt::format("{}m{:02}s", static_cast<int>(seconds) / 60, static_cast<int>(seconds) % 60);
-  return fmt::format("{}h{:02}m", static_cast<int>(seconds) / 3600,
-                     (static_cast<int>(seconds) % 3600) / 60);
-}
-
-// The first SIGINT raises this; the evaluations stop between runs and the design ends with
-// the best genome so far in its file.
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_evostick_sigint(int) { g_stop.store(true); }
-
-// Installs the handler for the command's lifetime; SA_RESETHAND makes a second Ctrl-C kill.
-class SigintGuard {
- public:
-  SigintGuard() {
-    g_stop.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_evostick_sigint;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    installed_ = ::sigaction(SIGINT, &sa, &old_) == 0;
-  }
-  ~SigintGuard() {
-    if (installed_) ::sigaction(SIGINT, &old_, nullptr);
-  }
-  SigintGuard(const SigintGuard&) = delete;
-  SigintGuard& operator=(const SigintGuard&) = delete;
-
- private:
-  struct sigaction old_ {};
-  bool installed_ = false;
-};
 
 // --- design
 
@@ -196,7 +122,7 @@ int cmd_design(const Args& args) {
   settings.budget = budget;
   settings.seed = seed;
   settings.threads = threads;
-  settings.stop = &g_stop;
+  settings.stop = &SigintGuard::stop_flag();
   evostick::Evolution evolution(settings, [&](const evostick::Genome& g, std::uint32_t s) {
     return sim::run(mission, model, evostick::perceptron_factory(g), s).score;
   });

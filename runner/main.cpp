@@ -16,6 +16,7 @@
 #include "grammar/codec.hpp"
 #include "grammar/irace_parameters.hpp"
 #include "race/error.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/evostick_command.hpp"
 #include "runner/numbers.hpp"
@@ -55,20 +56,6 @@ std::pair<Args, Args> split_fsm(const Args& args) {
   return {Args(args.begin(), it), Args(it + 1, args.end())};
 }
 
-// Parses CLI11 options; returns false when help was printed.
-bool parse_cli(CLI::App& app, Args args) {
-  std::reverse(args.begin(), args.end());
-  try {
-    app.parse(args);
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return false;
-  } catch (const CLI::ParseError& e) {
-    throw Error(fmt::format("{}: {}", app.get_name(), e.what()));
-  }
-  return true;
-}
-
 struct Summary {
   double mean, sd, min, median, max;
 };
@@ -86,20 +73,6 @@ Summary summarise(std::vector<double> v) {
   const std::size_t m = v.size() / 2;
   s.median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
   return s;
-}
-
-// Writes `content` to `path` through a temporary file, so no half-written file is left.
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("{}: cannot write file", path));
-    out << content;
-    if (!out.flush()) throw Error(fmt::format("{}: cannot write file", path));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("{}: cannot write file ({})", path, ec.message()));
 }
 
 std::string trace_csv(const std::vector<std::vector<sim::Pose>>& trace) {
@@ -152,22 +125,8 @@ int cmd_run(const Args& all) {
     std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
     std::fflush(stdout);
   }
-  if (runs > 1) {
-    const Summary s = summarise(scores);
-    std::fputs(fmt::format("n {} mean {} sd {} min {} median {} max {}\n", runs,
-                           format_number(s.mean), format_number(s.sd), format_number(s.min),
-                           format_number(s.median), format_number(s.max))
-                   .c_str(),
-               stderr);
-  }
+  if (runs > 1) std::fputs(summary_line(scores).c_str(), stderr);
   return 0;
-}
-
-bool is_bare_number(const std::string& s) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && s.rfind("--", 0) != 0;
 }
 
 int cmd_target_runner(const Args& args) {

@@ -1,13 +1,12 @@
 #include "runner/race_command.hpp"
 
 #include <fmt/format.h>
-#include <signal.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -20,11 +19,13 @@
 #include "race/iterated_race.hpp"
 #include "race/journal.hpp"
 #include "race/parameters.hpp"
+#include "race/process_evaluator.hpp"
+#include "race/progress.hpp"
+#include "race/r_print.hpp"
 #include "race/scenario.hpp"
 #include "runner/builtin_evaluator.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/numbers.hpp"
-
-#include "race/process_evaluator.hpp"
 
 namespace automode::runner {
 namespace {
@@ -34,8 +35,9 @@ constexpr const char* kHelp =
     "\n"
     "Tunes the parameters of an irace 3.5 scenario with irace's iterated race, or with\n"
     "AutoMoDe-Vanilla's F-Race (one race of B/6 uniformly sampled candidates).\n"
-    "Prints the plan and a progress line per race step on stderr, and irace's\n"
-    "\"# Best configurations as commandlines\" on stdout.\n"
+    "Prints the plan, a progress line per race step (with the ETA) and a line per iteration\n"
+    "on stderr, and irace's final \"# Best configurations\" table and \"# Best configurations\n"
+    "as commandlines\" on stdout.\n"
     "\n"
     "Options:\n"
     "  --scenario FILE         irace scenario file (required)\n"
@@ -47,11 +49,12 @@ constexpr const char* kHelp =
     "  --no-cap                lift irace's cap of 1024 configurations per iteration\n"
     "  --verbose               print irace's race table (one row per step) on stderr\n"
     "  --summary FILE.json     write a JSON summary (elites, mean costs, stop reason, budget)\n"
-    "  --journal FILE.jsonl    record every finished experiment (and the iterations) in a new\n"
-    "                          journal, so an interrupted run can be resumed\n"
+    "  --journal FILE.jsonl    record every finished experiment (and each iteration as it\n"
+    "                          ends) in a new journal, so an interrupted run can be resumed\n"
     "  --resume FILE.jsonl     continue the run of that journal: give the same --scenario and\n"
     "                          overrides (--parallel and --evaluator may change); experiments\n"
-    "                          in the journal are not run again, new ones are appended\n"
+    "                          in the journal are not run again, new ones are appended;\n"
+    "                          the iterations the journal records must end the same again\n"
     "  --timeout SECONDS       process evaluator: kill a target-runner call after this long\n"
     "\n"
     "Ctrl-C stops the race cleanly (exit status 130): finished experiments stay in the\n"
@@ -62,28 +65,8 @@ constexpr const char* kHelp =
     "--min-survival N, --num-configurations N, --elitist 0|1, --test-type T, --digits N, ...\n"
     "(--opt value or --opt=value).\n";
 
-// Writes `content` to `path` through a temporary file, so no half-written file is left.
-void write_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw race::RaceError(fmt::format("{}: cannot write file", path));
-    out << content;
-    if (!out.flush()) throw race::RaceError(fmt::format("{}: cannot write file", path));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw race::RaceError(fmt::format("{}: cannot write file ({})", path, ec.message()));
-}
 
-std::string duration_text(double seconds) {
-  if (!std::isfinite(seconds)) return "?";
-  if (seconds < 60) return fmt::format("{:.1f}s", seconds);
-  if (seconds < 3600) return fmt::format("{}m{:02}s", static_cast<int>(seconds) / 60,
-                                         static_cast<int>(seconds) % 60);
-  return fmt::format("{}h{:02}m", static_cast<int>(seconds) / 3600,
-                     (static_cast<int>(seconds) % 3600) / 60);
-}
+using race::duration_text;
 
 struct Options {
   std::string scenario, mode, evaluator, summary, journal, resume;
@@ -149,34 +132,6 @@ std::string extra(const race::Scenario& s, const std::string& name) {
   auto it = s.extras.find(name);
   return it == s.extras.end() ? std::string() : it->second;
 }
-
-// The first SIGINT raises this; the evaluators check it and the race stops cleanly.
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_sigint(int) { g_stop.store(true); }
-
-// Installs the handler for the command's lifetime; SA_RESETHAND makes a second Ctrl-C kill.
-class SigintGuard {
- public:
-  SigintGuard() {
-    g_stop.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_sigint;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    installed_ = ::sigaction(SIGINT, &sa, &old_) == 0;
-  }
-  ~SigintGuard() {
-    if (installed_) ::sigaction(SIGINT, &old_, nullptr);
-  }
-  SigintGuard(const SigintGuard&) = delete;
-  SigintGuard& operator=(const SigintGuard&) = delete;
-
- private:
-  struct sigaction old_ {};
-  bool installed_ = false;
-};
 
 // A fingerprint of what shapes the race besides the header's own fields: the instances and
 // the race settings (not --parallel, not the evaluator: they do not change results).
@@ -280,6 +235,7 @@ int cmd_race(const std::vector<std::string>& args) {
     journal = race::read_journal(o.resume);
     if (!scenario.seed && journal->header && journal->header->seed)
       scenario.seed = journal->header->seed;
+    race::check_journal_iterations(*journal, o.resume);
   }
   options.seed = scenario.seed ? static_cast<std::uint64_t>(*scenario.seed)
                                : static_cast<std::uint64_t>(std::random_device{}() & 0x7fffffff);
@@ -310,12 +266,12 @@ int cmd_race(const std::vector<std::string>& args) {
   const int threads = std::max(1, scenario.parallel);
   if (evaluator_name == "builtin") {
     auto builtin = std::make_unique<BuiltinEvaluator>(threads);
-    builtin->set_stop_flag(&g_stop);
+    builtin->set_stop_flag(&SigintGuard::stop_flag());
     evaluator = std::move(builtin);
   } else {
     auto process =
         std::make_unique<race::ProcessEvaluator>(race::process_options(scenario, o.timeout));
-    process->set_stop_flag(&g_stop);
+    process->set_stop_flag(&SigintGuard::stop_flag());
     evaluator = std::move(process);
   }
   std::unique_ptr<race::JournalEvaluator> journaled;
@@ -345,14 +301,28 @@ int cmd_race(const std::vector<std::string>& args) {
                   plan.mode == race::Mode::kFRace ? " (B/6, no cap)" : "")
           .c_str(),
       stderr);
+  if (journal) {
+    std::string done = "none";
+    if (!journal->iterations.empty()) {
+      const race::JournalIteration& last = journal->iterations.back();
+      done = fmt::format("1-{} (after {} experiments)", last.iteration, last.experiments_used);
+    }
+    std::fputs(fmt::format("# resume: {} finished experiments in {}; finished iterations: {}; "
+                           "replaying the race\n",
+                           journal->experiments.size(), o.resume, done)
+                   .c_str(),
+               stderr);
+  }
   if (o.verbose)
     std::fputs("# iteration step marker  alive  best  best-mean  experiments  elapsed\n", stderr);
 
+  int current_iteration = 1;
   auto on_step = [&](const race::RaceProgress& p) {
+    current_iteration = p.iteration;
     if (journaled) journaled->set_position(p.iteration, p.step.step + 1);
-    const double eta = p.used > 0 ? p.elapsed * static_cast<double>(p.budget - p.used) /
-                                        static_cast<double>(p.used)
-                                  : NAN;
+    // Experiments answered from a journal take no time: the pace is that of those run.
+    const std::int64_t run = journaled ? static_cast<std::int64_t>(journaled->run()) : p.used;
+    const double eta = race::eta_seconds(p.elapsed, run, p.budget - p.used);
     if (o.verbose)
       std::fputs(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|\n", p.iteration,
                              p.step.step, p.step.marker, p.step.alive, p.step.best_id,
@@ -368,17 +338,41 @@ int cmd_race(const std::vector<std::string>& args) {
                    .c_str(),
                stderr);
   };
+  // Each iteration's record goes to the journal as the iteration ends; a resumed run checks
+  // the records the journal already holds instead.
+  std::size_t iterations_confirmed = 0;
+  auto on_iteration = [&](const race::IterationRecord& r) {
+    current_iteration = r.iteration + 1;
+    if (journaled) journaled->set_position(r.iteration + 1, 1);
+    std::string elites;
+    for (std::size_t k = 0; k < r.elites.size(); ++k)
+      elites += fmt::format("{}{} ({})", k == 0 ? "" : ", ", r.elites[k],
+                            format_number(r.elite_means[k]));
+    std::fputs(fmt::format("# iteration {} ended: {} configurations, {} experiments (budget {}), "
+                           "used {}/{}; elites {}\n",
+                           r.iteration, r.configurations, r.experiments, r.budget,
+                           r.experiments_used, plan.budget, elites.empty() ? "none" : elites)
+                   .c_str(),
+               stderr);
+    if (!writer) return;
+    const race::JournalIteration record{r.iteration, r.elites, r.experiments_used, r.elite_means};
+    if (journal && race::check_journal_iteration(*journal, record, journal_path)) {
+      ++iterations_confirmed;
+      return;
+    }
+    writer->write(record);
+  };
   race::IteratedRaceResult result;
   try {
     result = race::iterated_race(scenario, space, forbidden, initial, instances, used_evaluator,
-                                 options, on_step);
+                                 options, on_step, on_iteration);
   } catch (const std::exception&) {
-    if (!g_stop.load()) throw;
+    if (!SigintGuard::stop_flag().load()) throw;
     std::fflush(stdout);
     if (journaled)
-      std::fputs(fmt::format("automode race: interrupted; {} finished experiments are in {}; "
-                             "resume with: {}\n",
-                             journal_count(*journaled, journal), journal_path,
+      std::fputs(fmt::format("automode race: interrupted in iteration {}; {} finished experiments "
+                             "are in {}; resume with: {}\n",
+                             current_iteration, journal_count(*journaled, journal), journal_path,
                              resume_command(args, journal_path))
                      .c_str(),
                  stderr);
@@ -391,19 +385,20 @@ int cmd_race(const std::vector<std::string>& args) {
   if (journaled) {
     from_journal = journaled->answered_from_journal();
     run_now = journaled->run();
-    // The iteration records, once the race is over (those of a resumed run are not repeated).
-    std::int64_t total = 0;
-    for (const race::IterationRecord& r : result.iterations) {
-      total += r.experiments;
-      bool known = false;
-      if (journal)
-        for (const auto& k : journal->iterations) known = known || k.iteration == r.iteration;
-      if (!known) writer->write(race::JournalIteration{r.iteration, r.elites, total});
-    }
-    std::fputs(fmt::format("# Journal {}: {} experiments answered from the journal, {} run\n",
-                           journal_path, from_journal, run_now)
+    std::string confirmed;
+    if (journal)
+      confirmed = fmt::format("; {} of its {} iteration records confirmed by the replay",
+                              iterations_confirmed, journal->iterations.size());
+    std::fputs(fmt::format("# Journal {}: {} experiments answered from the journal, {} run{}\n",
+                           journal_path, from_journal, run_now, confirmed)
                    .c_str(),
                stderr);
+    if (journal && iterations_confirmed < journal->iterations.size())
+      std::fputs(fmt::format("automode race: warning: {} records {} iterations but the replay "
+                             "ended after {}\n",
+                             journal_path, journal->iterations.size(), result.iterations.size())
+                     .c_str(),
+                 stderr);
   }
 
   std::fputs(fmt::format("# Stop: {}\n# Experiments used: {} of {}\n", result.stop_reason,
@@ -414,7 +409,16 @@ int cmd_race(const std::vector<std::string>& args) {
     throw race::RaceError(fmt::format("race: no configuration survived ({})", result.stop_reason));
   std::size_t width = 0;
   for (int id : result.elite_ids) width = std::max(width, std::to_string(id).size());
-  std::string out = "# Best configurations as commandlines (first number is the configuration ID)\n";
+  // irace's two final sections, worded as irace 3.5 words them.
+  const bool by_ranks = race::parse_test_type(scenario.test_type) == race::TestType::kFriedman;
+  std::string out = fmt::format(
+      "# Best configurations (first number is the configuration ID; listed from best to worst "
+      "according to the {}):\n",
+      by_ranks ? "sum of ranks" : "mean value");
+  out += race::configurations_table(space, result.elite_ids, result.elites);
+  out +=
+      "# Best configurations as commandlines (first number is the configuration ID; same order "
+      "as above):\n";
   for (std::size_t k = 0; k < result.elite_ids.size(); ++k)
     out += fmt::format("{:<{}}  {}\n", result.elite_ids[k], width,
                        space.command_line(result.elites[k]));
@@ -458,7 +462,7 @@ int cmd_race(const std::vector<std::string>& args) {
     j["from_journal"] = from_journal;
     j["run"] = run_now;
     if (!journal_path.empty()) j["journal"] = journal_path;
-    write_atomically(o.summary, j.dump(2) + "\n");
+    write_file_atomically(o.summary, j.dump(2) + "\n");
   }
   return 0;
 }

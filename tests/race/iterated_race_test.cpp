@@ -119,6 +119,49 @@ TEST(IteratedRace, SameSeedSameElitesWithOneAndTwoThreads) {
   EXPECT_EQ(a.experiments, b.experiments);
 }
 
+TEST(IteratedRace, ReportsEachIterationWhenItEnds) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  IteratedRaceOptions options;
+  options.seed = 7;
+  CallbackEvaluator eval(noisy_cost, 1);
+  std::vector<IterationRecord> reported;
+  int steps_at_last_report = 0, steps = 0;
+  std::vector<int> steps_before;  // race steps seen before each report
+  const auto r = iterated_race(
+      synthetic_scenario(1000), space, {}, {}, instance_names(9), eval, options,
+      [&](const RaceProgress& p) {
+        ++steps;
+        // Once iteration j's record is out, no step of iteration j follows.
+        if (!reported.empty()) {
+          EXPECT_GT(p.iteration, reported.back().iteration);
+        }
+      },
+      [&](const IterationRecord& record) {
+        reported.push_back(record);
+        steps_before.push_back(steps - steps_at_last_report);
+        steps_at_last_report = steps;
+      });
+  ASSERT_GE(r.iterations.size(), 3u);
+  ASSERT_EQ(reported.size(), r.iterations.size());
+  std::int64_t used = 0;
+  for (std::size_t k = 0; k < reported.size(); ++k) {
+    const IterationRecord& a = reported[k];
+    const IterationRecord& b = r.iterations[k];
+    EXPECT_EQ(a.iteration, static_cast<int>(k) + 1);
+    EXPECT_GT(steps_before[k], 0);  // reported at the end of its race, not all at the end
+    EXPECT_EQ(a.elites, b.elites);
+    EXPECT_EQ(a.elite_means, b.elite_means);
+    used += a.experiments;
+    EXPECT_EQ(a.experiments_used, used);
+    ASSERT_EQ(a.elite_means.size(), a.elites.size());
+    for (double m : a.elite_means) EXPECT_TRUE(std::isfinite(m));
+  }
+  EXPECT_EQ(used, r.experiments);
+  // The last record is the final result.
+  EXPECT_EQ(reported.back().elites, r.elite_ids);
+  EXPECT_EQ(reported.back().elite_means, r.elite_means);
+}
+
 TEST(IteratedRace, ConfigurationsFileComesFirst) {
   const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
   Configuration best = space.empty_configuration();

@@ -112,7 +112,7 @@ TEST(Journal, RoundTrip) {
         3, "--x 0.5 --algo \"c\"", 2, "/inst/2 extra", 123, {0.1 + 0.2, 1.25}, 1, 4});
     writer.write(JournalExperiment{4, "--x 1", 1, "i", 2147483647u, {inf, std::nullopt}, 1, 1});
     writer.write(JournalExperiment{5, "", 1, "i", 1, {-inf, std::nullopt}, 2, 1});
-    writer.write(JournalIteration{1, {3, 7}, 120});
+    writer.write(JournalIteration{1, {3, 7}, 120, {0.1 + 0.7, inf}});
   }
   const Journal j = read_journal(path.string());
   ASSERT_TRUE(j.header.has_value());
@@ -136,6 +136,7 @@ TEST(Journal, RoundTrip) {
   ASSERT_EQ(j.iterations.size(), 1u);
   EXPECT_EQ(j.iterations[0].elites, (std::vector<int>{3, 7}));
   EXPECT_EQ(j.iterations[0].experiments_used, 120);
+  EXPECT_EQ(j.iterations[0].elite_means, (std::vector<double>{0.1 + 0.7, inf}));
   // One record per line, each ending in a newline.
   const std::string text = read(path);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5);
@@ -181,7 +182,7 @@ TEST(Journal, CompleteLastRecordWithoutNewlineIsKept) {
   const fs::path path = temp_dir() / "journal.jsonl";
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
-    writer.write(JournalIteration{1, {1}, 10});
+    writer.write(JournalIteration{1, {1}, 10, {0.5}});
   }
   std::string text = read(path);
   text.pop_back();
@@ -189,7 +190,7 @@ TEST(Journal, CompleteLastRecordWithoutNewlineIsKept) {
   EXPECT_EQ(read_journal(path.string()).iterations.size(), 1u);
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
-    writer.write(JournalIteration{2, {1}, 20});
+    writer.write(JournalIteration{2, {1}, 20, {0.5}});
   }
   EXPECT_EQ(read_journal(path.string()).iterations.size(), 2u);
 }
@@ -276,6 +277,61 @@ TEST(Journal, HeaderOfAScenarioHashesTheParameterFile) {
   scenario.parameter_file = (dir / "missing.txt").string();
   EXPECT_THROW(journal_header(scenario, "irace"), RaceError);
   EXPECT_EQ(content_hash(""), "fnv1a64:cbf29ce484222325");
+}
+
+TEST(Journal, IterationRecordsWithoutMeansStillRead) {
+  // Journals written before the means were recorded.
+  const std::string old =
+      R"({"type":"iteration","iteration":1,"elites":[4,2],"experiments_used":10})";
+  const Journal j = parse_journal(old + "\n", "old.jsonl");
+  ASSERT_EQ(j.iterations.size(), 1u);
+  EXPECT_EQ(j.iterations[0].elites, (std::vector<int>{4, 2}));
+  EXPECT_TRUE(j.iterations[0].elite_means.empty());
+  EXPECT_TRUE(check_journal_iteration(j, JournalIteration{1, {4, 2}, 10, {0.5, 0.7}}, "old"));
+  const std::string bad = R"({"type":"iteration","iteration":1,"elites":[4],"elite_means":[true],)"
+                          R"("experiments_used":10})";
+  EXPECT_THROW(parse_journal(bad + "\n", "bad.jsonl"), RaceError);
+}
+
+TEST(Journal, ResumeChecksTheIterationRecords) {
+  Journal journal;
+  journal.iterations = {JournalIteration{1, {3, 7}, 100, {0.25, 0.5}},
+                        JournalIteration{2, {7, 12}, 210, {0.375, 0.4}}};
+  EXPECT_NO_THROW(check_journal_iterations(journal, "j.jsonl"));
+  // Replayed iterations the journal holds: confirmed when they agree exactly.
+  EXPECT_TRUE(
+      check_journal_iteration(journal, JournalIteration{1, {3, 7}, 100, {0.25, 0.5}}, "j.jsonl"));
+  EXPECT_TRUE(
+      check_journal_iteration(journal, JournalIteration{2, {7, 12}, 210, {0.375, 0.4}}, "j.jsonl"));
+  // The iteration that was interrupted: not in the journal, to be appended.
+  EXPECT_FALSE(check_journal_iteration(journal, JournalIteration{3, {12}, 300, {0.3}}, "j.jsonl"));
+  // A replay that differs (other elites, budget or means) is an error naming both records.
+  for (const JournalIteration& other : {JournalIteration{2, {12, 7}, 210, {0.4, 0.375}},
+                                        JournalIteration{2, {7, 12}, 211, {0.375, 0.4}},
+                                        JournalIteration{2, {7, 12}, 210, {0.375, 0.41}}}) {
+    try {
+      check_journal_iteration(journal, other, "j.jsonl");
+      FAIL() << "accepted a different iteration " << other.iteration;
+    } catch (const RaceError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("j.jsonl: the resumed run left the journal's path in iteration 2"),
+                std::string::npos)
+          << message;
+      EXPECT_NE(message.find("elites [7 (mean 0.375), 12 (mean 0.4)] after 210 experiments"),
+                std::string::npos)
+          << message;
+    }
+  }
+  // Records out of order, a budget that shrinks, or means that do not match the elites.
+  Journal gap = journal;
+  gap.iterations[1].iteration = 3;
+  EXPECT_THROW(check_journal_iterations(gap, "j.jsonl"), RaceError);
+  Journal shrinking = journal;
+  shrinking.iterations[1].experiments_used = 90;
+  EXPECT_THROW(check_journal_iterations(shrinking, "j.jsonl"), RaceError);
+  Journal means = journal;
+  means.iterations[0].elite_means = {0.25};
+  EXPECT_THROW(check_journal_iterations(means, "j.jsonl"), RaceError);
 }
 
 TEST(JournalEvaluator, SkipsFinishedExperiments) {

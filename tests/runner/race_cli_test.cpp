@@ -1,5 +1,7 @@
 // `automode race` end to end: F-Race on the aggregation scenario with the builtin evaluator,
-// and the printed best PFSM runs with `automode run`.
+// and the printed best PFSM runs with `automode run`; the iterated race on the synthetic bash
+// target-runner of tests/data/race/synthetic (final table, interrupt and resume in a later
+// iteration, closeness to the optimum).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -8,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <thread>
@@ -214,6 +217,260 @@ TEST(RaceCli, InterruptedRunResumesFromItsJournalToTheSameElites) {
   const CliResult exists = run_cli(small_race(budget, seed, 2, {"--journal", journal}));
   EXPECT_EQ(exists.status, 1);
   EXPECT_NE(exists.err.find("--resume"), std::string::npos) << exists.err;
+  std::remove(journal.c_str());
+  std::remove(summary.c_str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The synthetic target of tests/race/iterated_race_test.cpp as a bash + awk target-runner
+// (tests/data/race/synthetic), raced by the binary with the process evaluator.
+
+const std::string kSynthetic = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/synthetic";
+
+std::vector<std::string> synthetic_race(int budget, int seed, int parallel,
+                                        const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"race",
+                                   "--scenario",
+                                   kSynthetic + "/scenario.txt",
+                                   "--max-experiments",
+                                   std::to_string(budget),
+                                   "--seed",
+                                   std::to_string(seed),
+                                   "--parallel",
+                                   std::to_string(parallel)};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// The noise-free cost of a command line, from the target-runner itself.
+double true_cost(const std::vector<std::string>& command_line) {
+  std::vector<std::string> args = {"--true-cost"};
+  args.insert(args.end(), command_line.begin(), command_line.end());
+  const CliResult r = run_program(kSynthetic + "/target-runner", args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.out.empty() ? NAN : std::stod(r.out);
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// The integer value of "key": in a journal line (-1 if absent).
+long line_integer(const std::string& line, const std::string& key) {
+  const std::string pattern = "\"" + key + "\":";
+  const std::size_t at = line.find(pattern);
+  if (at == std::string::npos) return -1;
+  return std::strtol(line.c_str() + at + pattern.size(), nullptr, 10);
+}
+
+bool is_iteration_record(const std::string& line) {
+  return line.find("\"type\":\"iteration\"") != std::string::npos;
+}
+
+// Every iteration record is written when its iteration ends: after all experiments of its
+// iteration and before any of the next. Returns the iterations recorded, in order.
+std::vector<long> check_iteration_records(const std::string& journal) {
+  const std::vector<std::string> lines = lines_of(journal);
+  std::vector<long> recorded;
+  long used = 0;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (!is_iteration_record(lines[k])) continue;
+    const long iteration = line_integer(lines[k], "iteration");
+    recorded.push_back(iteration);
+    EXPECT_EQ(iteration, static_cast<long>(recorded.size())) << lines[k];
+    EXPECT_GE(line_integer(lines[k], "experiments_used"), used) << lines[k];
+    used = line_integer(lines[k], "experiments_used");
+    EXPECT_NE(lines[k].find("\"elite_means\":["), std::string::npos) << lines[k];
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (is_iteration_record(lines[i]) ||
+          lines[i].find("\"type\":\"experiment\"") == std::string::npos)
+        continue;
+      const long of = line_integer(lines[i], "iteration");
+      if (of <= iteration) {
+        EXPECT_LT(i, k) << "experiment of iteration " << of << " after the record of iteration "
+                        << iteration;
+      } else {
+        EXPECT_GT(i, k) << "experiment of iteration " << of << " before the record of iteration "
+                        << iteration;
+      }
+    }
+  }
+  return recorded;
+}
+
+// The rows of the "# Best configurations (first number ..." table: the first word of each.
+std::vector<std::string> table_ids(const std::string& out) {
+  std::vector<std::string> ids;
+  const std::vector<std::string> lines = lines_of(out);
+  std::size_t k = 0;
+  while (k < lines.size() && lines[k].rfind("# Best configurations (first number", 0) != 0) ++k;
+  for (k += 2; k < lines.size() && lines[k].rfind("#", 0) != 0; ++k)
+    ids.push_back(words(lines[k]).front());
+  return ids;
+}
+
+std::vector<std::string> command_line_ids(const std::string& out) {
+  std::vector<std::string> ids;
+  const std::vector<std::string> lines = lines_of(best_section(out));
+  for (std::size_t k = 1; k < lines.size(); ++k)
+    if (!lines[k].empty()) ids.push_back(words(lines[k]).front());
+  return ids;
+}
+
+// The issue's synthetic benchmark (true cost <= 1.05 within 3000 experiments on >= 8 of 10
+// seeds, checked in process by IteratedRace.ReachesTheOptimumOnMostSeeds) through the binary,
+// the process evaluator and a bash target-runner, with a smaller budget and fewer seeds so
+// that it stays near 20 s: BUDGET experiments on seeds 1-3. A uniformly random configuration
+// has an expected true cost of about 5.5; the tolerances below are stated on the noise-free
+// cost that the target-runner recomputes for the final best (--true-cost).
+constexpr int kSyntheticBudget = 800;
+constexpr double kSyntheticEachTolerance = 1.25;    // every seed within 25% of the optimum
+constexpr double kSyntheticMedianTolerance = 1.10;  // the median within 10%
+
+TEST(RaceCli, SlowBashTargetRunnerNearsTheSyntheticOptimum) {
+  std::vector<double> costs;
+  std::string report;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const CliResult r = run_cli(synthetic_race(kSyntheticBudget, seed, 2));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("process evaluator"), std::string::npos) << r.err;
+    const std::vector<std::string> best = best_pfsm(r.out);  // the first command line
+    ASSERT_FALSE(best.empty()) << r.out;
+    const double cost = true_cost(best);
+    costs.push_back(cost);
+    report += " seed " + std::to_string(seed) + ": " + std::to_string(cost) + " (" +
+              ::testing::PrintToString(best) + ")";
+  }
+  std::vector<double> sorted = costs;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_LE(sorted.back(), kSyntheticEachTolerance) << report;
+  EXPECT_LE(sorted[1], kSyntheticMedianTolerance) << report;
+  EXPECT_GE(sorted.front(), 1.0) << report;  // the optimum is 1
+}
+
+TEST(RaceCli, PrintsIracesFinalTableBeforeTheCommandLines) {
+  const CliResult r = run_cli(synthetic_race(200, 1, 2));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t table = r.out.find(
+      "# Best configurations (first number is the configuration ID; listed from best "
+      "to worst according to the sum of ranks):\n");
+  ASSERT_NE(table, std::string::npos) << r.out;
+  const std::size_t commands = r.out.find(
+      "# Best configurations as commandlines (first number is the configuration ID; "
+      "same order as above):\n");
+  ASSERT_NE(commands, std::string::npos) << r.out;
+  EXPECT_LT(table, commands);
+  // The header row names the parameters; the rows are the elites, in the same order.
+  const std::vector<std::string> lines = lines_of(r.out.substr(table));
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(words(lines[1]), (std::vector<std::string>{"x", "y", "algo", "z"})) << r.out;
+  const std::vector<std::string> ids = table_ids(r.out);
+  ASSERT_FALSE(ids.empty()) << r.out;
+  EXPECT_EQ(ids, command_line_ids(r.out)) << r.out;
+  // z is NA exactly where algo is not c.
+  for (std::size_t k = 2; k < 2 + ids.size(); ++k) {
+    const std::vector<std::string> row = words(lines[k]);
+    ASSERT_EQ(row.size(), 5u) << lines[k];
+    EXPECT_EQ(row[4] == "NA", row[3] != "c") << lines[k];
+  }
+  // A t-test orders by mean value, and says so (a small F-Race is enough to see it).
+  const CliResult t =
+      run_cli(synthetic_race(60, 1, 2, {"--mode", "frace", "--test-type", "t-test"}));
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("listed from best to worst according to the mean value):\n"),
+            std::string::npos)
+      << t.out;
+  // Progress lines carry an ETA in the duration format.
+  EXPECT_NE(r.err.find(", ETA "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("# iteration 1 ended: "), std::string::npos) << r.err;
+}
+
+TEST(RaceCli, InterruptedIteratedRaceResumesInALaterIteration) {
+  const int budget = 240, seed = 5;
+  const CliResult whole = run_cli(synthetic_race(budget, seed, 2));
+  ASSERT_EQ(whole.status, 0) << whole.err;
+
+  const std::string journal = temp_path("iterated.jsonl");
+  const std::string summary = temp_path("iterated-summary.json");
+  const std::string err_path = temp_path("iterated.err");
+  std::remove(journal.c_str());
+  std::remove(summary.c_str());
+  const std::vector<std::string> args =
+      synthetic_race(budget, seed, 2, {"--journal", journal, "--summary", summary});
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
+    if (!std::freopen(err_path.c_str(), "w", stderr)) _exit(127);
+    std::vector<std::string> copy = args;
+    std::string bin = AUTOMODE_BINARY;
+    std::vector<char*> argv{bin.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Wait until iteration 1 is recorded and iteration 2 has journaled 10 experiments.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto in_iteration_2 = [&] {
+    int n = 0;
+    for (const std::string& line : lines_of(read_all(journal)))
+      if (!is_iteration_record(line) && line_integer(line, "iteration") >= 2) ++n;
+    return n;
+  };
+  while (in_iteration_2() < 10 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(pid, SIGINT);
+  int wstatus = 0;
+  ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+  const std::string err = read_all(err_path);
+  std::remove(err_path.c_str());
+  ASSERT_TRUE(WIFEXITED(wstatus)) << err;
+  ASSERT_EQ(WEXITSTATUS(wstatus), 130) << err;
+  const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
+  EXPECT_NE(last.find("interrupted in iteration "), std::string::npos) << err;
+  EXPECT_NE(last.find("--resume " + journal), std::string::npos) << err;
+  const std::string text = read_all(journal);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  // Interrupted after iteration 1 ended: its record is already there, written in place.
+  const std::vector<long> before = check_iteration_records(text);
+  ASSERT_GE(before.size(), 1u) << text;
+  const std::string marker = "interrupted in iteration ";
+  const std::size_t at = last.find(marker);
+  ASSERT_NE(at, std::string::npos) << last;
+  EXPECT_GE(std::strtol(last.c_str() + at + marker.size(), nullptr, 10), 2) << last;
+
+  const CliResult resumed =
+      run_cli(synthetic_race(budget, seed, 2, {"--resume", journal, "--summary", summary}));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(best_section(resumed.out), best_section(whole.out));
+  EXPECT_EQ(resumed.out, whole.out);  // the final table too
+  EXPECT_EQ(resumed.err.substr(resumed.err.find("# elite ")),
+            whole.err.substr(whole.err.find("# elite ")));
+  // The iterations the journal recorded were replayed to the same ends.
+  const std::string confirmed = "; " + std::to_string(before.size()) + " of its " +
+                                std::to_string(before.size()) +
+                                " iteration records confirmed by the replay";
+  EXPECT_NE(resumed.err.find(confirmed), std::string::npos) << resumed.err;
+  // The journal now records every iteration once, in order, each where it ended.
+  const std::string final_text = read_all(journal);
+  const std::vector<long> after = check_iteration_records(final_text);
+  const std::string json = read_all(summary);
+  long iterations = 0;
+  for (std::size_t at = json.find("\"soft_restart\""); at != std::string::npos;
+       at = json.find("\"soft_restart\"", at + 1))
+    ++iterations;
+  EXPECT_EQ(static_cast<long>(after.size()), iterations) << json;
+  const std::vector<std::string> final_lines = lines_of(final_text);
+  for (auto it = final_lines.rbegin(); it != final_lines.rend(); ++it) {
+    if (!is_iteration_record(*it)) continue;
+    EXPECT_EQ(line_integer(*it, "experiments_used"), json_integer(json, "experiments"));
+    break;
+  }
   std::remove(journal.c_str());
   std::remove(summary.c_str());
 }

@@ -1,0 +1,92 @@
+#include "runner/cli_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "sim/error.hpp"
+#include "runner/numbers.hpp"
+
+namespace automode::runner {
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+}  // namespace
+
+bool parse_cli(CLI::App& app, std::vector<std::string> args) {
+  std::reverse(args.begin(), args.end());
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return false;
+  } catch (const CLI::ParseError& e) {
+    throw Error(fmt::format("{}: {}", app.get_name(), e.what()));
+  }
+  return true;
+}
+
+double mean_of(const std::vector<double>& scores) {
+  return std::accumulate(scores.begin(), scores.end(), 0.0) / static_cast<double>(scores.size());
+}
+
+std::string summary_line(std::vector<double> v) {
+  const double n = static_cast<double>(v.size());
+  const double mean = mean_of(v);
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const double sd = v.size() > 1 ? std::sqrt(ss / (n - 1.0)) : 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  const double median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+  return fmt::format("n {} mean {} sd {} min {} median {} max {}\n", v.size(), format_number(mean),
+                     format_number(sd), format_number(v.front()), format_number(median),
+                     format_number(v.back()));
+}
+
+bool is_bare_number(const std::string& s) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && s.rfind("--", 0) != 0;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(fmt::format("{}: cannot write file", path));
+    out << content;
+    if (!out.flush()) throw Error(fmt::format("{}: cannot write file", path));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error(fmt::format("{}: cannot write file ({})", path, ec.message()));
+}
+
+SigintGuard::SigintGuard() {
+  g_stop.store(false);
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  installed_ = ::sigaction(SIGINT, &sa, &old_) == 0;
+}
+
+SigintGuard::~SigintGuard() {
+  if (installed_) ::sigaction(SIGINT, &old_, nullptr);
+}
+
+std::atomic<bool>& SigintGuard::stop_flag() { return g_stop; }
+
+}  // namespace automode::runner

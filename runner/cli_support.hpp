@@ -1,0 +1,47 @@
+#pragma once
+// What the subcommands of `automode` share: option parsing, the `--runs` summary line, the
+// target-runner's BOUND test, atomic file writes and the Ctrl-C handling of long jobs.
+#include <atomic>
+#include <csignal>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace automode::runner {
+
+// Parses `args` (without the subcommand) with CLI11; returns false when help was printed.
+// A parse error becomes an Error naming the subcommand.
+bool parse_cli(CLI::App& app, std::vector<std::string> args);
+
+// The summary line `automode run --runs K` prints on stderr:
+// "n K mean M sd S min A median B max C\n" (numbers as format_number prints them).
+std::string summary_line(std::vector<double> scores);
+
+// Mean of `scores` (the benchmark's figure).
+double mean_of(const std::vector<double>& scores);
+
+// True when `s` is one whole number token (irace's BOUND), not an option like "--s0".
+bool is_bare_number(const std::string& s);
+
+// Writes `content` to `path` through a temporary file and a rename, so no half-written file
+// is ever left; throws Error naming the path.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+// For a long job's lifetime, the first Ctrl-C raises stop_flag() (the job ends cleanly,
+// keeping what it wrote); SA_RESETHAND lets a second Ctrl-C kill.
+class SigintGuard {
+ public:
+  SigintGuard();
+  ~SigintGuard();
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+  static std::atomic<bool>& stop_flag();
+
+ private:
+  struct sigaction old_ {};
+  bool installed_ = false;
+};
+
+}  // namespace automode::runner
