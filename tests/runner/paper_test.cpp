@@ -1,0 +1,226 @@
+// The paper-reproduction scripts: scripts/analyze-paper on a small fixed CSV gives the
+// Hodges–Lehmann estimates and intervals computed by hand, and scripts/reproduce-paper
+// --quick runs the whole protocol end to end (designs, assessments, CSV, figures, report).
+// Both need R: they fail if Rscript is missing (always with CI=true); AUTOMODE_SKIP_R=1
+// skips them explicitly.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/cli.hpp"
+
+namespace automode::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kRscript = "/usr/bin/Rscript";
+const std::string kSource = AUTOMODE_SOURCE_DIR;
+
+std::string temp_dir(const char* name) {
+  std::string path = "/tmp/automode-" + std::string(name) + "-XXXXXX";
+  if (mkdtemp(path.data()) == nullptr) return {};
+  return path;
+}
+
+// The first `n` comma-separated fields of `line` (R's write.csv quotes strings).
+std::vector<std::string> fields(const std::string& line, std::size_t n = 100) {
+  std::vector<std::string> f;
+  std::string cur;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      f.push_back(cur);
+      cur.clear();
+      if (f.size() == n) return f;
+    } else {
+      cur += c;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) v.push_back(line);
+  return v;
+}
+
+bool is_png(const std::string& path) {
+  return read_all(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+}
+
+// gap.csv rows by "method/model" for one task and arm.
+std::map<std::string, std::vector<std::string>> gap_rows(const std::string& dir) {
+  std::map<std::string, std::vector<std::string>> rows;
+  const auto lines = lines_of(read_all(dir + "/gap.csv"));
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    auto f = fields(lines[i]);
+    if (f.size() >= 12) rows[f[0] + "/" + f[3]] = f;
+  }
+  return rows;
+}
+
+TEST(PaperAnalysis, ReproducesHandComputedHodgesLehmannIntervals) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const std::string out = temp_dir("analyze");
+  ASSERT_FALSE(out.empty());
+  const CliResult r = run_program(kSource + "/scripts/analyze-paper",
+                                  {"--csv", kSource + "/tests/data/paper/small.csv", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = gap_rows(out);
+  ASSERT_TRUE(rows.count("vanilla/pr1-noise")) << read_all(out + "/gap.csv");
+  ASSERT_TRUE(rows.count("evostick/pr1-noise")) << read_all(out + "/gap.csv");
+  // By hand, from tests/data/paper/small.csv: the 8 paired differences sim − pr1-noise of
+  // vanilla are 0.05 −0.02 0.09 −0.01 0.13 −0.04 0.06 0.17 (distinct |d|, so R's exact
+  // method applies). The estimate is the median of the 36 Walsh averages (d_i + d_j)/2,
+  // i <= j: 0.055. The 95 % interval is [W_(k), W_(37−k)] of the sorted averages with k = 4
+  // (the 0.025-quantile of the signed-rank statistic for n = 8 is 4: P(V <= 3) = 5/256):
+  // [W_(4), W_(33)] = [−0.02, 0.13]. EvoStick's differences 0.40 0.41 0.27 0.72 0.23 0.66
+  // 0.29 0.68 give 0.47 and [0.27, 0.68].
+  const auto& v = rows["vanilla/pr1-noise"];
+  EXPECT_EQ(v[4], "8");
+  EXPECT_NEAR(std::stod(v[7]), 0.055, 1e-9);
+  EXPECT_NEAR(std::stod(v[8]), -0.02, 1e-9);
+  EXPECT_NEAR(std::stod(v[9]), 0.13, 1e-9);
+  EXPECT_NEAR(std::stod(v[10]), 0.95, 1e-12);
+  // Two-sided exact signed-rank p-value: the negative differences have ranks 1, 2, 3, so
+  // V = 30 of 36; P(V >= 30) = P(V <= 6) = 14/256, doubled.
+  EXPECT_NEAR(std::stod(v[11]), 28.0 / 256.0, 1e-12);
+  const auto& e = rows["evostick/pr1-noise"];
+  EXPECT_NEAR(std::stod(e[7]), 0.47, 1e-9);
+  EXPECT_NEAR(std::stod(e[8]), 0.27, 1e-9);
+  EXPECT_NEAR(std::stod(e[9]), 0.68, 1e-9);
+  // All 8 differences positive: V = 36, p = 2/256.
+  EXPECT_NEAR(std::stod(e[11]), 2.0 / 256.0, 1e-12);
+
+  EXPECT_TRUE(is_png(out + "/fig-aggregation-10000.png"));
+  const std::string report = read_all(out + "/REPORT.md");
+  EXPECT_NE(report.find("![aggregation, budget 10000](fig-aggregation-10000.png)"), std::string::npos);
+  EXPECT_NE(report.find("EvoStick loses performance from simulation to pr1-noise (the paper: CI above 0): **held** — estimate 0.470, CI [0.270, 0.680]"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("AutoMoDe-Vanilla loses little from simulation to pr1-noise (the paper: its CI contains 0): **held**"),
+            std::string::npos)
+      << report;
+  // Simulation medians 0.625 vs 0.775 differ at p 0.045: the "similar in simulation"
+  // finding is reported as not holding.
+  EXPECT_NE(report.find("perform similarly in simulation (the paper: by visual inspection): **did not hold**"),
+            std::string::npos)
+      << report;
+  fs::remove_all(out);
+}
+
+TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const std::string dir = temp_dir("analyze-bad");
+  ASSERT_FALSE(dir.empty());
+  {
+    std::ofstream f(dir + "/bad.csv");
+    f << "method,task,arm,budget,design,model,seed,score\nvanilla,aggregation,1,1,1,reference,1,0.5\n";
+  }
+  CliResult r = run_program(kSource + "/scripts/analyze-paper", {"--csv", dir + "/bad.csv"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "analyze-paper: " + dir + "/bad.csv: missing column(s) design_seed, design_seconds, controller\n");
+  r = run_program(kSource + "/scripts/analyze-paper", {"--csv", dir + "/none.csv"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "analyze-paper: " + dir + "/none.csv: no such file\n");
+  r = run_program(kSource + "/scripts/analyze-paper", {"--csv"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "analyze-paper: option --csv needs a value\n");
+  fs::remove_all(dir);
+}
+
+TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
+  const std::string script = kSource + "/scripts/reproduce-paper";
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"--designs", "0"}, "reproduce-paper: --designs must be an integer in [1, 99], not '0'\n"},
+      {{"--methods", "neat"}, "reproduce-paper: --methods: unknown method 'neat' (vanilla, evostick, chocolate)\n"},
+      {{"--tasks", "flocking"}, "reproduce-paper: --tasks: no mission irace_scenarios/missions/flocking.toml\n"},
+      {{"--models", "pr9"}, "reproduce-paper: --models: no model sim/models/pseudo-reality/pr9.toml\n"},
+      {{"--budgets", "10k"}, "reproduce-paper: --budgets: '10k' is not a positive integer\n"},
+      {{"--frobnicate"}, "reproduce-paper: option --frobnicate needs a value\n"},
+      {{"--jobs", "1", "--frobnicate", "1"}, "reproduce-paper: unknown option --frobnicate (try --help)\n"},
+      {{"--methods", "chocolate", "--budgets", "1000", "--bin", AUTOMODE_BINARY, "--out", "/tmp/automode-choc-refused"},
+       "reproduce-paper: chocolate needs a budget of at least 1350 (irace's minimum for 133 parameters), not 1000\n"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = run_program(script, c.args);
+    EXPECT_EQ(r.status, 1) << ::testing::PrintToString(c.args);
+    EXPECT_EQ(r.err, c.message) << ::testing::PrintToString(c.args);
+  }
+  fs::remove_all("/tmp/automode-choc-refused");
+}
+
+// The --quick protocol end to end: 2 methods x 2 tasks x 3 designs (12), each assessed on the
+// reference model and on pr3-biases: 24 rows; the figures and the report; a rerun skips
+// every finished design and leaves the CSV unchanged.
+TEST(ReproducePaperSlow, QuickRunEndToEnd) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const std::string out = temp_dir("paper-quick");
+  ASSERT_FALSE(out.empty());
+  const std::string script = kSource + "/scripts/reproduce-paper";
+  const std::vector<std::string> args = {"--quick", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2", "--analyze"};
+  CliResult r = run_program(script, args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read_all(out + "/results.csv");
+  const auto lines = lines_of(csv);
+  ASSERT_EQ(lines.size(), 25u) << csv;
+  EXPECT_EQ(lines[0], "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller");
+  std::set<std::string> models, keys;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = fields(lines[i]);
+    ASSERT_EQ(f.size(), 11u) << lines[i];
+    EXPECT_TRUE(f[0] == "vanilla" || f[0] == "evostick") << lines[i];
+    EXPECT_TRUE(f[1] == "aggregation" || f[1] == "foraging") << lines[i];
+    EXPECT_EQ(f[2], "quick");
+    EXPECT_EQ(f[3], f[0] == "evostick" ? "1100" : "300") << lines[i];
+    const unsigned long seed = std::stoul(f[7]);
+    EXPECT_GE(seed, 2147483648ul) << lines[i];
+    const double score = std::stod(f[8]);
+    EXPECT_TRUE(std::isfinite(score) && score >= 0) << lines[i];
+    if (f[0] == "vanilla") {
+      EXPECT_EQ(f[10].rfind("--nstates ", 0), 0u) << lines[i];
+    } else {
+      EXPECT_TRUE(fs::exists(out + "/" + f[10])) << lines[i];
+    }
+    models.insert(f[6]);
+    keys.insert(f[0] + f[1] + f[4] + f[6]);
+  }
+  EXPECT_EQ(models, (std::set<std::string>{"reference", "pr3-biases"}));
+  EXPECT_EQ(keys.size(), 24u);
+  EXPECT_TRUE(is_png(out + "/fig-aggregation-quick.png"));
+  EXPECT_TRUE(is_png(out + "/fig-foraging-quick.png"));
+  const std::string report = read_all(out + "/REPORT.md");
+  EXPECT_NE(report.find("## aggregation, budget quick"), std::string::npos) << report;
+  EXPECT_NE(report.find("## foraging, budget quick"), std::string::npos) << report;
+
+  // Resume: everything is done, so nothing runs again and the CSV is the same.
+  r = run_program(script, {"--quick", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("12 designs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("12 already done"), std::string::npos) << r.err;
+  EXPECT_EQ(read_all(out + "/results.csv"), csv);
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace automode::testing
