@@ -125,6 +125,40 @@ TEST(PaperAnalysis, ReproducesHandComputedHodgesLehmannIntervals) {
   fs::remove_all(out);
 }
 
+// With 3 designs R cannot reach a 90 % interval nor a rank-sum p below 0.05 reliably: the
+// report gives the numbers but judges no finding, and says why.
+TEST(PaperAnalysis, FewDesignsAreNotJudged) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const std::string out = temp_dir("analyze-few");
+  ASSERT_FALSE(out.empty());
+  {
+    const auto lines = lines_of(read_all(kSource + "/tests/data/paper/small.csv"));
+    std::ofstream f(out + "/few.csv");
+    f << lines[0] << "\n";
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      const auto design = fields(lines[i])[4];
+      if (design == "1" || design == "2" || design == "3") f << lines[i] << "\n";
+    }
+  }
+  const CliResult r = run_program(kSource + "/scripts/analyze-paper", {"--csv", out + "/few.csv"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string report = read_all(out + "/REPORT.md");
+  EXPECT_EQ(report.find("**held**"), std::string::npos) << report;
+  EXPECT_EQ(report.find("**did not hold**"), std::string::npos) << report;
+  EXPECT_NE(report.find("EvoStick loses performance from simulation to pr1-noise (the paper: CI above 0): "
+                        "could not be tested (3 designs, interval level "),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("beats EvoStick on pr1-noise (the paper: significantly, at every budget): "
+                        "could not be tested (3 and 3 designs, fewer than 5 a side)"),
+            std::string::npos)
+      << report;
+  const auto rows = gap_rows(out);
+  ASSERT_TRUE(rows.count("vanilla/pr1-noise"));
+  EXPECT_EQ(rows.at("vanilla/pr1-noise")[4], "3");
+  fs::remove_all(out);
+}
+
 TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
   const std::string dir = temp_dir("analyze-bad");
