@@ -193,6 +193,9 @@ TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
       {{"--budgets", "10k"}, "reproduce-paper: --budgets: '10k' is not a positive integer\n"},
       {{"--frobnicate"}, "reproduce-paper: option --frobnicate needs a value\n"},
       {{"--jobs", "1", "--frobnicate", "1"}, "reproduce-paper: unknown option --frobnicate (try --help)\n"},
+      {{"--shard", "0/3"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '0/3'\n"},
+      {{"--shard", "4/3"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '4/3'\n"},
+      {{"--shard", "2"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '2'\n"},
       {{"--methods", "chocolate", "--budgets", "1000", "--bin", AUTOMODE_BINARY, "--out", "/tmp/automode-choc-refused"},
        "reproduce-paper: chocolate needs a budget of at least 1350 (irace's minimum for 133 parameters), not 1000\n"},
   };
@@ -202,6 +205,66 @@ TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
     EXPECT_EQ(r.err, c.message) << ::testing::PrintToString(c.args);
   }
   fs::remove_all("/tmp/automode-choc-refused");
+}
+
+// --list prints the plan in run order (design by design), marking finished designs; the
+// shards K/N of a plan are disjoint, keep its order and together make all of it. Nothing is
+// written.
+TEST(ReproducePaper, ListAndShardsPartitionThePlan) {
+  const std::string out = temp_dir("paper-list");
+  ASSERT_FALSE(out.empty());
+  const std::string script = kSource + "/scripts/reproduce-paper";
+  const std::vector<std::string> base = {"--budgets", "10000", "--designs", "3", "--out", out, "--list"};
+  fs::create_directories(out + "/designs/vanilla-foraging-10000-d02");
+  std::ofstream(out + "/designs/vanilla-foraging-10000-d02/rows.csv") << "x\n";
+  const CliResult all = run_program(script, base);
+  ASSERT_EQ(all.status, 0) << all.err;
+  const auto lines = lines_of(all.out);
+  ASSERT_EQ(lines.size(), 12u) << all.out;
+  EXPECT_EQ(lines[0], "vanilla-aggregation-10000-d01 to do");
+  EXPECT_EQ(lines[1], "evostick-aggregation-10000-d01 to do");
+  EXPECT_EQ(lines[2], "vanilla-foraging-10000-d01 to do");
+  EXPECT_EQ(lines[6], "vanilla-foraging-10000-d02 done");
+  EXPECT_EQ(lines[11], "evostick-foraging-10000-d03 to do");
+  std::vector<std::string> merged(lines.size());
+  for (int k = 1; k <= 5; ++k) {
+    auto args = base;
+    args.insert(args.end(), {"--shard", std::to_string(k) + "/5"});
+    const CliResult r = run_program(script, args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto part = lines_of(r.out);
+    ASSERT_EQ(part.size(), k <= 2 ? 3u : 2u) << r.out;
+    for (std::size_t j = 0; j < part.size(); ++j) {
+      const std::size_t at = static_cast<std::size_t>(k - 1) + 5 * j;
+      EXPECT_TRUE(merged[at].empty());
+      merged[at] = part[j];
+    }
+  }
+  EXPECT_EQ(merged, lines);
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(out)) entries += e.path().filename() != "designs";
+  EXPECT_EQ(entries, 0u) << "--list wrote into " << out;
+  fs::remove_all(out);
+}
+
+// A shard runs its designs only and keeps its own bookkeeping: of vanilla's 2 quick designs
+// (aggregation, foraging), shard 2/2 runs the foraging one.
+TEST(ReproducePaper, ShardRunsOnlyItsDesigns) {
+  const std::string out = temp_dir("paper-shard");
+  ASSERT_FALSE(out.empty());
+  const CliResult r = run_program(kSource + "/scripts/reproduce-paper",
+                                  {"--quick", "--designs", "1", "--methods", "vanilla", "--shard", "2/2",
+                                   "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("reproduce-paper: 1 designs (shard 2/2)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[1/1] vanilla-foraging-quick-d01"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("all 1 designs of shard 2/2 done"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/.plan.shard-2-of-2"));
+  EXPECT_FALSE(fs::exists(out + "/designs/vanilla-aggregation-quick-d01"));
+  const auto lines = lines_of(read_all(out + "/results.csv"));
+  ASSERT_EQ(lines.size(), 3u);
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(fields(lines[i])[1], "foraging") << lines[i];
+  fs::remove_all(out);
 }
 
 // The --quick protocol end to end: 2 methods x 2 tasks x 3 designs (12), each assessed on the
