@@ -159,6 +159,50 @@ TEST(PaperAnalysis, FewDesignsAreNotJudged) {
   fs::remove_all(out);
 }
 
+// Designs that all differ by the same amount (integer foraging scores make it common): R gives
+// no interval, but every Walsh average is that amount, so the estimate and the interval are
+// that point and the finding is judged.
+TEST(PaperAnalysis, ConstantGapIsAPointInterval) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const std::string dir = temp_dir("analyze-constant");
+  ASSERT_FALSE(dir.empty());
+  {
+    std::ofstream f(dir + "/constant.csv");
+    f << "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller\n";
+    for (int d = 1; d <= 6; ++d) {
+      f << "vanilla,foraging,10000,10000," << d << "," << d << ",reference,1," << 40 + d << ",1,\"x\"\n";
+      f << "vanilla,foraging,10000,10000," << d << "," << d << ",pr1-noise,2," << 40 + d << ",1,\"x\"\n";
+      f << "evostick,foraging,10000,10000," << d << "," << d << ",reference,1," << 30 + d << ",1,\"g\"\n";
+      f << "evostick,foraging,10000,10000," << d << "," << d << ",pr1-noise,2," << 27 + d << ",1,\"g\"\n";
+    }
+  }
+  const CliResult r = run_program(kSource + "/scripts/analyze-paper", {"--csv", dir + "/constant.csv"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = gap_rows(dir);
+  ASSERT_TRUE(rows.count("evostick/pr1-noise")) << read_all(dir + "/gap.csv");
+  const auto& e = rows["evostick/pr1-noise"];
+  EXPECT_EQ(e[4], "6");
+  EXPECT_EQ(std::stod(e[7]), 3.0);
+  EXPECT_EQ(std::stod(e[8]), 3.0);
+  EXPECT_EQ(std::stod(e[9]), 3.0);
+  EXPECT_EQ(std::stod(e[10]), 1.0);
+  // Six equal positive differences tie in rank (all 3.5): V = 21, and R's normal
+  // approximation with continuity and tie corrections gives z = (21 - 10.5 - 0.5) /
+  // sqrt(91 / 4 - 210 / 48) = 2.3328, p = 2 (1 - Phi(z)) = 0.019656.
+  EXPECT_NEAR(std::stod(e[11]), 0.019656, 1e-6);
+  const auto& v = rows["vanilla/pr1-noise"];
+  EXPECT_EQ(std::stod(v[7]), 0.0);
+  EXPECT_EQ(std::stod(v[11]), 1.0);
+  const std::string report = read_all(dir + "/REPORT.md");
+  EXPECT_NE(report.find("EvoStick loses performance from simulation to pr1-noise (the paper: CI above 0): **held** — estimate 3.00, CI [3.00, 3.00]"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("AutoMoDe-Vanilla loses little from simulation to pr1-noise (the paper: its CI contains 0): **held** — estimate 0, CI [0, 0]"),
+            std::string::npos)
+      << report;
+  fs::remove_all(dir);
+}
+
 TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
   const std::string dir = temp_dir("analyze-bad");
@@ -176,6 +220,18 @@ TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
   r = run_program(kSource + "/scripts/analyze-paper", {"--csv"});
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "analyze-paper: option --csv needs a value\n");
+  {
+    const auto lines = lines_of(read_all(kSource + "/tests/data/paper/small.csv"));
+    std::ofstream f(dir + "/text.csv");
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      std::string line = lines[i];
+      if (i == 9) line.replace(line.find(",0."), 1, ",abc");  // the score of row 10 becomes text
+      f << line << "\n";
+    }
+  }
+  r = run_program(kSource + "/scripts/analyze-paper", {"--csv", dir + "/text.csv"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "analyze-paper: " + dir + "/text.csv: a score is not a number (row 10)\n");
   fs::remove_all(dir);
 }
 
@@ -191,7 +247,10 @@ TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
       {{"--tasks", "flocking"}, "reproduce-paper: --tasks: no mission irace_scenarios/missions/flocking.toml\n"},
       {{"--models", "pr9"}, "reproduce-paper: --models: no model sim/models/pseudo-reality/pr9.toml\n"},
       {{"--budgets", "10k"}, "reproduce-paper: --budgets: '10k' is not a positive integer\n"},
-      {{"--frobnicate"}, "reproduce-paper: option --frobnicate needs a value\n"},
+      {{"--frobnicate"}, "reproduce-paper: unknown option --frobnicate (try --help)\n"},
+      {{"--jobs"}, "reproduce-paper: option --jobs needs a value\n"},
+      {{"--designs", "1", "--shard", "2/2", "--list"}, "reproduce-paper: nothing to run: the plan is empty (shard 2/2 of 1 designs)\n"},
+      {{"--methods", ""}, "reproduce-paper: nothing to run: the plan is empty\n"},
       {{"--jobs", "1", "--frobnicate", "1"}, "reproduce-paper: unknown option --frobnicate (try --help)\n"},
       {{"--shard", "0/3"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '0/3'\n"},
       {{"--shard", "4/3"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '4/3'\n"},
@@ -226,44 +285,90 @@ TEST(ReproducePaper, ListAndShardsPartitionThePlan) {
   EXPECT_EQ(lines[2], "vanilla-foraging-10000-d01 to do");
   EXPECT_EQ(lines[6], "vanilla-foraging-10000-d02 done");
   EXPECT_EQ(lines[11], "evostick-foraging-10000-d03 to do");
+  // A shard takes whole designs (every method and task of them): 1/2 designs 1 and 3, 2/2
+  // design 2.
   std::vector<std::string> merged(lines.size());
-  for (int k = 1; k <= 5; ++k) {
+  for (int k = 1; k <= 2; ++k) {
     auto args = base;
-    args.insert(args.end(), {"--shard", std::to_string(k) + "/5"});
+    args.insert(args.end(), {"--shard", std::to_string(k) + "/2"});
     const CliResult r = run_program(script, args);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto part = lines_of(r.out);
-    ASSERT_EQ(part.size(), k <= 2 ? 3u : 2u) << r.out;
+    ASSERT_EQ(part.size(), k == 1 ? 8u : 4u) << r.out;
     for (std::size_t j = 0; j < part.size(); ++j) {
-      const std::size_t at = static_cast<std::size_t>(k - 1) + 5 * j;
+      const std::size_t design = k == 1 ? 2 * (j / 4) : 1;  // 0-based
+      const std::size_t at = 4 * design + j % 4;
       EXPECT_TRUE(merged[at].empty());
       merged[at] = part[j];
     }
   }
   EXPECT_EQ(merged, lines);
+  // An unfinished folder (running now, or left by a stopped run) is "started".
+  fs::create_directories(out + "/designs/evostick-aggregation-10000-d03.partial");
+  EXPECT_EQ(lines_of(run_program(script, base).out)[9], "evostick-aggregation-10000-d03 started");
+  fs::remove_all(out + "/designs/evostick-aggregation-10000-d03.partial");
+  // A folder that does not exist yet lists every design as to do.
+  auto missing = base;
+  missing[5] = out + "/not-yet";
+  const CliResult none = run_program(script, missing);
+  EXPECT_EQ(none.status, 0) << none.err;
+  EXPECT_EQ(lines_of(none.out).size(), 12u);
+  EXPECT_EQ(none.out.find("done"), std::string::npos);
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(out)) entries += e.path().filename() != "designs";
   EXPECT_EQ(entries, 0u) << "--list wrote into " << out;
   fs::remove_all(out);
 }
 
-// A shard runs its designs only and keeps its own bookkeeping: of vanilla's 2 quick designs
-// (aggregation, foraging), shard 2/2 runs the foraging one.
+// A shard runs its designs only and keeps its own bookkeeping: of vanilla's 2 quick
+// aggregation designs, shard 2/2 runs design 2.
 TEST(ReproducePaper, ShardRunsOnlyItsDesigns) {
   const std::string out = temp_dir("paper-shard");
   ASSERT_FALSE(out.empty());
   const CliResult r = run_program(kSource + "/scripts/reproduce-paper",
-                                  {"--quick", "--designs", "1", "--methods", "vanilla", "--shard", "2/2",
-                                   "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "1"});
+                                  {"--quick", "--designs", "2", "--methods", "vanilla", "--tasks", "aggregation",
+                                   "--shard", "2/2", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "1"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("reproduce-paper: 1 designs (shard 2/2)"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("[1/1] vanilla-foraging-quick-d01"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[1/1] vanilla-aggregation-quick-d02"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("all 1 designs of shard 2/2 done"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(out + "/.plan.shard-2-of-2"));
   EXPECT_FALSE(fs::exists(out + "/designs/vanilla-aggregation-quick-d01"));
   const auto lines = lines_of(read_all(out + "/results.csv"));
   ASSERT_EQ(lines.size(), 3u);
-  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(fields(lines[i])[1], "foraging") << lines[i];
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(fields(lines[i])[4], "2") << lines[i];
+  fs::remove_all(out);
+}
+
+// A failing assessment fails its design: nothing of it enters the CSV or the finished
+// designs, the message names the design and the model, and a rerun retries it. The fake
+// automode races to a fixed PFSM and fails its run on pr3-biases.
+TEST(ReproducePaper, FailedAssessmentFailsTheDesign) {
+  const std::string out = temp_dir("paper-fail");
+  ASSERT_FALSE(out.empty());
+  const std::string fake = out + "/fake-automode";
+  {
+    std::ofstream f(fake);
+    f << "#!/usr/bin/env bash\n"
+         "case \"$1\" in\n"
+         "  race) printf '# Best configurations as commandlines (first number is the configuration ID)\\n1  --nstates 1 --s0 0 --rwm0 50\\n' ;;\n"
+         "  run) [[ \"$*\" == *pr3-biases* ]] && { echo 'automode: boom' >&2; exit 3; }; echo 0.5 ;;\n"
+         "esac\n";
+  }
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::vector<std::string> args = {"--quick", "--designs", "1", "--methods", "vanilla", "--tasks", "aggregation",
+                                         "--bin", fake, "--out", out + "/run", "--jobs", "1"};
+  const CliResult r = run_program(kSource + "/scripts/reproduce-paper", args);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("reproduce-paper: vanilla-aggregation-quick-d01: the assessment on pr3-biases failed (see " + out +
+                       "/run/designs/vanilla-aggregation-quick-d01.partial/assess-pr3-biases.log)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("reproduce-paper: some designs failed"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/run/designs/vanilla-aggregation-quick-d01"));
+  EXPECT_EQ(read_all(out + "/run/results.csv"),
+            "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller\n");
+  EXPECT_EQ(read_all(out + "/run/designs/vanilla-aggregation-quick-d01.partial/assess-pr3-biases.log"), "automode: boom\n");
   fs::remove_all(out);
 }
 
