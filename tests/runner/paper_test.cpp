@@ -203,6 +203,26 @@ TEST(PaperAnalysis, ConstantGapIsAPointInterval) {
   fs::remove_all(dir);
 }
 
+// tests/data/paper/level90.csv: 8 designs of the 10,000 run (vanilla, aggregation, reference
+// and pr4-physics) whose ties make R lower the interval to a level it prints as 0.9 but
+// stores as 0.8999999999999999: that is the 90 % the findings require, so it is judged.
+TEST(PaperAnalysis, NinetyPercentIntervalIsJudged) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const std::string out = temp_dir("analyze-level90");
+  ASSERT_FALSE(out.empty());
+  const CliResult r = run_program(kSource + "/scripts/analyze-paper",
+                                  {"--csv", kSource + "/tests/data/paper/level90.csv", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = gap_rows(out);
+  ASSERT_TRUE(rows.count("vanilla/pr4-physics")) << read_all(out + "/gap.csv");
+  EXPECT_NEAR(std::stod(rows["vanilla/pr4-physics"][10]), 0.9, 1e-9);
+  const std::string report = read_all(out + "/REPORT.md");
+  EXPECT_NE(report.find("AutoMoDe-Vanilla loses little from simulation to pr4-physics (the paper: its CI contains 0): **held**"),
+            std::string::npos)
+      << report;
+  fs::remove_all(out);
+}
+
 TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
   const std::string dir = temp_dir("analyze-bad");
