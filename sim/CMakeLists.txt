@@ -1,9 +1,17 @@
 add_library(automode_sim
   bullet_physics.cpp
+  arena.cpp
+  ground.cpp
+  light.cpp
   mission.cpp
   model.cpp
+  neighbours.cpp
+  objective.cpp
   perturbation.cpp
+  placement.cpp
   planar_physics.cpp
+  proximity.cpp
+  range_and_bearing.cpp
   robot_data.cpp
   rng.cpp
   toml_reader.cpp

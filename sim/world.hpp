@@ -8,11 +8,17 @@
 #include <vector>
 
 #include "sim/controller.hpp"
-#include "sim/grid.hpp"
+#include "sim/arena.hpp"
+#include "sim/ground.hpp"
+#include "sim/light.hpp"
 #include "sim/mission.hpp"
+#include "sim/neighbours.hpp"
+#include "sim/objective.hpp"
 #include "sim/model.hpp"
 #include "sim/perturbation.hpp"
 #include "sim/physics.hpp"
+#include "sim/proximity.hpp"
+#include "sim/range_and_bearing.hpp"
 #include "sim/readings.hpp"
 #include "sim/rng.hpp"
 
@@ -76,7 +82,7 @@ class World {
   void physics_step();
 
   // Foraging bookkeeping.
-  int deliveries() const { return deliveries_; }
+  int deliveries() const { return objective_.deliveries(); }
 
   void enable_profile(bool on) { profiling_ = on; }
   const Profile& profile() const { return profile_; }
@@ -90,21 +96,6 @@ class World {
   }
 
  private:
-  void place_robots(Rng& rng);
-  void update_objective();
-  bool light_blocked(int i, const Eigen::Vector3d& light) const;
-  double proximity_ray(const Vec2& origin, const Vec2& dir) const;
-  std::optional<double> arena_exit(const Vec2& origin, const Vec2& dir, int wall) const;
-  void gather_near(int i);
-  void refresh_neighbours();
-  struct Neighbour;
-  double loss_probability(int receiver, double distance) const;
-  RabMessage perturbed_message(int receiver, const Neighbour& sender);
-  template <bool kPerturbed>
-  void sense_robot(int i, Readings& out);
-  template <bool kPerturbed>
-  void route();
-
   const Mission& mission_;
   const Model& model_;
   std::uint32_t seed_;
@@ -115,33 +106,22 @@ class World {
   std::vector<Pose> poses_;
   std::vector<Wheels> wheels_;  // acting on the next tick
   std::unique_ptr<Physics> physics_;
-  Grid grid_;  // cells of neighbour_reach_
-  double neighbour_reach_ = 0.0;
   std::vector<Rng> robot_rng_;
   Rng medium_rng_;
   std::vector<Perturbation> perturbations_;  // per robot, drawn at construction
   PerturbationSwitches perturbed_;
-  bool sensors_perturbed_ = false;  // some sensor gain, offset or map is on
-  bool wheels_perturbed_ = false;   // some wheel gain or map is on
-  // Some range-and-bearing feature beyond the reference is on (per-packet noise, per-robot
-  // range or bearing perturbation): messages take the slower path.
-  bool rab_perturbed_ = false;
+  bool wheels_perturbed_ = false;  // some wheel gain or map is on
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<std::vector<RabMessage>> inbox_;
-  struct Neighbour {  // declared above
-    int id;
-    double dx, dy, d2;  // position relative to the receiver, squared distance
-  };
-  // Per robot, every robot within neighbour_reach_ (range and bearing, proximity, light
-  // shadows), rebuilt once per tick after physics.
-  std::vector<std::vector<Neighbour>> neighbours_;
-  std::vector<std::vector<Neighbour>> close_;  // the subset within proximity reach
-  std::vector<Vec2> near_centres_;  // scratch of sense(): robots in proximity range
-  std::vector<int> near_walls_;     // scratch of sense(): walls in proximity range
-  double apothem_ = 0.0;
-  std::vector<Vec2> wall_normals_;              // outward unit normal of each arena wall
-  std::vector<unsigned char> carrying_;
-  int deliveries_ = 0;
+
+  // The devices, in the order the tick uses them.
+  Arena arena_;
+  NeighbourLists neighbours_;
+  RangeAndBearing rab_;
+  GroundSensor ground_;
+  LightSensor light_;
+  ProximitySensor proximity_;
+  ObjectiveTracker objective_;
 
   bool profiling_ = false;
   Profile profile_;

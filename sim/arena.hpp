@@ -1,0 +1,52 @@
+#pragma once
+// The walls of a mission as rays and sensors meet them: the arena is a convex regular
+// polygon, so a ray from inside leaves it through the nearest inner face it points at (a
+// half-plane test per arena wall); obstacles inside it are capsules.
+#include <optional>
+#include <vector>
+
+#include "sim/geometry.hpp"
+#include "sim/mission.hpp"
+
+namespace automode::sim {
+
+class Arena {
+ public:
+  explicit Arena(const Mission& mission);
+
+  int sides() const { return sides_; }
+  const std::vector<Wall>& walls() const { return *walls_; }
+
+  // Index of the first wall a body within `reach` of p may touch: far from the rim no arena
+  // wall can be in reach (p . n <= |p| for every wall), so the scan starts at the obstacles.
+  std::size_t first_wall_near(const Vec2& p, double reach) const {
+    const double rim = apothem_ - half_thickness_ - reach;
+    return rim > 0.0 && p.squaredNorm() < rim * rim ? static_cast<std::size_t>(sides_) : 0;
+  }
+  // Whether arena wall w's inner face is farther than `reach` from p.
+  bool arena_wall_beyond(const Vec2& p, std::size_t w, double reach) const {
+    return apothem_ - (*walls_)[w].half_thickness - p.dot(normals_[w]) > reach;
+  }
+  // Ray parameter t >= 0 at which origin + t dir enters wall w (an arena wall: leaves the
+  // arena's inside through its face), or none.
+  std::optional<double> ray(const Vec2& origin, const Vec2& dir, std::size_t w) const {
+    if (w < static_cast<std::size_t>(sides_)) return exit(origin, dir, w);
+    return ray_capsule(origin, dir, (*walls_)[w]);
+  }
+  std::optional<double> exit(const Vec2& origin, const Vec2& dir, std::size_t w) const {
+    const Vec2& n = normals_[w];
+    const double dn = dir.dot(n);
+    if (dn <= 0.0) return std::nullopt;
+    const double gap = apothem_ - (*walls_)[w].half_thickness - origin.dot(n);
+    return gap <= 0.0 ? 0.0 : gap / dn;
+  }
+
+ private:
+  const std::vector<Wall>* walls_;
+  int sides_;
+  double apothem_;
+  double half_thickness_;     // of the arena walls
+  std::vector<Vec2> normals_;  // outward unit normal of each arena wall
+};
+
+}  // namespace automode::sim

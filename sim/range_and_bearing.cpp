@@ -1,0 +1,139 @@
+#include "sim/range_and_bearing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace automode::sim {
+
+namespace {
+
+double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+// ARGoS's Interpolate: linear through the table's column `col`, the first and last segments
+// extended beyond the ends.
+double interpolate(const std::vector<std::array<double, 3>>& table, std::size_t col, double x) {
+  std::size_t k = 1;
+  while (k + 1 < table.size() && table[k][0] < x) ++k;
+  const auto& a = table[k - 1];
+  const auto& b = table[k];
+  return a[col] + (b[col] - a[col]) * (x - a[0]) / (b[0] - a[0]);
+}
+
+}  // namespace
+
+RangeAndBearing::RangeAndBearing(const Mission& mission, const Model& model,
+                                 const PerturbationSwitches& on, bool lossy)
+    : mission_(mission),
+      model_(model),
+      on_(on),
+      lossy_(lossy),
+      by_distance_(!model.rab_loss_by_distance.empty()),
+      perturbed_(on.rab_range_map || on.rab_range_gain || on.rab_bearing_offset ||
+                 model.rab_bearing_noise > 0.0 || model.rab_position_noise > 0.0 ||
+                 model.rab_range_noise.enabled) {}
+
+double RangeAndBearing::loss_probability(const Perturbation& pt, double distance) const {
+  const auto& points = model_.rab_loss_by_distance;
+  double p = points.back()[1];
+  if (distance <= points.front()[0]) {
+    p = points.front()[1];
+  } else {
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      if (distance < points[k][0]) {
+        const auto& a = points[k - 1];
+        const auto& b = points[k];
+        p = a[1] + (b[1] - a[1]) * (distance - a[0]) / (b[0] - a[0]);
+        break;
+      }
+    }
+  }
+  if (on_.rab_loss_offset) p += pt.rab_loss_offset;
+  return clamp01(p);
+}
+
+void RangeAndBearing::route(int, const Pose& pose, std::span<const Neighbour> near,
+                            const Perturbation& pt, Rng& medium,
+                            std::vector<RabMessage>& box) const {
+  box.clear();
+  const double range2 = model_.rab_range * model_.rab_range;
+  const double r2 = model_.radius * model_.radius;
+  const double loss = on_.rab_loss_offset ? clamp01(model_.rab_loss + pt.rab_loss_offset)
+                                          : model_.rab_loss;
+  const bool lossy = lossy_ && (loss > 0.0 || by_distance_);
+  for (const Neighbour& nb : near) {
+    if (nb.d2 >= range2) continue;
+    // Loss is independent of line of sight: draw it first and skip the geometry of the
+    // messages that are lost anyway.
+    if (lossy &&
+        medium.bernoulli(by_distance_ ? loss_probability(pt, std::sqrt(nb.d2)) : loss))
+      continue;
+    // Only robots closer than the sender can stand between it and the receiver.
+    bool blocked = false;
+    for (const Neighbour& k : near) {
+      if (k.id == nb.id || k.d2 >= nb.d2) continue;
+      // Does the disc of k cut the segment receiver -> sender?
+      const double proj = k.dx * nb.dx + k.dy * nb.dy;
+      if (proj <= 0.0) continue;  // behind the receiver: it would overlap it
+      if (k.d2 - proj * proj / nb.d2 < r2) {
+        blocked = true;
+        break;
+      }
+    }
+    if (!blocked && mission_.has_obstacles) {
+      const Vec2 a(pose.x, pose.y), b(pose.x + nb.dx, pose.y + nb.dy);
+      for (std::size_t w = static_cast<std::size_t>(mission_.arena_sides);
+           w < mission_.walls.size() && !blocked; ++w) {
+        auto t = ray_capsule(a, b - a, mission_.walls[w]);
+        blocked = t && *t <= 1.0;
+      }
+    }
+    if (blocked) continue;
+    if (perturbed_) {
+      box.push_back(perturbed_message(pose, nb, pt, medium));
+    } else {
+      box.push_back({nb.id, 100.0 * std::sqrt(nb.d2) - model_.rab_range_offset,
+                     wrap_signed(std::atan2(nb.dy, nb.dx) - pose.theta)});
+    }
+  }
+}
+
+// The reference message, then in this order (each only when on): the sender's position
+// jitter, the empirical range noise, the receiver's range map and range gain, its bearing
+// offset and the bearing noise.
+RabMessage RangeAndBearing::perturbed_message(const Pose& pose, const Neighbour& nb,
+                                              const Perturbation& pt, Rng& medium) const {
+  double x = nb.dx, y = nb.dy, distance = 0.0;
+  if (model_.rab_position_noise > 0.0) {
+    const double length = medium.normal(0.0, model_.rab_position_noise);
+    const double inclination = medium.uniform(0.0, kPi);
+    const double azimuth = medium.uniform(0.0, 2.0 * kPi);
+    x += length * std::sin(inclination) * std::cos(azimuth);
+    y += length * std::sin(inclination) * std::sin(azimuth);
+    const double z = length * std::cos(inclination);
+    distance = std::sqrt(x * x + y * y + z * z);
+  } else {
+    distance = std::sqrt(nb.d2);
+  }
+  double range = 100.0 * distance - model_.rab_range_offset;
+  if (model_.rab_range_noise.enabled) {
+    const RangeNoiseModel& rn = model_.rab_range_noise;
+    const double mu = interpolate(rn.table, 1, range);
+    const double sigma = interpolate(rn.table, 2, range);
+    const double power = std::exp(medium.normal(mu, sigma));
+    range = std::max(std::exp(rn.a + rn.b * power), 0.0);
+  }
+  if (on_.rab_range_map) range = distort(range, pt.rab_range_map, 100.0);
+  if (on_.rab_range_gain) range *= pt.rab_range_gain;
+  double bearing = std::atan2(y, x) - pose.theta;
+  if (on_.rab_bearing_offset) bearing += pt.rab_bearing_offset;
+  if (model_.rab_bearing_noise > 0.0) {
+    double noise = 0.0;
+    do {
+      noise = medium.normal(0.0, model_.rab_bearing_noise);
+    } while (std::abs(noise) > model_.rab_bearing_noise_limit);
+    bearing += noise;
+  }
+  return {nb.id, range, wrap_signed(bearing)};
+}
+
+}  // namespace automode::sim

@@ -1,0 +1,48 @@
+#pragma once
+// The range-and-bearing medium (docs/model.md, "Range and bearing"): a robot hears another
+// within Model::rab_range (centres) when no third robot or obstacle stands between them;
+// each message is lost with the model's probability; range = 100 d - offset cm, bearing in
+// the receiver's frame in [-pi, pi]. Pseudo-reality models add loss by distance, per-robot
+// loss offsets, position and bearing noise, the empirical range noise and per-robot range
+// maps, gains and bearing offsets.
+#include <span>
+#include <vector>
+
+#include "sim/mission.hpp"
+#include "sim/model.hpp"
+#include "sim/neighbours.hpp"
+#include "sim/perturbation.hpp"
+#include "sim/readings.hpp"
+#include "sim/rng.hpp"
+
+namespace automode::sim {
+
+class RangeAndBearing {
+ public:
+  // `lossy`: draw the losses (tests switch them off).
+  RangeAndBearing(const Mission& mission, const Model& model, const PerturbationSwitches& on,
+                  bool lossy);
+
+  // The messages receiver i at `pose`, with neighbours `near`, receives this step (one per
+  // sender), drawing losses and per-packet noise from `medium`.
+  void route(int i, const Pose& pose, std::span<const Neighbour> near, const Perturbation& pt,
+             Rng& medium, std::vector<RabMessage>& box) const;
+
+  // Loss probability of a message to `pt`'s robot from a sender `distance` m away.
+  double loss_probability(const Perturbation& pt, double distance) const;
+
+ private:
+  RabMessage perturbed_message(const Pose& pose, const Neighbour& sender, const Perturbation& pt,
+                               Rng& medium) const;
+
+  const Mission& mission_;
+  const Model& model_;
+  PerturbationSwitches on_;
+  bool lossy_;
+  bool by_distance_;  // loss from Model::rab_loss_by_distance
+  // Some feature beyond the reference's range and bearing is on (per-packet noise,
+  // per-robot range or bearing perturbation).
+  bool perturbed_;
+};
+
+}  // namespace automode::sim
