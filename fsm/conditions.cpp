@@ -22,6 +22,7 @@ class FloorCondition final : public Condition {
                                              : g >= 0.95;
     return on && rng.bernoulli(beta_);
   }
+  Reads reads() const override { return {0, sim::kSenseGround}; }  // the ground vote
 
  private:
   Floor floor_;
@@ -36,6 +37,7 @@ class NeighbourCondition final : public Condition {
     const double z = neighbour_probability(xi_, eta_, data.neighbours());
     return rng.bernoulli(inverted_ ? 1.0 - z : z);
   }
+  Reads reads() const override { return {sim::kSenseMessages, 0}; }  // this step's senders
 
  private:
   double xi_, eta_;
@@ -46,6 +48,7 @@ class FixedProbability final : public Condition {
  public:
   explicit FixedProbability(double beta) : beta_(beta) {}
   bool test(const sim::RobotData&, sim::Rng& rng) override { return rng.bernoulli(beta_); }
+  Reads reads() const override { return {}; }
 
  private:
   double beta_;

@@ -14,6 +14,8 @@ class Exploration final : public Behaviour {
  public:
   Exploration(int tau, double speed) : tau_(tau), speed_(speed) {}
 
+  Reads reads() const override { return {sim::kSenseProximity, 0}; }
+
   void reset() override { turns_left_ = 0, avoiding_ = false; }
 
   sim::Wheels step(const sim::RobotData& data, sim::Rng& rng) override {

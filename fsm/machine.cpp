@@ -17,6 +17,18 @@ Machine::Machine(const Spec& spec, const sim::Model& model) : data_(model) {
     }
     nodes_.push_back(std::move(node));
   }
+  sim::SensorMask windowed = 0;
+  for (const Node& node : nodes_) {
+    Reads r = node.behaviour->reads();
+    for (const Edge& e : node.edges) {
+      const Reads c = e.condition->reads();
+      r.now |= c.now;
+      r.window |= c.window;
+    }
+    windowed |= r.window;
+    needs_.push_back(r.now);
+  }
+  for (sim::SensorMask& m : needs_) m |= windowed;
 }
 
 void Machine::reset(sim::Rng&) {

@@ -20,6 +20,9 @@ class Machine final : public sim::Controller {
 
   void reset(sim::Rng& rng) override;
   sim::Wheels step(const sim::Readings& readings, sim::Rng& rng) override;
+  // The current state's behaviour and conditions, and every sensor some state reads
+  // through a window.
+  sim::SensorMask needs() const override { return needs_[static_cast<std::size_t>(current_)]; }
 
   int current_state() const { return current_; }
   const sim::RobotData& data() const { return data_; }
@@ -35,6 +38,7 @@ class Machine final : public sim::Controller {
   };
 
   std::vector<Node> nodes_;
+  std::vector<sim::SensorMask> needs_;  // per state
   sim::RobotData data_;
   int current_ = 0;
   bool entering_ = true;

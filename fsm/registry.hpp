@@ -19,6 +19,14 @@ namespace automode::fsm {
 
 enum class ParamType { kInteger, kReal };
 
+// The sensors a module reads (sim::SensorMask bits): `now` on the steps it runs, `window`
+// through a window of past steps (the ground vote, the message buffer), which a PFSM must
+// then sense on every step.
+struct Reads {
+  sim::SensorMask now = 0;
+  sim::SensorMask window = 0;
+};
+
 struct ParamInfo {
   std::string_view key;         // switch stem: "rwm" gives --rwm<I>, "p" gives --p<I>x<J>
   std::string_view irace_name;  // irace parameter stem: "RWM" gives RWM<I>, "B" gives B<I>x<J>
@@ -35,6 +43,7 @@ class Behaviour {
   virtual void reset() {}
   // Wheel speeds (m/s) for this step.
   virtual sim::Wheels step(const sim::RobotData& data, sim::Rng& rng) = 0;
+  virtual Reads reads() const = 0;
 };
 
 class Condition {
@@ -42,6 +51,7 @@ class Condition {
   virtual ~Condition() = default;
   // Whether the transition fires this step; draws from `rng` only when it may fire.
   virtual bool test(const sim::RobotData& data, sim::Rng& rng) = 0;
+  virtual Reads reads() const = 0;
 };
 
 struct BehaviourInfo {

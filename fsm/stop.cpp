@@ -8,6 +8,7 @@ namespace {
 class Stop final : public Behaviour {
  public:
   sim::Wheels step(const sim::RobotData&, sim::Rng&) override { return {0.0, 0.0}; }
+  Reads reads() const override { return {}; }
 };
 
 }  // namespace

@@ -22,6 +22,13 @@ class Steer final : public Behaviour {
         obstacle_weight_(obstacle_weight),
         speed_(speed) {}
 
+  Reads reads() const override {
+    Reads r{sim::kSenseProximity, 0};
+    if (light_sign_ != 0.0) r.now |= sim::kSenseLight;
+    if (neighbour_sign_ != 0.0) r.window |= sim::kSenseMessages;  // the message buffer
+    return r;
+  }
+
   sim::Wheels step(const sim::RobotData& data, sim::Rng&) override {
     Vec2 target = -obstacle_weight_ * data.proximity();
     if (light_sign_ != 0.0) target += light_sign_ * data.light();

@@ -92,6 +92,7 @@ int cmd_run(const Args& all) {
                "--fsm-config is the PFSM (the AutoMoDe string).",
                "automode run");
   std::string mission_path, model_path, trace_path, seed_text, runs_text = "1";
+  std::string sensing = "on-demand";
   bool quiet = false;
   app.add_option("--mission", mission_path, "mission file (TOML)")->required();
   app.add_option("--model", model_path, "robot model file (default: the reference model)");
@@ -99,6 +100,10 @@ int cmd_run(const Args& all) {
   app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
   app.add_option("--trace", trace_path, "write the poses of every step as CSV (one run only)");
   app.add_flag("--quiet", quiet, "print bare numbers");
+  app.add_option("--sensing", sensing,
+                 "on-demand (default: only the sensors the current state reads) or eager "
+                 "(every sensor every step); both give the same run")
+      ->check(CLI::IsMember({"on-demand", "eager"}));
   app.footer("Example: automode run --mission irace_scenarios/missions/aggregation.toml "
              "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50");
   if (!parse_cli(app, args)) return 0;
@@ -118,6 +123,7 @@ int cmd_run(const Args& all) {
   for (int k = 0; k < runs; ++k) {
     sim::RunOptions options;
     options.trace = !trace_path.empty();
+    options.sensing = sensing == "eager" ? sim::Sensing::kEager : sim::Sensing::kOnDemand;
     const sim::RunResult r = evaluate(spec, mission, model, seed + static_cast<std::uint32_t>(k),
                                       options);
     if (options.trace) write_file_atomically(trace_path, trace_csv(r.trace));

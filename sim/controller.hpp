@@ -18,6 +18,10 @@ class Controller {
   // Maps this step's readings to wheel speeds (m/s, within the model's ±v̄). `rng` is the
   // robot's own seeded stream: the only source of randomness a controller may use.
   virtual Wheels step(const Readings& readings, Rng& rng) = 0;
+  // The sensors the next step() reads (called just before it); the world computes only
+  // these, so a controller must not read any other field of its Readings. Reading more
+  // than is declared would make a run depend on what was computed: the default is all.
+  virtual SensorMask needs() const { return kSenseAll; }
 };
 
 // Makes the controller of robot `robot` (0-based id) for a run with model `model`.

@@ -6,7 +6,7 @@
 #include "sim/mission.hpp"
 #include "sim/model.hpp"
 #include "sim/perturbation.hpp"
-#include "sim/rng.hpp"
+#include "sim/noise.hpp"
 
 namespace automode::sim {
 
@@ -17,7 +17,7 @@ class GroundSensor {
   // What a robot at p heading (c, s) = (cos, sin) reads: the floor's grey level under each
   // sensor plus the noise (drawn from `noise` unless it is null), times its gain plus its
   // offset, clamped to [0, 1].
-  void read(const Vec2& p, double c, double s, Rng* noise, const Perturbation& pt,
+  void read(const Vec2& p, double c, double s, const NoiseStream* noise, const Perturbation& pt,
             std::array<double, 3>& out) const;
 
  private:

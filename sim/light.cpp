@@ -63,13 +63,13 @@ void LightSensor::raw(int i, std::span<const Pose> poses, std::span<const Neighb
 }
 
 void LightSensor::read(int i, std::span<const Pose> poses, std::span<const Neighbour> near,
-                       double reach, Rng* noise, const Perturbation& pt,
+                       double reach, const NoiseStream* noise, const Perturbation& pt,
                        std::array<double, 8>& out) const {
   raw(i, poses, near, reach, out);
   const double half_width = model_.light_noise;
   for (std::size_t k = 0; k < 8; ++k) {
     double v = out[k];
-    if (noise != nullptr) v += noise->uniform(-half_width, half_width);
+    if (noise != nullptr) v += noise->uniform(k, -half_width, half_width);
     out[k] = std::clamp(pt.light_gain[k] * v + pt.light_offset[k], 0.0, 1.0);
   }
 }

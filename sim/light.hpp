@@ -10,7 +10,7 @@
 #include "sim/model.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/perturbation.hpp"
-#include "sim/rng.hpp"
+#include "sim/noise.hpp"
 
 namespace automode::sim {
 
@@ -27,7 +27,7 @@ class LightSensor {
   // What the robot reads: raw plus the noise (drawn from `noise` unless it is null), times
   // its gain plus its offset, clamped to [0, 1].
   void read(int i, std::span<const Pose> poses, std::span<const Neighbour> near, double reach,
-            Rng* noise, const Perturbation& pt, std::array<double, 8>& out) const;
+            const NoiseStream* noise, const Perturbation& pt, std::array<double, 8>& out) const;
 
  private:
   bool blocked(int i, std::span<const Pose> poses, std::span<const Neighbour> near,

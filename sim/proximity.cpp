@@ -49,14 +49,14 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
 }
 
 void ProximitySensor::read(const Vec2& p, double c, double s, std::span<const Neighbour> close,
-                           Rng* noise, const Perturbation& pt, std::array<double, 8>& out) {
+                           const NoiseStream* noise, const Perturbation& pt, std::array<double, 8>& out) {
   raw(p, c, s, close, out);
   const double half_width = model_.prox_noise;
   for (std::size_t k = 0; k < 8; ++k) {
     double v = out[k];
     // The map distorts the sensor's response, so it comes before the noise.
     if (mapped_) v = distort(v, pt.proximity_map[k], 1.0);
-    if (noise != nullptr) v += noise->uniform(-half_width, half_width);
+    if (noise != nullptr) v += noise->uniform(k, -half_width, half_width);
     out[k] = std::clamp(pt.proximity_gain[k] * v + pt.proximity_offset[k], 0.0, 1.0);
   }
 }

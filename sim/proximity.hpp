@@ -10,7 +10,7 @@
 #include "sim/model.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/perturbation.hpp"
-#include "sim/rng.hpp"
+#include "sim/noise.hpp"
 
 namespace automode::sim {
 
@@ -25,7 +25,7 @@ class ProximitySensor {
   // What the robot reads: the raw value through its distortion map (if the model has one),
   // plus the noise (drawn from `noise` unless it is null), times its gain plus its offset,
   // clamped to [0, 1].
-  void read(const Vec2& p, double c, double s, std::span<const Neighbour> close, Rng* noise,
+  void read(const Vec2& p, double c, double s, std::span<const Neighbour> close, const NoiseStream* noise,
             const Perturbation& pt, std::array<double, 8>& out);
 
  private:

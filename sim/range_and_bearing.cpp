@@ -51,9 +51,9 @@ double RangeAndBearing::loss_probability(const Perturbation& pt, double distance
   return clamp01(p);
 }
 
-void RangeAndBearing::route(int, const Pose& pose, std::span<const Neighbour> near,
-                            const Perturbation& pt, Rng& medium,
-                            std::vector<RabMessage>& box) const {
+void RangeAndBearing::route(const Pose& pose, std::span<const Neighbour> near,
+                            const Perturbation& pt, const NoiseStream& loss_draws,
+                            const NoiseStream& packet, std::vector<RabMessage>& box) const {
   box.clear();
   const double range2 = model_.rab_range * model_.rab_range;
   const double r2 = model_.radius * model_.radius;
@@ -65,7 +65,8 @@ void RangeAndBearing::route(int, const Pose& pose, std::span<const Neighbour> ne
     // Loss is independent of line of sight: draw it first and skip the geometry of the
     // messages that are lost anyway.
     if (lossy &&
-        medium.bernoulli(by_distance_ ? loss_probability(pt, std::sqrt(nb.d2)) : loss))
+        loss_draws.bernoulli(static_cast<std::uint64_t>(nb.id),
+                             by_distance_ ? loss_probability(pt, std::sqrt(nb.d2)) : loss))
       continue;
     // Only robots closer than the sender can stand between it and the receiver.
     bool blocked = false;
@@ -89,7 +90,7 @@ void RangeAndBearing::route(int, const Pose& pose, std::span<const Neighbour> ne
     }
     if (blocked) continue;
     if (perturbed_) {
-      box.push_back(perturbed_message(pose, nb, pt, medium));
+      box.push_back(perturbed_message(pose, nb, pt, packet));
     } else {
       box.push_back({nb.id, 100.0 * std::sqrt(nb.d2) - model_.rab_range_offset,
                      wrap_signed(std::atan2(nb.dy, nb.dx) - pose.theta)});
@@ -101,12 +102,17 @@ void RangeAndBearing::route(int, const Pose& pose, std::span<const Neighbour> ne
 // jitter, the empirical range noise, the receiver's range map and range gain, its bearing
 // offset and the bearing noise.
 RabMessage RangeAndBearing::perturbed_message(const Pose& pose, const Neighbour& nb,
-                                              const Perturbation& pt, Rng& medium) const {
+                                              const Perturbation& pt,
+                                              const NoiseStream& packet) const {
+  // Each draw of this packet takes the next slot: a uniform one channel, a normal two.
+  std::uint64_t slot = static_cast<std::uint64_t>(nb.id) << 16;
+  auto uniform = [&](double lo, double hi) { return packet.uniform(2 * slot++, lo, hi); };
+  auto normal = [&](double mean, double sd) { return mean + sd * packet.normal(slot++); };
   double x = nb.dx, y = nb.dy, distance = 0.0;
   if (model_.rab_position_noise > 0.0) {
-    const double length = medium.normal(0.0, model_.rab_position_noise);
-    const double inclination = medium.uniform(0.0, kPi);
-    const double azimuth = medium.uniform(0.0, 2.0 * kPi);
+    const double length = normal(0.0, model_.rab_position_noise);
+    const double inclination = uniform(0.0, kPi);
+    const double azimuth = uniform(0.0, 2.0 * kPi);
     x += length * std::sin(inclination) * std::cos(azimuth);
     y += length * std::sin(inclination) * std::sin(azimuth);
     const double z = length * std::cos(inclination);
@@ -119,7 +125,7 @@ RabMessage RangeAndBearing::perturbed_message(const Pose& pose, const Neighbour&
     const RangeNoiseModel& rn = model_.rab_range_noise;
     const double mu = interpolate(rn.table, 1, range);
     const double sigma = interpolate(rn.table, 2, range);
-    const double power = std::exp(medium.normal(mu, sigma));
+    const double power = std::exp(normal(mu, sigma));
     range = std::max(std::exp(rn.a + rn.b * power), 0.0);
   }
   if (on_.rab_range_map) range = distort(range, pt.rab_range_map, 100.0);
@@ -129,7 +135,7 @@ RabMessage RangeAndBearing::perturbed_message(const Pose& pose, const Neighbour&
   if (model_.rab_bearing_noise > 0.0) {
     double noise = 0.0;
     do {
-      noise = medium.normal(0.0, model_.rab_bearing_noise);
+      noise = normal(0.0, model_.rab_bearing_noise);
     } while (std::abs(noise) > model_.rab_bearing_noise_limit);
     bearing += noise;
   }

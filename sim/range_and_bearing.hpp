@@ -13,7 +13,7 @@
 #include "sim/neighbours.hpp"
 #include "sim/perturbation.hpp"
 #include "sim/readings.hpp"
-#include "sim/rng.hpp"
+#include "sim/noise.hpp"
 
 namespace automode::sim {
 
@@ -23,17 +23,19 @@ class RangeAndBearing {
   RangeAndBearing(const Mission& mission, const Model& model, const PerturbationSwitches& on,
                   bool lossy);
 
-  // The messages receiver i at `pose`, with neighbours `near`, receives this step (one per
-  // sender), drawing losses and per-packet noise from `medium`.
-  void route(int i, const Pose& pose, std::span<const Neighbour> near, const Perturbation& pt,
-             Rng& medium, std::vector<RabMessage>& box) const;
+  // The messages a receiver at `pose`, with neighbours `near`, receives this step (one per
+  // sender), in the order of `near`. Loss draws come from `loss` (channel: the sender),
+  // per-packet noise from `packet` (channels from sender * 2^16).
+  void route(const Pose& pose, std::span<const Neighbour> near, const Perturbation& pt,
+             const NoiseStream& loss, const NoiseStream& packet,
+             std::vector<RabMessage>& box) const;
 
   // Loss probability of a message to `pt`'s robot from a sender `distance` m away.
   double loss_probability(const Perturbation& pt, double distance) const;
 
  private:
   RabMessage perturbed_message(const Pose& pose, const Neighbour& sender, const Perturbation& pt,
-                               Rng& medium) const;
+                               const NoiseStream& packet) const;
 
   const Mission& mission_;
   const Model& model_;

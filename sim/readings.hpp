@@ -23,12 +23,25 @@ struct RabMessage {
   double bearing = 0.0;   // rad in [-pi, pi], in the receiver's frame
 };
 
+// Sets of sensors (bits), so the world computes only the sensors a controller reads in a
+// step (docs/model.md, "Sensing on demand"). kSenseMessages is the range-and-bearing
+// routing of the messages the robot receives.
+using SensorMask = unsigned;
+inline constexpr SensorMask kSenseProximity = 1u;
+inline constexpr SensorMask kSenseLight = 2u;
+inline constexpr SensorMask kSenseGround = 4u;
+inline constexpr SensorMask kSenseMessages = 8u;
+inline constexpr SensorMask kSenseAll = 15u;
+
 struct Readings {
   // In [0, 1]; reading i is reported at Model::sensor_angles[i] (not the ray angle).
   std::array<double, 8> proximity{};
   std::array<double, 8> light{};
   // Raw noisy grey levels of the left, centre and right ground sensors, in [0, 1].
   std::array<double, 3> ground{};
+  // The sensors written this step (the world computes those the controller needs); the
+  // other fields keep older values and must not be read.
+  SensorMask sensed = kSenseAll;
   // The messages received this step, one per sender; valid during the controller's step.
   std::span<const RabMessage> messages;
 };

@@ -12,8 +12,8 @@ namespace automode::sim {
 // one robot never shift when another robot's module draws more or fewer numbers.
 enum class StreamKind : std::uint64_t {
   kPlacement = 1,     // initial poses
-  kMedium = 2,        // range-and-bearing routing (packet loss)
-  kRobot = 3,         // a robot's sensor/actuator noise and its controller's draws
+  kMedium = 2,        // unused: range-and-bearing draws are counter-based (sim/noise.hpp)
+  kRobot = 3,         // a robot's wheel noise and its controller's draws
   kPerturbation = 4,  // a robot's fixed per-run perturbations (pseudo-reality models)
 };
 

@@ -17,7 +17,11 @@ class RobotData {
 
   // Starts a run: clears the message buffer and the ground window.
   void reset();
-  // Takes this step's readings (call once per control step, before the modules run).
+  // Takes this step's readings (call once per control step, before the modules run),
+  // updating only what derives from the sensors in readings.sensed: the other values keep
+  // those of the last step that sensed them (a controller that senses on demand does not
+  // read them). The message buffer and the ground window advance only on steps that sense
+  // messages or ground, so a controller that reads them senses them every step.
   void update(const Readings& readings);
 
   // Sum of (proximity_i at reported angle a_i), length capped at Model::dao_proximity_cap.

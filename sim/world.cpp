@@ -44,7 +44,7 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
       model_(model),
       seed_(seed),
       noise_(noise),
-      medium_rng_(Rng::for_stream(seed, StreamKind::kMedium)),
+      sensor_noise_(seed),
       perturbed_(switches_of(model.perturbation)),
       arena_(mission),
       rab_(mission, model, perturbed_, noise.rab_loss),
@@ -128,42 +128,60 @@ void World::physics_step() {
   neighbours_.refresh(poses_);
 }
 
-void World::route_messages() {
-  Section s(profiling_, profile_.sensors);
-  for (int i = 0; i < robot_count(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    rab_.route(i, poses_[k], neighbours_.near(i), perturbations_[k], medium_rng_, inbox_[k]);
-  }
+void World::route(int i) {
+  const auto k = static_cast<std::size_t>(i);
+  rab_.route(poses_[k], neighbours_.near(i), perturbations_[k],
+             sensor_noise_.stream(i, NoiseDevice::kRabLoss, step_),
+             sensor_noise_.stream(i, NoiseDevice::kRabPacket, step_), inbox_[k]);
+  ++counts_.messages;
 }
 
-void World::sense(int i, Readings& out) {
+void World::route_messages() {
+  Section s(profiling_, profile_.sensors);
+  for (int i = 0; i < robot_count(); ++i) route(i);
+}
+
+void World::sense(int i, Readings& out, SensorMask mask) {
   Section s(profiling_, profile_.sensors);
   const auto k = static_cast<std::size_t>(i);
   const Pose& pi = poses_[k];
-  Rng& rng = robot_rng_[k];
   const Perturbation& pt = perturbations_[k];
   const Vec2 p(pi.x, pi.y);
   const double c = std::cos(pi.theta), sn = std::sin(pi.theta);
-  // Sensors update in ARGoS's alphabetical order (ground, light, proximity): only the order
-  // of the noise draws depends on it.
-  ground_.read(p, c, sn, noise_.ground && model_.ground_noise > 0.0 ? &rng : nullptr, pt,
-               out.ground);
-  light_.read(i, poses_, neighbours_.near(i), neighbours_.reach(),
-              noise_.light && model_.light_noise > 0.0 ? &rng : nullptr, pt, out.light);
-  proximity_.read(p, c, sn, neighbours_.close(i),
-                  noise_.proximity && model_.prox_noise > 0.0 ? &rng : nullptr, pt,
-                  out.proximity);
+  // Each device's noise is its own counter-based stream: the order does not matter.
+  if (mask & kSenseGround) {
+    const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kGround, step_);
+    ground_.read(p, c, sn, noise_.ground && model_.ground_noise > 0.0 ? &noise : nullptr, pt,
+                 out.ground);
+    ++counts_.ground;
+  }
+  if (mask & kSenseLight) {
+    const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kLight, step_);
+    light_.read(i, poses_, neighbours_.near(i), neighbours_.reach(),
+                noise_.light && model_.light_noise > 0.0 ? &noise : nullptr, pt, out.light);
+    ++counts_.light;
+  }
+  if (mask & kSenseProximity) {
+    const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kProximity, step_);
+    proximity_.read(p, c, sn, neighbours_.close(i),
+                    noise_.proximity && model_.prox_noise > 0.0 ? &noise : nullptr, pt,
+                    out.proximity);
+    ++counts_.proximity;
+  }
+  if (mask & kSenseMessages) route(i);
   out.messages = inbox_[k];
+  out.sensed = mask;
 }
 
 double World::score() const { return objective_.score(poses_); }
 
 void World::tick() {
   physics_step();
-  route_messages();
   Readings readings;
   for (int i = 0; i < robot_count(); ++i) {
-    sense(i, readings);
+    sense(i, readings,
+          sensing_ == Sensing::kEager ? kSenseAll
+                                      : controllers_[static_cast<std::size_t>(i)]->needs());
     Wheels w;
     {
       Section s(profiling_, profile_.controllers);
@@ -187,6 +205,7 @@ RunResult run(const Mission& mission, const Model& model, const ControllerFactor
               std::uint32_t seed, const RunOptions& options) {
   World world(mission, model, seed, options.noise);
   world.enable_profile(options.profile);
+  world.set_sensing(options.sensing);
   world.set_controllers(factory);
   RunResult result;
   if (options.trace) {
@@ -199,6 +218,7 @@ RunResult run(const Mission& mission, const Model& model, const ControllerFactor
   }
   result.score = world.score();
   result.profile = world.profile();
+  result.device_counts = world.device_counts();
   return result;
 }
 

@@ -20,6 +20,7 @@
 #include "sim/proximity.hpp"
 #include "sim/range_and_bearing.hpp"
 #include "sim/readings.hpp"
+#include "sim/noise.hpp"
 #include "sim/rng.hpp"
 
 namespace automode::sim {
@@ -33,6 +34,16 @@ struct Noise {
   bool light = true;
   bool ground = true;
   bool rab_loss = true;
+};
+
+// How the tick computes sensors: only those the controller's needs() names (the default),
+// or all of them for every robot and step. Both give bit-identical runs for controllers
+// that declare what they read (the noise is counter-based, sim/noise.hpp).
+enum class Sensing { kOnDemand, kEager };
+
+// How many times each device was evaluated (per robot and step) since the world was made.
+struct DeviceCounts {
+  long proximity = 0, light = 0, ground = 0, messages = 0;
 };
 
 // Wall-clock time spent in each part of a run (filled when profiling is on).
@@ -68,18 +79,29 @@ class World {
   // Score of the objective so far (aggregation: at the current poses).
   double score() const;
 
-  // Sensor readings of robot i at the current poses (draws its noise); for tests.
-  void sense(int i, Readings& out);
+  // Sensor readings of robot i at the current poses (its noise of this step), with the
+  // messages of the last route_messages(); for tests.
+  void sense(int i, Readings& out) {
+    sense(i, out, kSenseAll & ~kSenseMessages);
+    out.sensed = kSenseAll;
+  }
+  // The readings of the sensors in `mask` only; kSenseMessages routes robot i's messages.
+  void sense(int i, Readings& out, SensorMask mask);
+  void set_sensing(Sensing sensing) { sensing_ = sensing; }
+  const DeviceCounts& device_counts() const { return counts_; }
   // Sets the wheel speeds that act on the next tick from the controller's command: the
   // robot's wheel distortion maps, then its wheel gains, then the wheel noise.
   void command(int i, Wheels commanded);
   // The speeds set by the last command (m/s), as the physics engine receives them.
   Wheels wheels(int i) const { return wheels_[static_cast<std::size_t>(i)]; }
-  // Range-and-bearing routing on the current poses (draws the medium's losses).
+  // Range-and-bearing routing to every robot on the current poses (draws the losses).
   void route_messages();
   const std::vector<RabMessage>& messages_of(int i) const { return inbox_[i]; }
   // Advances physics one tick with the current wheel speeds (no sensing, no control).
   void physics_step();
+  // Advances the step counter alone, so the next sense() draws the next step's noise at
+  // the same poses (tests sample a device's noise).
+  void next_step() { ++step_; }
 
   // Foraging bookkeeping.
   int deliveries() const { return objective_.deliveries(); }
@@ -106,8 +128,8 @@ class World {
   std::vector<Pose> poses_;
   std::vector<Wheels> wheels_;  // acting on the next tick
   std::unique_ptr<Physics> physics_;
-  std::vector<Rng> robot_rng_;
-  Rng medium_rng_;
+  std::vector<Rng> robot_rng_;  // wheel noise and the controllers' draws
+  CounterNoise sensor_noise_;   // every sensor noise and loss draw
   std::vector<Perturbation> perturbations_;  // per robot, drawn at construction
   PerturbationSwitches perturbed_;
   bool wheels_perturbed_ = false;  // some wheel gain or map is on
@@ -123,6 +145,10 @@ class World {
   ProximitySensor proximity_;
   ObjectiveTracker objective_;
 
+  void route(int i);
+
+  Sensing sensing_ = Sensing::kOnDemand;
+  DeviceCounts counts_;
   bool profiling_ = false;
   Profile profile_;
 };
@@ -130,6 +156,7 @@ class World {
 struct RunOptions {
   bool trace = false;      // record all poses after every tick
   bool profile = false;    // fill RunResult::profile
+  Sensing sensing = Sensing::kOnDemand;
   Noise noise = {};
 };
 
@@ -139,6 +166,7 @@ struct RunResult {
   // the initial placement.
   std::vector<std::vector<Pose>> trace;
   Profile profile;
+  DeviceCounts device_counts;
 };
 
 // One whole run. Throws Error if the robots cannot be placed.

@@ -81,6 +81,7 @@ TEST(GroundNoise, UniformHalfWidthFiveHundredths) {
   std::vector<double> err;
   int black_zero = 0, white_one = 0;
   for (int t = 0; t < n; ++t) {
+    s->next_step();  // each step draws its own noise
     const Readings b = s.sense(0), g = s.sense(1), w = s.sense(2);
     for (const Readings* r : {&b, &g, &w}) {
       for (double v : r->ground) ASSERT_TRUE(v >= 0.0 && v <= 1.0);

@@ -158,6 +158,7 @@ TEST(LightNoise, UniformHalfWidthFiveHundredths) {
   err.reserve(n);
   int zeros = 0;
   for (int t = 0; t < n; ++t) {
+    s->next_step();  // each step draws its own noise
     const Readings r = s.sense(0);
     for (double v : r.light) ASSERT_TRUE(v >= 0.0 && v <= 1.0);
     err.push_back(r.light[0] - clean);

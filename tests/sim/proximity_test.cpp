@@ -140,6 +140,7 @@ TEST(ProximityNoise, UniformHalfWidthFiveHundredths) {
   std::vector<double> err;
   err.reserve(n);
   for (int t = 0; t < n; ++t) {
+    s->next_step();  // each step draws its own noise
     const Readings r = s.sense(0);
     for (double v : r.proximity) ASSERT_TRUE(v >= 0.0 && v <= 1.0);
     err.push_back(r.proximity[0] - clean);
@@ -166,6 +167,7 @@ TEST(ProximityNoise, ClampedToZeroAndOne) {
   const int n = 4000;
   int ones = 0, zeros = 0;
   for (int t = 0; t < n; ++t) {
+    s->next_step();  // each step draws its own noise
     const Readings r = s.sense(0);
     for (int k = 0; k < 8; ++k) {
       ASSERT_GE(r.proximity[k], 0.0);

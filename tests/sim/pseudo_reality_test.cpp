@@ -456,10 +456,11 @@ std::vector<Pose> sensing_poses() {
 
 // Replays robot 0's noise draws of one sense() with only the device `which` noisy
 // (0 ground: 3 draws, 1 light: 8, 2 proximity: 8).
-std::vector<double> replay_noise(std::uint32_t seed, int robot, int count, double half) {
-  Rng rng = Rng::for_stream(seed, StreamKind::kRobot, robot);
+std::vector<double> replay_noise(std::uint32_t seed, int robot, NoiseDevice device, int count,
+                                 double half) {
+  const NoiseStream noise = CounterNoise(seed).stream(robot, device, 0);
   std::vector<double> out;
-  for (int k = 0; k < count; ++k) out.push_back(rng.uniform(-half, half));
+  for (int k = 0; k < count; ++k) out.push_back(noise.uniform(static_cast<std::uint64_t>(k), -half, half));
   return out;
 }
 
@@ -477,7 +478,7 @@ TEST(SensorBias, ProximityGainAndOffsetActBeforeClamping) {
   Scene s(testing::mission("foraging"), model, sensing_poses(), only_prox, seed);
   const Readings raw = clean.sense(0);
   const Readings got = s.sense(0);
-  const auto u = replay_noise(seed, 0, 8, model.prox_noise);
+  const auto u = replay_noise(seed, 0, NoiseDevice::kProximity, 8, model.prox_noise);
   const Perturbation& p = s->perturbation(0);
   int hit = 0, below_zero_noise = 0;
   for (std::size_t k = 0; k < 8; ++k) {
@@ -523,7 +524,7 @@ TEST(SensorBias, LightAndGroundGainAndOffset) {
     only_light.light = true;
     Scene s(testing::mission("foraging"), model, sensing_poses(), only_light, seed);
     const Readings got = s.sense(0);
-    const auto u = replay_noise(seed, 0, 8, model.light_noise);
+    const auto u = replay_noise(seed, 0, NoiseDevice::kLight, 8, model.light_noise);
     int lit = 0;
     for (std::size_t k = 0; k < 8; ++k) {
       const double g = s->perturbation(0).light_gain[k];
@@ -537,7 +538,7 @@ TEST(SensorBias, LightAndGroundGainAndOffset) {
     only_ground.ground = true;
     Scene s(testing::mission("foraging"), model, sensing_poses(), only_ground, seed);
     const Readings got = s.sense(0);
-    const auto u = replay_noise(seed, 0, 3, model.ground_noise);
+    const auto u = replay_noise(seed, 0, NoiseDevice::kGround, 3, model.ground_noise);
     for (std::size_t k = 0; k < 3; ++k) {
       const double o = s->perturbation(0).ground_offset[k];
       EXPECT_DOUBLE_EQ(got.ground[k], clamp01(0.9 * (raw.ground[k] + u[k]) + o)) << k;
@@ -703,6 +704,7 @@ std::vector<RabMessage> packets(Scene& s, int rounds, int receiver = 0) {
   std::vector<RabMessage> out;
   for (int k = 0; k < rounds; ++k) {
     s->route_messages();
+    s->next_step();  // the next round draws the next step's losses and noise
     for (const RabMessage& m : s->messages_of(receiver)) out.push_back(m);
   }
   return out;
@@ -775,6 +777,7 @@ TEST(RangeAndBearingPerturbation, PerRobotLossOffset) {
   std::array<int, 2> received{};
   for (int k = 0; k < rounds; ++k) {
     s->route_messages();
+    s->next_step();
     for (int i = 0; i < 2; ++i)
       received[static_cast<std::size_t>(i)] += static_cast<int>(s->messages_of(i).size());
   }

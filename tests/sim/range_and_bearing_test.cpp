@@ -124,6 +124,7 @@ TEST(RangeAndBearing, FifteenPercentOfMessagesArrive) {
   int received = 0, both = 0;
   for (int t = 0; t < steps; ++t) {
     s->route_messages();
+    s->next_step();  // each step draws its own losses
     for (int i = 0; i < 2; ++i) ASSERT_LE(s->messages_of(i).size(), 1u);
     received += static_cast<int>(s->messages_of(0).size() + s->messages_of(1).size());
     both += s->messages_of(0).size() == 1 && s->messages_of(1).size() == 1;
