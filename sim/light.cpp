@@ -66,12 +66,10 @@ void LightSensor::read(int i, std::span<const Pose> poses, std::span<const Neigh
                        double reach, const NoiseStream* noise, const Perturbation& pt,
                        std::array<double, 8>& out) const {
   raw(i, poses, near, reach, out);
-  const double half_width = model_.light_noise;
-  for (std::size_t k = 0; k < 8; ++k) {
-    double v = out[k];
-    if (noise != nullptr) v += noise->uniform(k, -half_width, half_width);
-    out[k] = std::clamp(pt.light_gain[k] * v + pt.light_offset[k], 0.0, 1.0);
-  }
+  std::array<double, 8> u{};
+  if (noise != nullptr) noise->fill_uniform(-model_.light_noise, model_.light_noise, u.data(), 8);
+  for (std::size_t k = 0; k < 8; ++k)
+    out[k] = std::clamp(pt.light_gain[k] * (out[k] + u[k]) + pt.light_offset[k], 0.0, 1.0);
 }
 
 }  // namespace automode::sim

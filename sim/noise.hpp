@@ -49,8 +49,25 @@ class NoiseStream {
   double uniform(std::uint64_t channel, double lo, double hi) const {
     return lo + (hi - lo) * uniform(channel);
   }
-  // True with probability p (p <= 0: never, p >= 1: always).
-  bool bernoulli(std::uint64_t channel, double p) const { return uniform(channel) < p; }
+  // The 32-bit word k: a half of bits(k / 2) (the high half for even k), so devices that
+  // draw many values hash once per two.
+  std::uint32_t word(std::uint64_t k) const {
+    const std::uint64_t b = bits(k >> 1);
+    return static_cast<std::uint32_t>(k & 1 ? b : b >> 32);
+  }
+  // out[k] = uniform on [lo, hi) from word k (32 random bits, as ARGoS's), k < n.
+  void fill_uniform(double lo, double hi, double* out, int n) const {
+    const double scale = (hi - lo) * 0x1p-32;
+    for (int j = 0; 2 * j < n; ++j) {
+      const std::uint64_t b = bits(static_cast<std::uint64_t>(j));
+      out[2 * j] = lo + scale * static_cast<double>(b >> 32);
+      if (2 * j + 1 < n) out[2 * j + 1] = lo + scale * static_cast<double>(b & 0xffffffffULL);
+    }
+  }
+  // True with probability p from word k (p <= 0: never, p >= 1: always).
+  bool bernoulli(std::uint64_t k, double p) const {
+    return static_cast<double>(word(k)) < p * 4294967296.0;
+  }
   // Standard normal by Box-Muller from channels 2c and 2c + 1.
   double normal(std::uint64_t channel) const {
     const double u = 1.0 - uniform(2 * channel);  // (0, 1]: log(u) is finite

@@ -16,7 +16,10 @@ namespace automode::sim {
 
 class ProximitySensor {
  public:
-  ProximitySensor(const Model& model, const Arena& arena, bool mapped);
+  ProximitySensor(const Model& model, const Arena& arena, bool mapped)
+      : model_(model), arena_(arena), mapped_(mapped) {
+    walls_.reserve(16);
+  }
 
   // The noiseless readings of a robot at p heading (c, s) = (cos, sin), against the robots
   // in `close` (relative positions) and the walls.
@@ -29,13 +32,10 @@ class ProximitySensor {
             const Perturbation& pt, std::array<double, 8>& out);
 
  private:
-  double ray(const Vec2& origin, const Vec2& dir) const;
-
   const Model& model_;
   const Arena& arena_;
   bool mapped_;
-  std::vector<Vec2> centres_;  // scratch: robots in reach
-  std::vector<int> walls_;     // scratch: walls in reach
+  std::vector<int> walls_;  // scratch: walls in reach
 };
 
 }  // namespace automode::sim

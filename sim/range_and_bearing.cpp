@@ -51,7 +51,7 @@ double RangeAndBearing::loss_probability(const Perturbation& pt, double distance
   return clamp01(p);
 }
 
-void RangeAndBearing::route(const Pose& pose, std::span<const Neighbour> near,
+void RangeAndBearing::route(const Pose& pose, double c, double s, std::span<const Neighbour> near,
                             const Perturbation& pt, const NoiseStream& loss_draws,
                             const NoiseStream& packet, std::vector<RabMessage>& box) const {
   box.clear();
@@ -90,10 +90,12 @@ void RangeAndBearing::route(const Pose& pose, std::span<const Neighbour> near,
     }
     if (blocked) continue;
     if (perturbed_) {
-      box.push_back(perturbed_message(pose, nb, pt, packet));
+      box.push_back(perturbed_message(nb, c, s, pt, packet));
     } else {
-      box.push_back({nb.id, 100.0 * std::sqrt(nb.d2) - model_.rab_range_offset,
-                     wrap_signed(std::atan2(nb.dy, nb.dx) - pose.theta)});
+      // The sender's direction turned into the receiver's frame.
+      const double d = std::sqrt(nb.d2);
+      box.push_back(RabMessage::towards(nb.id, 100.0 * d - model_.rab_range_offset,
+                                        nb.dx * c + nb.dy * s, nb.dy * c - nb.dx * s, d));
     }
   }
 }
@@ -101,7 +103,7 @@ void RangeAndBearing::route(const Pose& pose, std::span<const Neighbour> near,
 // The reference message, then in this order (each only when on): the sender's position
 // jitter, the empirical range noise, the receiver's range map and range gain, its bearing
 // offset and the bearing noise.
-RabMessage RangeAndBearing::perturbed_message(const Pose& pose, const Neighbour& nb,
+RabMessage RangeAndBearing::perturbed_message(const Neighbour& nb, double c, double s,
                                               const Perturbation& pt,
                                               const NoiseStream& packet) const {
   // Each draw of this packet takes the next slot: a uniform one channel, a normal two.
@@ -130,16 +132,26 @@ RabMessage RangeAndBearing::perturbed_message(const Pose& pose, const Neighbour&
   }
   if (on_.rab_range_map) range = distort(range, pt.rab_range_map, 100.0);
   if (on_.rab_range_gain) range *= pt.rab_range_gain;
-  double bearing = std::atan2(y, x) - pose.theta;
-  if (on_.rab_bearing_offset) bearing += pt.rab_bearing_offset;
+  // The direction in the receiver's frame as the reference takes it, then turned by the
+  // bearing offset and noise.
+  RabMessage m = RabMessage::towards(nb.id, range, x * c + y * s, y * c - x * s,
+                                     std::sqrt(x * x + y * y));
+  double turn = 0.0;
+  if (on_.rab_bearing_offset) turn += pt.rab_bearing_offset;
   if (model_.rab_bearing_noise > 0.0) {
     double noise = 0.0;
     do {
       noise = normal(0.0, model_.rab_bearing_noise);
     } while (std::abs(noise) > model_.rab_bearing_noise_limit);
-    bearing += noise;
+    turn += noise;
   }
-  return {nb.id, range, wrap_signed(bearing)};
+  if (turn != 0.0) {
+    const double tc = std::cos(turn), ts = std::sin(turn);
+    const double ux = m.ux * tc - m.uy * ts, uy = m.ux * ts + m.uy * tc;
+    m.ux = ux;
+    m.uy = uy;
+  }
+  return m;
 }
 
 }  // namespace automode::sim

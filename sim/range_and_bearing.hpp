@@ -26,7 +26,9 @@ class RangeAndBearing {
   // The messages a receiver at `pose`, with neighbours `near`, receives this step (one per
   // sender), in the order of `near`. Loss draws come from `loss` (channel: the sender),
   // per-packet noise from `packet` (channels from sender * 2^16).
-  void route(const Pose& pose, std::span<const Neighbour> near, const Perturbation& pt,
+  // (c, s) are the cosine and sine of the receiver's heading.
+  void route(const Pose& pose, double c, double s, std::span<const Neighbour> near,
+             const Perturbation& pt,
              const NoiseStream& loss, const NoiseStream& packet,
              std::vector<RabMessage>& box) const;
 
@@ -34,8 +36,8 @@ class RangeAndBearing {
   double loss_probability(const Perturbation& pt, double distance) const;
 
  private:
-  RabMessage perturbed_message(const Pose& pose, const Neighbour& sender, const Perturbation& pt,
-                               const NoiseStream& packet) const;
+  RabMessage perturbed_message(const Neighbour& sender, double c, double s,
+                               const Perturbation& pt, const NoiseStream& packet) const;
 
   const Mission& mission_;
   const Model& model_;

@@ -2,6 +2,7 @@
 // What the reference model gives the control software at each control step, and what the
 // control software gives back.
 #include <array>
+#include <cmath>
 #include <span>
 
 namespace automode::sim {
@@ -20,7 +21,25 @@ struct Wheels {
 struct RabMessage {
   int sender = 0;         // robot id (index), distinct for every robot
   double range = 0.0;     // cm, surface to surface (100 x centre distance - 7)
-  double bearing = 0.0;   // rad in [-pi, pi], in the receiver's frame
+  // The bearing as a unit vector in the receiver's frame (x forward, y left): what the
+  // data layer sums, with no angle taken and turned back into a vector.
+  double ux = 1.0, uy = 0.0;
+
+  RabMessage() = default;
+  // From a bearing in rad.
+  RabMessage(int sender_id, double range_cm, double bearing)
+      : sender(sender_id), range(range_cm), ux(std::cos(bearing)), uy(std::sin(bearing)) {}
+  // From a direction (x, y) in the receiver's frame of length `length` > 0.
+  static RabMessage towards(int sender_id, double range_cm, double x, double y, double length) {
+    RabMessage m;
+    m.sender = sender_id;
+    m.range = range_cm;
+    m.ux = x / length;
+    m.uy = y / length;
+    return m;
+  }
+  // rad in [-pi, pi], in the receiver's frame.
+  double bearing() const { return std::atan2(uy, ux); }
 };
 
 // Sets of sensors (bits), so the world computes only the sensors a controller reads in a

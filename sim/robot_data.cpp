@@ -32,7 +32,7 @@ void RobotData::update(const Readings& r) {
   if (sensed & kSenseMessages) {
     // Message buffer: this step's messages replace those of message_steps steps ago.
     Vec2 pull(0, 0);
-    for (const RabMessage& msg : r.messages) pull += unit(msg.bearing) / (1.0 + msg.range);
+    for (const RabMessage& msg : r.messages) pull += Vec2(msg.ux, msg.uy) / (1.0 + msg.range);
     step_pull_[static_cast<std::size_t>(step % m.dao_message_steps)] = pull;
     attraction_unit_ = Vec2(0, 0);
     for (const Vec2& v : step_pull_) attraction_unit_ += v;
@@ -76,11 +76,13 @@ void RobotData::update(const Readings& r) {
 }
 
 Wheels wheels_towards(const Vec2& target, double v) {
-  // Through the angle, as the reference does: a target straight behind has y of the order
-  // of 1e-16 either way, and atan2's rounding to exactly pi decides the spin direction.
-  const double theta = wrap_unsigned(std::atan2(target.y(), target.x()));
-  const double c = std::cos(theta);
-  if (theta > 0.0 && theta < kPi) return {v * c, v};
+  // cos(theta) = x / |target| without the angle. theta is in (0, pi) when y > 0, except
+  // where the reference's atan2 rounds to exactly pi: a target straight behind, |y| below
+  // half an ulp of pi times |x|, spins the way theta = pi does.
+  const double x = target.x(), y = target.y();
+  const double c = x / std::sqrt(x * x + y * y);
+  const bool left_side = y > 0.0 && !(x < 0.0 && y < kBehindSlope * -x);
+  if (left_side) return {v * c, v};
   return {v, v * c};
 }
 

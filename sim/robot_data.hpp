@@ -63,5 +63,7 @@ class RobotData {
 // [0, 2 pi): 0 < theta < pi gives right = v, left = v cos(theta); otherwise left = v,
 // right = v cos(theta).
 Wheels wheels_towards(const Vec2& target, double max_speed);
+// Below this |y| / |x| (x < 0) a target counts as straight behind: half an ulp of pi.
+inline constexpr double kBehindSlope = 2.220446049250313e-16;
 
 }  // namespace automode::sim

@@ -80,7 +80,7 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   poses_ = place_robots(mission, model, placement);
   physics_ = make_physics(mission, model, n);
   physics_->reset(poses_);
-  neighbours_.refresh(poses_);
+  moved();
 }
 
 World::~World() = default;
@@ -91,7 +91,7 @@ void World::set_poses(const std::vector<Pose>& poses) {
                                 " poses for " + std::to_string(poses_.size()) + " robots");
   poses_ = poses;
   physics_->reset(poses_);
-  neighbours_.refresh(poses_);
+  moved();
 }
 
 void World::set_controllers(const ControllerFactory& factory) {
@@ -125,12 +125,22 @@ void World::command(int i, Wheels w) {
 void World::physics_step() {
   Section s(profiling_, profile_.physics);
   physics_->step(wheels_, poses_);
+  moved();
+}
+
+void World::moved() {
+  cos_.resize(poses_.size());
+  sin_.resize(poses_.size());
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    cos_[i] = std::cos(poses_[i].theta);
+    sin_[i] = std::sin(poses_[i].theta);
+  }
   neighbours_.refresh(poses_);
 }
 
 void World::route(int i) {
   const auto k = static_cast<std::size_t>(i);
-  rab_.route(poses_[k], neighbours_.near(i), perturbations_[k],
+  rab_.route(poses_[k], cos_[k], sin_[k], neighbours_.near(i), perturbations_[k],
              sensor_noise_.stream(i, NoiseDevice::kRabLoss, step_),
              sensor_noise_.stream(i, NoiseDevice::kRabPacket, step_), inbox_[k]);
   ++counts_.messages;
@@ -147,7 +157,7 @@ void World::sense(int i, Readings& out, SensorMask mask) {
   const Pose& pi = poses_[k];
   const Perturbation& pt = perturbations_[k];
   const Vec2 p(pi.x, pi.y);
-  const double c = std::cos(pi.theta), sn = std::sin(pi.theta);
+  const double c = cos_[k], sn = sin_[k];
   // Each device's noise is its own counter-based stream: the order does not matter.
   if (mask & kSenseGround) {
     const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kGround, step_);

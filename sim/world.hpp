@@ -126,6 +126,7 @@ class World {
   int step_ = 0;
 
   std::vector<Pose> poses_;
+  std::vector<double> cos_, sin_;  // of each robot's heading at the current poses
   std::vector<Wheels> wheels_;  // acting on the next tick
   std::unique_ptr<Physics> physics_;
   std::vector<Rng> robot_rng_;  // wheel noise and the controllers' draws
@@ -146,6 +147,7 @@ class World {
   ObjectiveTracker objective_;
 
   void route(int i);
+  void moved();  // after the poses changed: headings and neighbour lists
 
   Sensing sensing_ = Sensing::kOnDemand;
   DeviceCounts counts_;

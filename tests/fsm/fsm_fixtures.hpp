@@ -68,7 +68,7 @@ inline sim::Vec2 light_vector(const sim::Readings& r) {
 }
 // One message's term of SPEC §2's A(alpha): alpha / (1 + range_cm) at the bearing.
 inline sim::Vec2 pull(double alpha, const sim::RabMessage& m) {
-  return alpha / (1.0 + m.range) * sim::Vec2(std::cos(m.bearing), std::sin(m.bearing));
+  return alpha / (1.0 + m.range) * sim::Vec2(std::cos(m.bearing()), std::sin(m.bearing()));
 }
 
 // A robot's data layer, fed `steps` times with the same readings.

@@ -153,7 +153,7 @@ class Probe final : public Controller {
     for (std::size_t k = 0; k < 8; ++k)
       s += (r.proximity[k] + 0.1 * r.light[k]) * static_cast<double>(k + 1);
     for (std::size_t k = 0; k < 3; ++k) s += 0.3 * r.ground[k] * static_cast<double>(k + 1);
-    for (const RabMessage& m : r.messages) s += 0.01 * m.range + m.bearing + 0.1 * m.sender;
+    for (const RabMessage& m : r.messages) s += 0.01 * m.range + m.bearing() + 0.1 * m.sender;
     const double turn = 0.5 * speed_ * std::sin(7.0 * s) + 0.02 * speed_ * (rng.uniform() - 0.5);
     return {0.8 * speed_ - turn, 0.8 * speed_ + turn};
   }
@@ -459,8 +459,8 @@ std::vector<Pose> sensing_poses() {
 std::vector<double> replay_noise(std::uint32_t seed, int robot, NoiseDevice device, int count,
                                  double half) {
   const NoiseStream noise = CounterNoise(seed).stream(robot, device, 0);
-  std::vector<double> out;
-  for (int k = 0; k < count; ++k) out.push_back(noise.uniform(static_cast<std::uint64_t>(k), -half, half));
+  std::vector<double> out(static_cast<std::size_t>(count));
+  noise.fill_uniform(-half, half, out.data(), count);
   return out;
 }
 
@@ -653,7 +653,7 @@ TEST(SensorBias, EachPerturbationChangesOnlyItsDevice) {
       for (std::size_t k = 0; k < ra.messages.size(); ++k) {
         EXPECT_EQ(ra.messages[k].sender, rb.messages[k].sender) << c.name;
         range |= !same_bits(ra.messages[k].range, rb.messages[k].range);
-        bearing |= !same_bits(ra.messages[k].bearing, rb.messages[k].bearing);
+        bearing |= !same_bits(ra.messages[k].bearing(), rb.messages[k].bearing());
       }
       // The robot streams drew the same numbers.
       EXPECT_EQ(a->robot_rng(i).next_u32(), b->robot_rng(i).next_u32()) << c.name;
@@ -688,7 +688,7 @@ TEST(RangeAndBearingPerturbation, RangeMapGainAndBearingOffset) {
   const RabMessage& m = s->messages_of(0)[0];
   EXPECT_NEAR(m.range, 1.1 * 100.0 * convex_map(0.23, 0.5), 1e-12);  // 1.1 x 14.145 cm
   EXPECT_NEAR(m.range, 15.5595, 1e-9);
-  EXPECT_NEAR(m.bearing, 0.7 + 10.0 * kDeg, 1e-12);
+  EXPECT_NEAR(m.bearing(), 0.7 + 10.0 * kDeg, 1e-12);
   const Model concave = reference_with([](Model& m) {
     m.perturbation.rab_range_distortion = {Shape::kConcave, 0.5, Factor::kFixed, 1.0};
   });
@@ -696,7 +696,7 @@ TEST(RangeAndBearingPerturbation, RangeMapGainAndBearingOffset) {
   c->route_messages();
   ASSERT_EQ(c->messages_of(0).size(), 1u);
   EXPECT_NEAR(c->messages_of(0)[0].range, 100.0 * concave_map(0.23, 0.5), 1e-12);
-  EXPECT_NEAR(c->messages_of(0)[0].bearing, 0.7, 1e-12);
+  EXPECT_NEAR(c->messages_of(0)[0].bearing(), 0.7, 1e-12);
 }
 
 // Repeated routing of one pair on fixed poses: the messages robot `receiver` gets.
@@ -722,7 +722,7 @@ TEST(RangeAndBearingPerturbation, BearingNoiseIsATruncatedNormal) {
   ASSERT_EQ(got.size(), 20000u);
   std::vector<double> errors;
   for (const RabMessage& m : got) {
-    errors.push_back(wrap_signed(m.bearing - 0.7) / kDeg);
+    errors.push_back(wrap_signed(m.bearing() - 0.7) / kDeg);
     EXPECT_NEAR(m.range, 33.0, 1e-9);  // the range is untouched
   }
   const auto mo = testing::moments(errors);
@@ -806,7 +806,7 @@ TEST(RangeAndBearingPerturbation, PositionJitterStatistics) {
   for (const RabMessage& m : got) {
     const double length = (m.range + 7.0) / 100.0;
     squared.push_back(length * length);
-    bearing.push_back(wrap_signed(m.bearing - 0.7));
+    bearing.push_back(wrap_signed(m.bearing() - 0.7));
   }
   const auto sq = testing::moments(squared);
   // sd of |v + o|^2 about sqrt(d^2 sigma^2 + 2 sigma^4) = 0.0155: 5 standard errors.
@@ -842,7 +842,7 @@ TEST(RangeAndBearingPerturbation, EmpiricalRangeNoiseStatistics) {
     for (const RabMessage& m : got) {
       EXPECT_GT(m.range, 0.0);
       log_power.push_back(std::log((std::log(m.range) - rn.a) / rn.b));
-      EXPECT_NEAR(m.bearing, 0.7, 1e-12);  // the bearing is untouched
+      EXPECT_NEAR(m.bearing(), 0.7, 1e-12);  // the bearing is untouched
     }
     const auto mo = testing::moments(log_power);
     const double n = static_cast<double>(got.size());

@@ -50,17 +50,17 @@ TEST(RangeAndBearing, BearingInTheReceiversFrame) {
     Scene s(testing::mission("aggregation"), model, pair(0.4, c.bearing));
     s->route_messages();
     ASSERT_EQ(s->messages_of(0).size(), 1u) << c.what;
-    EXPECT_NEAR(s->messages_of(0)[0].bearing, c.bearing, 1e-9) << c.what;
+    EXPECT_NEAR(s->messages_of(0)[0].bearing(), c.bearing, 1e-9) << c.what;
     // Robot 1 (heading -1) sees robot 0 in the opposite direction.
-    EXPECT_NEAR(s->messages_of(1)[0].bearing, wrap_signed(kHeading + c.bearing + kPi + 1.0), 1e-9)
+    EXPECT_NEAR(s->messages_of(1)[0].bearing(), wrap_signed(kHeading + c.bearing + kPi + 1.0), 1e-9)
         << c.what;
   }
   // Straight behind: +-pi, in range.
   Scene s(testing::mission("aggregation"), model, pair(0.4, kPi));
   s->route_messages();
   ASSERT_EQ(s->messages_of(0).size(), 1u);
-  EXPECT_NEAR(std::abs(s->messages_of(0)[0].bearing), kPi, 1e-9);
-  EXPECT_LE(std::abs(s->messages_of(0)[0].bearing), kPi);
+  EXPECT_NEAR(std::abs(s->messages_of(0)[0].bearing()), kPi, 1e-9);
+  EXPECT_LE(std::abs(s->messages_of(0)[0].bearing()), kPi);
 }
 
 TEST(RangeAndBearing, NothingBeyondSeventyCentimetres) {

@@ -38,7 +38,7 @@ Vec2 dir(int i) {
 }
 // One message's term of A(1): 1 / (1 + range_cm) at its bearing.
 Vec2 pull(const RabMessage& m) {
-  return Vec2(std::cos(m.bearing), std::sin(m.bearing)) / (1.0 + m.range);
+  return Vec2(std::cos(m.bearing()), std::sin(m.bearing())) / (1.0 + m.range);
 }
 
 void expect_vec(const Vec2& got, const Vec2& want, double tol = 1e-12) {
