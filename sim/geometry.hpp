@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "sim/fast_math.hpp"
+
 namespace automode::sim {
 
 using Vec2 = Eigen::Vector2d;
@@ -14,7 +16,10 @@ using Vec2 = Eigen::Vector2d;
 inline constexpr double kPi = std::numbers::pi;
 
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-inline Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+inline Vec2 unit(double angle) {
+  const SinCos sc = sin_cos(angle);
+  return {sc.cos, sc.sin};
+}
 
 // Wraps into [-pi, pi]. Angles a few turns out (the common case) take the fast path.
 inline double wrap_signed(double a) {

@@ -28,12 +28,15 @@ class GroundSensor {
   // A floor patch without the variant: circles and half-planes inline, polygons by pointer.
   struct Patch {
     enum class Kind { kCircle, kHalfPlane, kPolygon } kind;
-    double ax, ay, bx, by;  // circle: centre, (r^2, -); half-plane: point, normal
+    double ax, ay, bx, by;  // circle: centre, r^2, r; half-plane: point, normal
     const Polygon* polygon;
     double grey;
   };
 
+  bool uniform_around(double x, double y, double& grey) const;
+
   const Model& model_;
+  double margin_ = 0.0;
   std::vector<Patch> patches_;  // the last patch (which wins) first
   double floor_grey_;
 };

@@ -20,7 +20,8 @@ std::vector<Pose> place_robots(const Mission& mission, const Model& model, Rng& 
       double a = rng.uniform(), b = rng.uniform();
       if (b < a) std::swap(a, b);
       const double angle = b > 0.0 ? 2.0 * kPi * a / b : 0.0;
-      const Pose p{b * big_r * std::cos(angle), b * big_r * std::sin(angle),
+      const SinCos sc = sin_cos(angle);
+      const Pose p{b * big_r * sc.cos, b * big_r * sc.sin,
                    wrap_signed(2.0 * kPi * rng.uniform())};
       const Vec2 c(p.x, p.y);
       bool ok = true;

@@ -1,10 +1,12 @@
 // The planar engine: differential-drive kinematics for disc robots, then position-based
-// resolution of overlaps (robot-wall: project out along the wall normal; robot-robot:
-// push both apart along the centre line, half each).
+// resolution of overlaps (robot-wall: project out along the wall normal, the arena's walls
+// as the half-planes beyond their inner faces; robot-robot: push both apart along the
+// centre line, half each).
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "sim/fast_math.hpp"
 #include "sim/grid.hpp"
 #include "sim/mission.hpp"
 #include "sim/model.hpp"
@@ -24,6 +26,12 @@ class PlanarPhysics final : public Physics {
         model_(model) {
     const double clear = mission.arena_apothem() - mission.wall_thickness - 2.0 * model.radius;
     clear2_ = clear > 0.0 ? clear * clear : 0.0;
+    for (std::size_t k = 0; k < arena_walls_; ++k) {
+      const Wall& w = walls_[k];
+      normals_.push_back((0.5 * (w.a + w.b)).normalized());
+      // A robot centre beyond this distance along the normal overlaps the wall's inner face.
+      inner_.push_back(mission.arena_apothem() - w.half_thickness - model.radius);
+    }
     double extent = 0.0;
     for (const Wall& w : walls_) extent = std::max({extent, w.a.norm(), w.b.norm()});
     grid_.configure(extent + model.radius, std::max(4.0 * model.radius, 0.1), robots);
@@ -42,7 +50,7 @@ class PlanarPhysics final : public Physics {
     for (int s = 0; s < substeps; ++s) {
       for (std::size_t i = 0; i < n; ++i) {
         Pose& p = poses[i];
-        if (s == 0) heading0_[i] = p.theta;
+        if (s == 0) heading0_[i] = sin_cos(p.theta);
         const Wheels* ws = &wheels[i];
         if (lag) {  // first-order motor lag, per substep
           actual_[i].left += (wheels[i].left - actual_[i].left) * follow;
@@ -51,24 +59,36 @@ class PlanarPhysics final : public Physics {
         }
         const double v = 0.5 * (ws->left + ws->right);
         const double w = (ws->right - ws->left) / model_.wheel_separation;
-        p.x += v * std::cos(heading0_[i]) * dt;
-        p.y += v * std::sin(heading0_[i]) * dt;
+        p.x += v * heading0_[i].cos * dt;
+        p.y += v * heading0_[i].sin * dt;
         p.theta = wrap_signed(p.theta + w * dt);
       }
       resolve(poses);
     }
   }
 
-  void resize(std::size_t n) { heading0_.assign(n, 0.0); }
+  void resize(std::size_t n) {
+    heading0_.assign(n, SinCos{0.0, 1.0});
+    moved_last_.assign(n, 0);
+    moved_now_.assign(n, 0);
+  }
 
  private:
-  // Largest overlap after one pass over all contacts.
+  // One pass over the contacts; returns the largest overlap it resolved. The first pass
+  // tests every pair and wall; a later one only the pairs and walls of robots that moved
+  // since the pair was last tested (in the last pass or earlier in this one): any other
+  // pair was apart when last tested and still is, so skipping it changes nothing.
+  template <bool kFirst>
   double resolve_pass(std::span<Pose> poses) {
     const double r = model_.radius;
     const double diameter2 = 4.0 * r * r;
     double worst = 0.0;
     const std::size_t n = poses.size();
+    std::swap(moved_last_, moved_now_);
+    std::fill(moved_now_.begin(), moved_now_.end(), 0);
+    auto active = [&](std::size_t i) { return kFirst || moved_last_[i] || moved_now_[i]; };
     auto contact = [&](std::size_t i, std::size_t j) {
+      if (!active(i) && !active(j)) return;
       const double dx = poses[j].x - poses[i].x;
       const double dy = poses[j].y - poses[i].y;
       const double d2 = dx * dx + dy * dy;
@@ -90,6 +110,7 @@ class PlanarPhysics final : public Physics {
       poses[i].y -= uy * half;
       poses[j].x += ux * half;
       poses[j].y += uy * half;
+      moved_now_[i] = moved_now_[j] = 1;
     };
     if (n <= kBruteForceRobots) {  // all pairs beat the grid's bookkeeping for a few robots
       for (std::size_t i = 0; i < n; ++i)
@@ -102,10 +123,21 @@ class PlanarPhysics final : public Physics {
       }
     }
     for (std::size_t i = 0; i < n; ++i) {
+      if (!active(i)) continue;
       const Vec2 p(poses[i].x, poses[i].y);
       // Far from the rim, only obstacles inside the arena can touch the robot.
-      const std::size_t first = p.squaredNorm() < clear2_ ? arena_walls_ : 0;
-      for (std::size_t wi = first; wi < walls_.size(); ++wi) {
+      const bool rim = p.squaredNorm() >= clear2_;
+      // The arena is convex and the robot inside it: each arena wall is the half-plane
+      // beyond its inner face, and the robot is pushed back along the wall's normal.
+      for (std::size_t wi = 0; rim && wi < arena_walls_; ++wi) {
+        const double overlap = p.dot(normals_[wi]) - inner_[wi];
+        if (overlap <= 0.0) continue;
+        worst = std::max(worst, overlap);
+        poses[i].x -= normals_[wi].x() * overlap;
+        poses[i].y -= normals_[wi].y() * overlap;
+        moved_now_[i] = 1;
+      }
+      for (std::size_t wi = arena_walls_; wi < walls_.size(); ++wi) {
         const Wall& w = walls_[wi];
         const Vec2 c = segment_closest(p, w.a, w.b);
         const Vec2 d = p - c;
@@ -122,6 +154,7 @@ class PlanarPhysics final : public Physics {
         worst = std::max(worst, overlap);
         poses[i].x += normal.x() * overlap;
         poses[i].y += normal.y() * overlap;
+        moved_now_[i] = 1;
       }
     }
     return worst;
@@ -133,16 +166,20 @@ class PlanarPhysics final : public Physics {
     // all passes of a substep.
     if (poses.size() > kBruteForceRobots) grid_.build(poses);
     for (int it = 0; it < model_.planar_iterations; ++it) {
-      if (resolve_pass(poses) <= model_.planar_tolerance) break;
+      const double worst = it == 0 ? resolve_pass<true>(poses) : resolve_pass<false>(poses);
+      if (worst <= model_.planar_tolerance) break;
     }
   }
 
   std::vector<Wall> walls_;
   std::size_t arena_walls_;  // walls_[0, arena_walls_) are the arena's
-  double clear2_ = 0.0;      // squared distance from the centre within which no arena wall is near
+  double clear2_ = 0.0;
+  std::vector<Vec2> normals_;   // outward unit normal of each arena wall
+  std::vector<double> inner_;   // per arena wall: the largest p . normal without overlap      // squared distance from the centre within which no arena wall is near
   const Model& model_;
   Grid grid_;
-  std::vector<double> heading0_;
+  std::vector<SinCos> heading0_;
+  std::vector<unsigned char> moved_last_, moved_now_;  // per robot, in the last / this pass
   std::vector<Wheels> actual_;  // wheel speeds under motor lag (Model::motor_lag > 0)
 };
 

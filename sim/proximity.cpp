@@ -24,35 +24,39 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
   if (close.empty() && walls_.empty()) return;
   const double range = model_.prox_range, ring = model_.prox_ring_radius;
   const double r2 = model_.radius * model_.radius;
-  const auto& k2 = model_.prox_response;
-  for (std::size_t k = 0; k < 8; ++k) {
-    const Vec2& rd = model_.prox_ray_dirs[k];
-    const double ux = c * rd.x() - s * rd.y(), uy = s * rd.x() + c * rd.y();
-    double best = range + 1.0;
-    // Robots, relative to this robot's centre: the ray starts at ring * u, unit direction u.
-    for (const Neighbour& nb : close) {
-      const double ox = ring * ux - nb.dx, oy = ring * uy - nb.dy;
-      const double cc = ox * ox + oy * oy - r2;
-      const double b = ox * ux + oy * uy;
-      if (cc <= 0.0) {
-        best = 0.0;  // the ray starts inside the other robot
-        break;
-      }
-      if (b >= 0.0) continue;  // pointing away
-      const double disc = b * b - cc;
-      if (disc < 0.0) continue;
-      const double t = -b - std::sqrt(disc);
-      if (t < best) best = t;
+  std::array<double, 8> best;
+  best.fill(range + 1.0);
+  // Each ray is the radial segment from ring to ring + range along its fixed direction in
+  // the robot's frame: a robot whose centre lies `along` ahead of the robot on that line
+  // and `across` beside it is entered at along - sqrt(r^2 - across^2) - ring.
+  for (const Neighbour& nb : close) {
+    const double fx = nb.dx * c + nb.dy * s, fy = nb.dy * c - nb.dx * s;  // robot frame
+    for (std::size_t k = 0; k < 8; ++k) {
+      const Vec2& rd = model_.prox_ray_dirs[k];
+      const double along = fx * rd.x() + fy * rd.y();
+      const double across = fy * rd.x() - fx * rd.y();
+      const double h2 = r2 - across * across;
+      if (along <= 0.0 || h2 <= 0.0) continue;
+      const double h = std::sqrt(h2);
+      if (along + h <= ring) continue;  // wholly behind the ray's start
+      best[k] = std::min(best[k], std::max(along - h - ring, 0.0));
     }
-    if (!walls_.empty()) {
-      const Vec2 dir(ux, uy);
+  }
+  if (!walls_.empty()) {
+    for (std::size_t k = 0; k < 8; ++k) {
+      const Vec2& rd = model_.prox_ray_dirs[k];
+      const Vec2 dir(c * rd.x() - s * rd.y(), s * rd.x() + c * rd.y());
       const Vec2 origin = p + ring * dir;
       for (int w : walls_) {
         const auto t = arena_.ray(origin, dir, static_cast<std::size_t>(w));
-        if (t && *t < best) best = *t;
+        if (t && *t < best[k]) best[k] = *t;
       }
     }
-    if (best <= range) out[k] = std::clamp(k2[0] * best * best + k2[1] * best + k2[2], 0.0, 1.0);
+  }
+  const auto& k2 = model_.prox_response;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const double d = best[k];
+    if (d <= range) out[k] = std::clamp(k2[0] * d * d + k2[1] * d + k2[2], 0.0, 1.0);
   }
 }
 

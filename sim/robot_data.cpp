@@ -5,6 +5,8 @@
 
 namespace automode::sim {
 
+const Readings RobotData::kNoReadings{};
+
 RobotData::RobotData(const Model& model)
     : model_(&model),
       max_speed_(model.max_wheel_speed),
@@ -25,7 +27,7 @@ void RobotData::reset() {
 
 void RobotData::update(const Readings& r) {
   const SensorMask sensed = r.sensed;
-  readings_ = r;
+  readings_ = &r;
   const Model& m = *model_;
   const int step = step_++;
 

@@ -37,14 +37,17 @@ class RobotData {
   // (from different steps) all count.
   Vec2 attraction(double alpha) const { return alpha * attraction_unit_; }
 
-  const Readings& readings() const { return readings_; }
+  // The readings of the last update(); valid while the caller's Readings object lives
+  // (during the controller's step).
+  const Readings& readings() const { return *readings_; }
   double max_speed() const { return max_speed_; }
 
  private:
 
   const Model* model_;
   double max_speed_;
-  Readings readings_;
+  const Readings* readings_ = &kNoReadings;
+  static const Readings kNoReadings;
   Vec2 proximity_{0, 0}, light_{0, 0};
   double ground_ = 0.5;
   int neighbours_ = 0;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/fast_math.hpp"
 #include "sim/placement.hpp"
 
 namespace automode::sim {
@@ -132,8 +133,9 @@ void World::moved() {
   cos_.resize(poses_.size());
   sin_.resize(poses_.size());
   for (std::size_t i = 0; i < poses_.size(); ++i) {
-    cos_[i] = std::cos(poses_[i].theta);
-    sin_[i] = std::sin(poses_[i].theta);
+    const SinCos h = sin_cos(poses_[i].theta);
+    cos_[i] = h.cos;
+    sin_[i] = h.sin;
   }
   neighbours_.refresh(poses_);
 }

@@ -104,3 +104,40 @@ TEST(GroundNoise, UniformHalfWidthFiveHundredths) {
 
 }  // namespace
 }  // namespace automode::sim
+
+namespace automode::sim {
+namespace {
+
+// The sensor's flat copy of the patches and its one-lookup path (all three sensors on one
+// patch) read exactly what Mission::floor_at gives at each sensor, everywhere: random poses
+// over both missions' arenas, the patch rims included.
+TEST(GroundSensor, FastPathsReadWhatTheMissionDefines) {
+  const Model model = testing::reference_model();
+  Rng rng(31, 7);
+  for (const char* name : {"aggregation", "foraging"}) {
+    const Mission m = testing::mission(name);
+    const GroundSensor sensor(m, model);
+    const Perturbation identity;
+    int rims = 0;
+    for (int k = 0; k < 100000; ++k) {
+      const Vec2 p(rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2));
+      const double theta = rng.uniform(-kPi, kPi);
+      const double c = std::cos(theta), s = std::sin(theta);
+      std::array<double, 3> got{};
+      sensor.read(p, c, s, nullptr, identity, got);
+      std::array<double, 3> want{};
+      for (std::size_t j = 0; j < 3; ++j) {
+        const Vec2& o = model.ground_offsets[j];
+        want[j] = m.floor_at(Vec2(p.x() + c * o.x() - s * o.y(), p.y() + s * o.x() + c * o.y()));
+        ASSERT_EQ(sensor.floor_at(p.x() + c * o.x() - s * o.y(), p.y() + s * o.x() + c * o.y()),
+                  want[j]);
+      }
+      ASSERT_EQ(got, want) << name << " at " << p.transpose() << " heading " << theta;
+      rims += want[0] != want[1] || want[1] != want[2];
+    }
+    EXPECT_GT(rims, 50) << name << ": the sample must cross patch rims";
+  }
+}
+
+}  // namespace
+}  // namespace automode::sim
