@@ -60,22 +60,30 @@ void RangeAndBearing::route(const Pose& pose, double c, double s, std::span<cons
   const double loss = on_.rab_loss_offset ? clamp01(model_.rab_loss + pt.rab_loss_offset)
                                           : model_.rab_loss;
   const bool lossy = lossy_ && (loss > 0.0 || by_distance_);
+  // The loss word of sender j is a half of the hash of j / 2; lists come in id order, so
+  // consecutive senders often share one hash.
+  std::uint64_t hashed = ~std::uint64_t{0}, bits = 0;
   for (const Neighbour& nb : near) {
     if (nb.d2 >= range2) continue;
     // Loss is independent of line of sight: draw it first and skip the geometry of the
     // messages that are lost anyway.
-    if (lossy &&
-        loss_draws.bernoulli(static_cast<std::uint64_t>(nb.id),
-                             by_distance_ ? loss_probability(pt, std::sqrt(nb.d2)) : loss))
-      continue;
-    // Only robots closer than the sender can stand between it and the receiver.
+    if (lossy) {
+      const auto id = static_cast<std::uint64_t>(nb.id);
+      if ((id >> 1) != hashed) {
+        hashed = id >> 1;
+        bits = loss_draws.bits(hashed);
+      }
+      const double word = static_cast<double>(static_cast<std::uint32_t>(id & 1 ? bits : bits >> 32));
+      const double p = by_distance_ ? loss_probability(pt, std::sqrt(nb.d2)) : loss;
+      if (word < p * 4294967296.0) continue;
+    }
+    // Only robots closer than the sender can stand between it and the receiver: k blocks
+    // when it is ahead of the receiver along the segment and its disc cuts it, i.e. its
+    // squared distance to the segment's line, k.d2 - proj^2 / nb.d2, is below r^2.
     bool blocked = false;
     for (const Neighbour& k : near) {
-      if (k.id == nb.id || k.d2 >= nb.d2) continue;
-      // Does the disc of k cut the segment receiver -> sender?
       const double proj = k.dx * nb.dx + k.dy * nb.dy;
-      if (proj <= 0.0) continue;  // behind the receiver: it would overlap it
-      if (k.d2 - proj * proj / nb.d2 < r2) {
+      if (k.d2 < nb.d2 && proj > 0.0 && k.d2 * nb.d2 - proj * proj < r2 * nb.d2) {
         blocked = true;
         break;
       }

@@ -129,7 +129,7 @@ void World::physics_step() {
   moved();
 }
 
-void World::moved() {
+void World::moved(bool with_near) {
   cos_.resize(poses_.size());
   sin_.resize(poses_.size());
   for (std::size_t i = 0; i < poses_.size(); ++i) {
@@ -137,10 +137,11 @@ void World::moved() {
     cos_[i] = h.cos;
     sin_[i] = h.sin;
   }
-  neighbours_.refresh(poses_);
+  neighbours_.refresh(poses_, with_near);
 }
 
 void World::route(int i) {
+  if (!neighbours_.has_near()) neighbours_.refresh(poses_, true);
   const auto k = static_cast<std::size_t>(i);
   rab_.route(poses_[k], cos_[k], sin_[k], neighbours_.near(i), perturbations_[k],
              sensor_noise_.stream(i, NoiseDevice::kRabLoss, step_),
@@ -169,7 +170,10 @@ void World::sense(int i, Readings& out, SensorMask mask) {
   }
   if (mask & kSenseLight) {
     const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kLight, step_);
-    light_.read(i, poses_, neighbours_.near(i), neighbours_.reach(),
+    // Without near lists the light tests every robot's shadow from the poses.
+    const bool near = neighbours_.has_near();
+    light_.read(i, poses_, near ? neighbours_.near(i) : std::span<const Neighbour>{},
+                near ? neighbours_.reach() : 0.0,
                 noise_.light && model_.light_noise > 0.0 ? &noise : nullptr, pt, out.light);
     ++counts_.light;
   }
@@ -188,12 +192,22 @@ void World::sense(int i, Readings& out, SensorMask mask) {
 double World::score() const { return objective_.score(poses_); }
 
 void World::tick() {
-  physics_step();
+  // What each controller reads this tick is known before physics: the near lists are built
+  // only when some robot routes messages.
+  needs_.resize(poses_.size());
+  SensorMask any = 0;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    needs_[i] = sensing_ == Sensing::kEager ? kSenseAll : controllers_[i]->needs();
+    any |= needs_[i];
+  }
+  {
+    Section s(profiling_, profile_.physics);
+    physics_->step(wheels_, poses_);
+    moved((any & kSenseMessages) != 0);
+  }
   Readings readings;
   for (int i = 0; i < robot_count(); ++i) {
-    sense(i, readings,
-          sensing_ == Sensing::kEager ? kSenseAll
-                                      : controllers_[static_cast<std::size_t>(i)]->needs());
+    sense(i, readings, needs_[static_cast<std::size_t>(i)]);
     Wheels w;
     {
       Section s(profiling_, profile_.controllers);

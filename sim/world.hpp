@@ -136,6 +136,7 @@ class World {
   bool wheels_perturbed_ = false;  // some wheel gain or map is on
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<std::vector<RabMessage>> inbox_;
+  std::vector<SensorMask> needs_;  // per robot, this tick
 
   // The devices, in the order the tick uses them.
   Arena arena_;
@@ -147,7 +148,9 @@ class World {
   ObjectiveTracker objective_;
 
   void route(int i);
-  void moved();  // after the poses changed: headings and neighbour lists
+  // After the poses changed: headings and neighbour lists (the near lists `with_near`, or
+  // later, on the first routing that needs them).
+  void moved(bool with_near = true);
 
   Sensing sensing_ = Sensing::kOnDemand;
   DeviceCounts counts_;
