@@ -92,24 +92,25 @@ TEST_P(Determinism, DifferentSeedsDiffer) {
   EXPECT_NE(testing::hash_poses(fa), testing::hash_poses(fb));
 }
 
-// Box2D's cross-thread check: the hash of all final poses of a fixed seed, on 1 and 2
-// threads (several seeds per thread, interleaved with the other thread's runs).
-TEST_P(Determinism, FinalPoseHashIsTheSameOnOneAndTwoThreads) {
-  const std::vector<std::uint32_t> seeds = {1, 2, 3, 4};
-  std::vector<std::uint64_t> one(seeds.size()), two(seeds.size());
+// Box2D's cross-thread check: the hash of all final poses of a fixed seed, on 1, 2 and 5
+// threads (the seeds dealt round-robin, each thread's runs interleaved with the others').
+TEST_P(Determinism, FinalPoseHashIsTheSameOnOneTwoAndFiveThreads) {
+  const std::vector<std::uint32_t> seeds = {1, 2, 3, 4, 5, 6};
+  std::vector<std::uint64_t> one(seeds.size());
   for (std::size_t k = 0; k < seeds.size(); ++k)
     one[k] = testing::hash_poses(run_once(seeds[k]).trace.back());
-  std::thread ta([&] {
-    for (std::size_t k = 0; k < seeds.size(); k += 2)
-      two[k] = testing::hash_poses(run_once(seeds[k]).trace.back());
-  });
-  std::thread tb([&] {
-    for (std::size_t k = 1; k < seeds.size(); k += 2)
-      two[k] = testing::hash_poses(run_once(seeds[k]).trace.back());
-  });
-  ta.join();
-  tb.join();
-  EXPECT_EQ(one, two);
+  for (std::size_t threads : {2u, 5u}) {
+    std::vector<std::uint64_t> many(seeds.size());
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        for (std::size_t k = t; k < seeds.size(); k += threads)
+          many[k] = testing::hash_poses(run_once(seeds[k]).trace.back());
+      });
+    }
+    for (std::thread& th : pool) th.join();
+    EXPECT_EQ(one, many) << threads << " threads";
+  }
   // The hash sees every bit: distinct seeds hash apart.
   EXPECT_NE(one[0], one[1]);
   RecordProperty("hash_seed_1", std::to_string(one[0]));
