@@ -33,6 +33,9 @@ class Arena {
     if (w < static_cast<std::size_t>(sides_)) return exit(origin, dir, w);
     return ray_capsule(origin, dir, (*walls_)[w]);
   }
+  // Arena wall w's outward unit normal, and the distance from the centre to its inner face.
+  const Vec2& normal(std::size_t w) const { return normals_[w]; }
+  double inner_face(std::size_t w) const { return apothem_ - (*walls_)[w].half_thickness; }
   std::optional<double> exit(const Vec2& origin, const Vec2& dir, std::size_t w) const {
     const Vec2& n = normals_[w];
     const double dn = dir.dot(n);

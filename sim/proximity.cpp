@@ -42,15 +42,27 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
       best[k] = std::min(best[k], std::max(along - h - ring, 0.0));
     }
   }
-  if (!walls_.empty()) {
+  for (int wi : walls_) {
+    const auto w = static_cast<std::size_t>(wi);
+    if (w < static_cast<std::size_t>(arena_.sides())) {
+      // An arena wall in the robot's frame: the ray along unit u leaves through the face at
+      // t = gap / (u . n) - ring, with gap the centre's distance to the face.
+      const Vec2& n = arena_.normal(w);
+      const double nx = n.x() * c + n.y() * s, ny = n.y() * c - n.x() * s;
+      const double gap = arena_.inner_face(w) - p.dot(n);
+      for (std::size_t k = 0; k < 8; ++k) {
+        const Vec2& rd = model_.prox_ray_dirs[k];
+        const double dn = rd.x() * nx + rd.y() * ny;
+        if (dn <= 0.0) continue;
+        best[k] = std::min(best[k], std::max(gap / dn - ring, 0.0));
+      }
+      continue;
+    }
     for (std::size_t k = 0; k < 8; ++k) {
       const Vec2& rd = model_.prox_ray_dirs[k];
       const Vec2 dir(c * rd.x() - s * rd.y(), s * rd.x() + c * rd.y());
-      const Vec2 origin = p + ring * dir;
-      for (int w : walls_) {
-        const auto t = arena_.ray(origin, dir, static_cast<std::size_t>(w));
-        if (t && *t < best[k]) best[k] = *t;
-      }
+      const auto t = ray_capsule(p + ring * dir, dir, arena_.walls()[w]);
+      if (t && *t < best[k]) best[k] = *t;
     }
   }
   const auto& k2 = model_.prox_response;
