@@ -1,6 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# ctest labels and timeouts. Every test is labelled with its executable and with exactly one of
+#   fast  (TIMEOUT AUTOMODE_FAST_TIMEOUT s): everything else;
+#   slow  (TIMEOUT AUTOMODE_SLOW_TIMEOUT s): the tests that take more than about 20 s here;
+# and also `r` when it needs R (Rscript, R irace). ctest -L takes a regular expression, so:
+# `ctest -L fast`, `ctest -L slow`, `ctest -L '^r$'`, `ctest -LE '^r$'` (not `-L r`: that also
+# matches runner_tests, race_tests, ...). The patterns below are regular expressions on the
+# ctest names: gtest's Suite.Test, value-parameterized tests as Prefix/Suite.Test/Value.
+set(AUTOMODE_SLOW_TESTS
+    "^(EvostickCliSlow|ReproducePaperSlow|Regression|RIrace)\\.|Fidelity|^RaceCli\\.SlowBash")
+set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow)\\.")
+set(AUTOMODE_FAST_TIMEOUT 120)
+set(AUTOMODE_SLOW_TIMEOUT 1800)
+
 # One test executable per library; test files mirror the sources (sim/x.cpp <-> tests/sim/x_test.cpp).
 function(automode_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
@@ -11,7 +24,10 @@ function(automode_test name)
   if(TARGET automode)
     target_compile_definitions(${name} PRIVATE AUTOMODE_BINARY="$<TARGET_FILE:automode>")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+  # A short timeout by default; tests/labels.cmake then sets every test's labels and timeout.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${name} TIMEOUT ${AUTOMODE_FAST_TIMEOUT})
+  set_property(GLOBAL APPEND PROPERTY AUTOMODE_TEST_EXECUTABLES ${name})
 endfunction()
 
 file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
@@ -42,3 +58,8 @@ file(GLOB EVOSTICK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/evostick/
 if(EVOSTICK_TESTS AND TARGET automode_evostick)
   automode_test(evostick_tests SOURCES ${EVOSTICK_TESTS} LIBS automode_evostick automode_race)
 endif()
+
+# After the discovered tests (TEST_INCLUDE_FILES run in order): their labels and timeouts.
+get_property(AUTOMODE_TEST_EXECUTABLES GLOBAL PROPERTY AUTOMODE_TEST_EXECUTABLES)
+configure_file(labels.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/labels.cmake @ONLY)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/labels.cmake)

@@ -1,14 +1,14 @@
 // End-to-end tests of `automode evostick`: exit codes, exact stdout, one-line errors, the
-// design's files, Ctrl-C, and (Slow) that a budget-7000 design beats the best of 100 random
-// genomes on fresh seeds.
+// design's files, Ctrl-C (whatever the simulator's speed), and (Slow) that a budget-7000
+// design beats the best of 100 random genomes on fresh seeds.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <numeric>
 #include <sstream>
@@ -318,52 +318,80 @@ TEST(EvostickCli, DesignWritesTheWinnerAndIsTheSameOnAnyThreadCount) {
   for (const std::string& p : {one, two, log, mission}) std::remove(p.c_str());
 }
 
+// The best genome of the last generation line of a --log file (empty if there is none).
+std::vector<double> last_logged_best_genome(const std::string& log) {
+  const std::string key = "\"best_genome\":[";
+  const std::size_t at = log.rfind(key);
+  if (at == std::string::npos) return {};
+  std::vector<double> weights;
+  const char* p = log.c_str() + at + key.size();
+  while (*p != ']' && *p != '\0') {
+    char* end = nullptr;
+    weights.push_back(std::strtod(p, &end));
+    if (end == p) return {};
+    p = *end == ',' ? end + 1 : end;
+  }
+  return weights;
+}
+
+// Ctrl-C during a design, whatever the simulator's speed: the budget is the largest allowed
+// (10^10 runs: 8,000,000 generations, which no machine finishes), and SIGINT is sent only once
+// the second generation's progress line is out, so at least two generations are done.
 TEST(EvostickCli, CtrlCLeavesTheBestGenomeSoFar) {
   const std::string mission = short_mission(1.0);
   const std::string out = temp_path("interrupted.txt");
+  const std::string log = temp_path("interrupted.jsonl");
   const std::string err_path = temp_path("interrupted.err");
   std::remove(out.c_str());
-  const std::vector<std::string> args{"evostick", "design",  "--mission",  mission,
-                                      "--budget", "1000000", "--seed",     "2",
-                                      "--out",    out,       "--parallel", "2"};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
-    if (!std::freopen(err_path.c_str(), "w", stderr)) _exit(127);
-    std::vector<std::string> copy = args;
-    std::string bin = AUTOMODE_BINARY;
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
-  }
+  const std::int64_t budget = evostick::kMaxBudget;
+  const int generations = evostick::split_budget(budget).generations;
+  ASSERT_EQ(generations, 8000000);
+  const std::vector<std::string> args{"evostick", "design", "--mission", mission,
+                                      "--budget", std::to_string(budget), "--seed", "2",
+                                      "--out", out, "--parallel", "2", "--log", log};
+  const pid_t pid = testing::start_cli(args, err_path);
   ASSERT_GT(pid, 0);
-  // Wait for the second generation's progress line (the first genome is then written).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  // The second generation's progress line comes after its genome is written to --out.
+  const std::string second = "generation 2/" + std::to_string(generations) + ": ";
   int wstatus = 0;
-  bool exited = false;
-  while (read_all(err_path).find("generation 2/800") == std::string::npos &&
-         std::chrono::steady_clock::now() < deadline) {
-    if (waitpid(pid, &wstatus, WNOHANG) == pid) {
-      exited = true;  // failed early: the checks below show its stderr
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (!exited) {
+  const bool ready = testing::wait_while_running(
+      pid, [&] { return read_all(err_path).find(second) != std::string::npos; }, &wstatus);
+  if (ready) {
     ::kill(pid, SIGINT);
     ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
   }
   const std::string err = read_all(err_path);
+  ASSERT_TRUE(ready) << "the design ended (or hung) before its second generation: status "
+                     << wstatus << "\n"
+                     << err;
   ASSERT_TRUE(WIFEXITED(wstatus)) << err;
   EXPECT_EQ(WEXITSTATUS(wstatus), 130) << err;
   const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
   EXPECT_NE(last.find("interrupted after"), std::string::npos) << err;
   EXPECT_NE(last.find(out), std::string::npos) << err;
-  EXPECT_NO_THROW(evostick::read_genome(out)) << read_all(out);
+  // "interrupted after K of G generations; the best genome of generation K ...": K >= 2, and
+  // the log has K generation lines, then the interruption.
+  const std::string after = "interrupted after ";
+  const std::size_t at = last.find(after);
+  ASSERT_NE(at, std::string::npos) << err;
+  const long done = std::strtol(last.c_str() + at + after.size(), nullptr, 10);
+  EXPECT_GE(done, 2) << err;
+  const std::string of = " of " + std::to_string(generations) +
+                         " generations; the best genome of generation " + std::to_string(done);
+  EXPECT_NE(last.find(of), std::string::npos) << err;
+  const std::string log_text = read_all(log);
+  EXPECT_EQ(lines(log_text), done + 1) << log_text;
+  const std::string record =
+      "{\"generations_done\":" + std::to_string(done) + ",\"interrupted\":true}\n";
+  EXPECT_NE(log_text.find(record), std::string::npos) << log_text;
+  // --out holds the best genome of the last finished generation.
+  evostick::Genome written{};
+  ASSERT_NO_THROW(written = evostick::read_genome(out)) << read_all(out);
+  const std::vector<double> logged = last_logged_best_genome(log_text);
+  ASSERT_EQ(logged.size(), evostick::kWeights) << log_text;
+  for (std::size_t k = 0; k < evostick::kWeights; ++k) EXPECT_EQ(written[k], logged[k]) << k;
   EXPECT_FALSE(std::ifstream(out + ".tmp").good());
-  for (const std::string& p : {out, err_path, mission}) std::remove(p.c_str());
+  for (const std::string& p : {out, log, err_path, mission}) std::remove(p.c_str());
 }
 
 // About 90 s on 2 cores: 7000 design runs, 1000 runs of the random baseline, 60 assessments.

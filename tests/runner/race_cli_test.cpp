@@ -1,7 +1,8 @@
 // `automode race` end to end: F-Race on the aggregation scenario with the builtin evaluator,
 // and the printed best PFSM runs with `automode run`; the iterated race on the synthetic bash
 // target-runner of tests/data/race/synthetic (final table, interrupt and resume in a later
-// iteration, closeness to the optimum).
+// iteration, closeness to the optimum). The interrupted runs go through a target-runner that
+// blocks after a given number of calls, so they never depend on the speed of the simulator.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -9,11 +10,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
-#include <thread>
+#include <utility>
 
 #include "tests/support/cli.hpp"
 
@@ -74,6 +76,13 @@ std::size_t count_lines(const std::string& text) {
   std::size_t n = 0;
   for (char c : text) n += c == '\n';
   return n;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
 }
 
 // The integer of a top-level key of the summary (written with an indent of 2; -1 if absent).
@@ -138,54 +147,111 @@ TEST(RaceCli, ProcessEvaluatorGivesTheBuiltinElites) {
             builtin.err.substr(builtin.err.find("# elite ")));
 }
 
+// ---------------------------------------------------------------------------------------------
+// Ctrl-C while calls are in flight, whatever the speed of the target: the race runs its calls
+// through tests/data/race/blocking-target-runner, which passes the first `after` calls to the
+// real target-runner and blocks every later one. Once `after` experiments are journaled and a
+// call is blocked, the race cannot move on, so SIGINT certainly finds it running.
+
+const std::string kBlockingRunner =
+    std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/blocking-target-runner";
+const std::string kAggregationRunner =
+    std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/vanilla-aggregation/target-runner";
+
+long journaled_experiments(const std::string& journal_text) {
+  long n = 0;
+  for (std::size_t at = journal_text.find("\"type\":\"experiment\""); at != std::string::npos;
+       at = journal_text.find("\"type\":\"experiment\"", at + 1))
+    ++n;
+  return n;
+}
+
+struct Interruption {
+  int wstatus = 0;
+  std::string err;             // the interrupted race's stderr
+  std::string journal;         // its journal when it had ended
+  std::vector<pid_t> blocked;  // the target-runner calls blocked when SIGINT was sent
+};
+
+// Runs `race` (which must give --journal `journal`) with the process evaluator and the blocking
+// target-runner in front of `target` (the first `after` calls run, later ones block), sends
+// SIGINT once `after` experiments are journaled and a call is blocked, and waits for the end.
+void interrupt_blocked_race(std::vector<std::string> race, const std::string& journal,
+                            const std::string& target, long after,
+                            std::vector<std::pair<std::string, std::string>> env,
+                            Interruption* result) {
+  std::string dir = temp_path("block-XXXXXX");
+  ASSERT_NE(mkdtemp(dir.data()), nullptr) << dir;
+  env.emplace_back("AUTOMODE_TEST_BLOCK_DIR", dir);
+  env.emplace_back("AUTOMODE_TEST_BLOCK_AFTER", std::to_string(after));
+  env.emplace_back("AUTOMODE_TEST_BLOCK_TARGET", target);
+  race.insert(race.end(), {"--evaluator", "process", "--target-runner", kBlockingRunner});
+  const std::string err_path = dir + "/race.err";
+  const pid_t pid = start_cli(race, err_path, env);
+  ASSERT_GT(pid, 0);
+  const std::string blocked_path = dir + "/blocked";
+  const bool ready = wait_while_running(
+      pid,
+      [&] {
+        return journaled_experiments(read_all(journal)) >= after && !read_all(blocked_path).empty();
+      },
+      &result->wstatus);
+  if (ready) {
+    // Nothing can finish now: every call in flight is blocked.
+    EXPECT_EQ(journaled_experiments(read_all(journal)), after);
+    ::kill(pid, SIGINT);
+    EXPECT_EQ(waitpid(pid, &result->wstatus, 0), pid);
+  }
+  result->err = read_all(err_path);
+  result->journal = read_all(journal);
+  for (const std::string& line : lines_of(read_all(blocked_path)))
+    result->blocked.push_back(static_cast<pid_t>(std::stol(line)));
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(ready) << "the race ended (or hung) before " << after
+                     << " experiments were journaled and a call was blocked: status "
+                     << result->wstatus << "\n"
+                     << result->err;
+  // The interrupted race killed (and reaped) its blocked calls.
+  ASSERT_FALSE(result->blocked.empty());
+  for (const pid_t call : result->blocked) {
+    errno = 0;
+    EXPECT_TRUE(::kill(call, 0) != 0 && errno == ESRCH) << "call " << call << " still runs";
+  }
+}
+
 TEST(RaceCli, InterruptedRunResumesFromItsJournalToTheSameElites) {
   const int budget = 240, seed = 5;
+  const long after = 30;  // experiments finished when SIGINT comes
   const CliResult whole = run_cli(small_race(budget, seed, 2));
   ASSERT_EQ(whole.status, 0) << whole.err;
 
   const std::string journal = temp_path("journal.jsonl");
   const std::string summary = temp_path("summary.json");
-  const std::string err_path = temp_path("interrupted.err");
   std::remove(journal.c_str());
   std::remove(summary.c_str());
-  const std::vector<std::string> args =
-      small_race(budget, seed, 2, {"--journal", journal, "--summary", summary});
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
-    if (!std::freopen(err_path.c_str(), "w", stderr)) _exit(127);
-    std::vector<std::string> copy = args;
-    std::string bin = AUTOMODE_BINARY;
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
-  }
-  ASSERT_GT(pid, 0);
-  // Wait until some experiments are journaled (a header and at least 30 experiments).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (count_lines(read_all(journal)) < 31 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGINT);
-  int wstatus = 0;
-  ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
-  const std::string err = read_all(err_path);
-  std::remove(err_path.c_str());
-  ASSERT_TRUE(WIFEXITED(wstatus)) << err;
-  EXPECT_EQ(WEXITSTATUS(wstatus), 130) << err;
+  // Interrupted with the process evaluator (automode target-runner, the builtin's results),
+  // resumed with the builtin one.
+  Interruption stopped;
+  ASSERT_NO_FATAL_FAILURE(interrupt_blocked_race(
+      small_race(budget, seed, 2,
+                 {"--evaluator", "process", "--journal", journal, "--summary", summary}),
+      journal, kAggregationRunner, after, {{"AUTOMODE_BIN", AUTOMODE_BINARY}}, &stopped));
+  const std::string& err = stopped.err;
+  ASSERT_TRUE(WIFEXITED(stopped.wstatus)) << err;
+  EXPECT_EQ(WEXITSTATUS(stopped.wstatus), 130) << err;
   // One last line saying how to resume; no summary; the journal ends with a whole line.
   ASSERT_FALSE(err.empty());
   const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
   EXPECT_NE(last.find("interrupted"), std::string::npos) << err;
+  EXPECT_NE(last.find("; 30 finished experiments are in " + journal), std::string::npos) << err;
   EXPECT_NE(last.find("--resume " + journal), std::string::npos) << err;
   EXPECT_FALSE(std::ifstream(summary).good());
-  const std::string text = read_all(journal);
+  const std::string& text = stopped.journal;
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   const long journaled = static_cast<long>(count_lines(text)) - 1;  // minus the header
-  EXPECT_GE(journaled, 30);
-  EXPECT_LT(journaled, budget);
+  EXPECT_EQ(journaled, after) << text;
+  EXPECT_EQ(journaled_experiments(text), after);
 
   const CliResult resumed =
       run_cli(small_race(budget, seed, 1, {"--resume", journal, "--summary", summary}));
@@ -249,13 +315,6 @@ double true_cost(const std::vector<std::string>& command_line) {
   const CliResult r = run_program(kSynthetic + "/target-runner", args);
   EXPECT_EQ(r.status, 0) << r.err;
   return r.out.empty() ? NAN : std::stod(r.out);
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
 }
 
 // The integer value of "key": in a journal line (-1 if absent).
@@ -388,61 +447,56 @@ TEST(RaceCli, PrintsIracesFinalTableBeforeTheCommandLines) {
   EXPECT_NE(r.err.find("# iteration 1 ended: "), std::string::npos) << r.err;
 }
 
+// The experiments used when iteration `k` ended, from the "# iteration K ended: ..., used
+// U/B; ..." line of a race's stderr (-1 if absent).
+long used_after_iteration(const std::string& err, int k) {
+  const std::size_t at = err.find("# iteration " + std::to_string(k) + " ended: ");
+  if (at == std::string::npos) return -1;
+  const std::size_t used = err.find(", used ", at);
+  if (used == std::string::npos) return -1;
+  return std::strtol(err.c_str() + used + 7, nullptr, 10);
+}
+
 TEST(RaceCli, InterruptedIteratedRaceResumesInALaterIteration) {
   const int budget = 240, seed = 5;
   const CliResult whole = run_cli(synthetic_race(budget, seed, 2));
   ASSERT_EQ(whole.status, 0) << whole.err;
+  // Interrupted once iteration 1 is recorded and iteration 2 has journaled 10 experiments:
+  // the race is the same whatever the evaluator's speed, so its first calls are too.
+  const long first = used_after_iteration(whole.err, 1);
+  const long second = used_after_iteration(whole.err, 2);
+  ASSERT_GT(first, 0) << whole.err;
+  ASSERT_GT(second, first + 10) << whole.err;
+  const long finished = first + 10;
 
   const std::string journal = temp_path("iterated.jsonl");
   const std::string summary = temp_path("iterated-summary.json");
-  const std::string err_path = temp_path("iterated.err");
   std::remove(journal.c_str());
   std::remove(summary.c_str());
-  const std::vector<std::string> args =
-      synthetic_race(budget, seed, 2, {"--journal", journal, "--summary", summary});
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
-    if (!std::freopen(err_path.c_str(), "w", stderr)) _exit(127);
-    std::vector<std::string> copy = args;
-    std::string bin = AUTOMODE_BINARY;
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
-  }
-  ASSERT_GT(pid, 0);
-  // Wait until iteration 1 is recorded and iteration 2 has journaled 10 experiments.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  const auto in_iteration_2 = [&] {
-    int n = 0;
-    for (const std::string& line : lines_of(read_all(journal)))
-      if (!is_iteration_record(line) && line_integer(line, "iteration") >= 2) ++n;
-    return n;
-  };
-  while (in_iteration_2() < 10 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ::kill(pid, SIGINT);
-  int wstatus = 0;
-  ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
-  const std::string err = read_all(err_path);
-  std::remove(err_path.c_str());
-  ASSERT_TRUE(WIFEXITED(wstatus)) << err;
-  ASSERT_EQ(WEXITSTATUS(wstatus), 130) << err;
+  Interruption stopped;
+  ASSERT_NO_FATAL_FAILURE(interrupt_blocked_race(
+      synthetic_race(budget, seed, 2, {"--journal", journal, "--summary", summary}), journal,
+      kSynthetic + "/target-runner", finished, {}, &stopped));
+  const std::string& err = stopped.err;
+  ASSERT_TRUE(WIFEXITED(stopped.wstatus)) << err;
+  ASSERT_EQ(WEXITSTATUS(stopped.wstatus), 130) << err;
   const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
-  EXPECT_NE(last.find("interrupted in iteration "), std::string::npos) << err;
+  EXPECT_NE(last.find("interrupted in iteration 2; " + std::to_string(finished) +
+                      " finished experiments are in " + journal),
+            std::string::npos)
+      << err;
   EXPECT_NE(last.find("--resume " + journal), std::string::npos) << err;
-  const std::string text = read_all(journal);
+  const std::string& text = stopped.journal;
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   // Interrupted after iteration 1 ended: its record is already there, written in place.
   const std::vector<long> before = check_iteration_records(text);
-  ASSERT_GE(before.size(), 1u) << text;
-  const std::string marker = "interrupted in iteration ";
-  const std::size_t at = last.find(marker);
-  ASSERT_NE(at, std::string::npos) << last;
-  EXPECT_GE(std::strtol(last.c_str() + at + marker.size(), nullptr, 10), 2) << last;
+  EXPECT_EQ(before, std::vector<long>{1}) << text;
+  EXPECT_EQ(journaled_experiments(text), finished);
+  long in_iteration_2 = 0;
+  for (const std::string& line : lines_of(text))
+    if (!is_iteration_record(line) && line_integer(line, "iteration") >= 2) ++in_iteration_2;
+  EXPECT_EQ(in_iteration_2, 10) << text;
 
   const CliResult resumed =
       run_cli(synthetic_race(budget, seed, 2, {"--resume", journal, "--summary", summary}));

@@ -1,13 +1,18 @@
 #pragma once
 // Runs the built `automode` binary and captures its exit status, stdout and stderr.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -72,6 +77,61 @@ inline CliResult run_program(const std::string& program, const std::vector<std::
 // Runs AUTOMODE_BINARY with `args`.
 inline CliResult run_cli(const std::vector<std::string>& args) {
   return run_program(AUTOMODE_BINARY, args);
+}
+
+// Starts AUTOMODE_BINARY with `args` in the background, stdout to /dev/null, stderr to
+// `err_path`, with `env` added to the environment; the child is killed if the test process
+// dies. Returns its pid (-1 if it could not be started).
+inline pid_t start_cli(const std::vector<std::string>& args, const std::string& err_path,
+                       const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  // Everything the child needs is built before fork(): after it, only async-signal-safe calls.
+  std::string bin = AUTOMODE_BINARY;
+  std::vector<std::string> copy = args;
+  std::vector<char*> argv{bin.data()};
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<std::string> entries;
+  for (const auto& [name, value] : env) entries.push_back(name + "=" + value);
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    bool replaced = false;
+    for (const auto& [name, value] : env) replaced = replaced || entry.rfind(name + "=", 0) == 0;
+    if (!replaced) entries.push_back(entry);
+  }
+  std::vector<char*> envp;
+  for (auto& e : entries) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
+    const int out = open("/dev/null", O_WRONLY);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(127);
+    execve(bin.c_str(), argv.data(), envp.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Polls `ready()` every 10 ms while the child `pid` runs. Returns true once it holds (the
+// child still running); false when the child exited first (then *wstatus is its status) or,
+// only as a guard against a hang, when `guard` passed without it (the child is then killed
+// and *wstatus says so). How fast the child is never changes the result.
+template <typename Ready>
+bool wait_while_running(pid_t pid, Ready ready, int* wstatus,
+                        std::chrono::seconds guard = std::chrono::seconds(600)) {
+  const auto give_up = std::chrono::steady_clock::now() + guard;
+  while (!ready()) {
+    if (waitpid(pid, wstatus, WNOHANG) == pid) return false;
+    if (std::chrono::steady_clock::now() > give_up) {
+      ::kill(pid, SIGKILL);
+      waitpid(pid, wstatus, 0);
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
 }
 
 // Splits a PFSM string into tokens.
