@@ -62,10 +62,7 @@ std::string measure(const Config& c) {
       RunOptions prof;
       prof.profile = true;
       const RunResult r = run(mission, model, wanderer_factory(), static_cast<std::uint32_t>(k + 1), prof);
-      total.physics += r.profile.physics;
-      total.sensors += r.profile.sensors;
-      total.controllers += r.profile.controllers;
-      total.other += r.profile.other;
+      total += r.profile;
     }
   }
   std::sort(ms.begin(), ms.end());
@@ -73,14 +70,15 @@ std::string measure(const Config& c) {
                                       : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
   const double steps = mission.duration / model.control_step;
   const double robot_steps_per_s = c.robots * steps / (median / 1000.0);
-  const double parts = static_cast<double>(
-      (total.physics + total.sensors + total.controllers + total.other).count());
+  const double parts = static_cast<double>(total.total().count());
   auto pct = [&](std::chrono::nanoseconds v) { return 100.0 * static_cast<double>(v.count()) / parts; };
   char line[512];
-  std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.3f,%.0f,%.3f,%.1f,%.1f,%.1f", c.mission.c_str(),
-                c.engine == PhysicsEngine::kPlanar ? "planar" : "bullet", c.robots, c.runs, median,
-                robot_steps_per_s, 1e6 * median / 1000.0 / (c.robots * steps), pct(total.physics),
-                pct(total.sensors), pct(total.controllers));
+  std::snprintf(line, sizeof line, "%s,%s,%d,%d,%.3f,%.0f,%.3f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f",
+                c.mission.c_str(), c.engine == PhysicsEngine::kPlanar ? "planar" : "bullet",
+                c.robots, c.runs, median, robot_steps_per_s,
+                1e6 * median / 1000.0 / (c.robots * steps), pct(total.physics),
+                pct(total.neighbours), pct(total.proximity), pct(total.light), pct(total.ground),
+                pct(total.messages), pct(total.controllers + total.wheels));
   return line;
 }
 
@@ -109,7 +107,8 @@ int main(int argc, char** argv) {
   };
   std::string csv =
       "mission,physics,robots,runs,median_ms_per_run,robot_steps_per_s,us_per_robot_step,"
-      "physics_pct,sensors_pct,controllers_pct,peak_rss_mib\n";
+      "physics_pct,neighbours_pct,proximity_pct,light_pct,ground_pct,messages_pct,"
+      "controllers_pct,peak_rss_mib\n";
   std::fputs(csv.c_str(), stdout);
   for (const Config& c : configs) {
     int fds[2];

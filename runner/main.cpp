@@ -223,8 +223,8 @@ int cmd_bench(const Args& args) {
        "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
        "--c1x0 2 --p1x0 1"},
   };
-  std::fputs("pfsm,mission,runs,median_ms,mean_ms,physics_pct,sensors_pct,controllers_pct,"
-             "mean_score\n",
+  std::fputs("pfsm,mission,runs,median_ms,mean_ms,physics_pct,neighbours_pct,proximity_pct,"
+             "light_pct,ground_pct,messages_pct,controllers_pct,wheels_pct,mean_score\n",
              stdout);
   for (const Case& c : cases) {
     const sim::Mission mission = sim::load_mission(missions_dir + "/" + c.mission + ".toml");
@@ -239,10 +239,7 @@ int cmd_bench(const Args& args) {
                                         options);
       const auto t1 = std::chrono::steady_clock::now();
       if (options.profile) {
-        total.physics += r.profile.physics;
-        total.sensors += r.profile.sensors;
-        total.controllers += r.profile.controllers;
-        total.other += r.profile.other;
+        total += r.profile;
       } else {
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       }
@@ -250,14 +247,16 @@ int cmd_bench(const Args& args) {
     }
     if (ms.empty()) ms.push_back(0.0);
     const Summary s = summarise(ms);
-    const double parts = static_cast<double>(
-        (total.physics + total.sensors + total.controllers + total.other).count());
+    const double parts = static_cast<double>(total.total().count());
     auto pct = [&](std::chrono::nanoseconds v) {
       return parts > 0 ? 100.0 * static_cast<double>(v.count()) / parts : 0.0;
     };
-    std::fputs(fmt::format("{},{},{},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{}\n", c.name, c.mission,
-                           runs, s.median, s.mean, pct(total.physics), pct(total.sensors),
-                           pct(total.controllers), format_number(summarise(scores).mean))
+    std::fputs(fmt::format("{},{},{},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},"
+                           "{:.1f},{}\n",
+                           c.name, c.mission, runs, s.median, s.mean, pct(total.physics),
+                           pct(total.neighbours), pct(total.proximity), pct(total.light),
+                           pct(total.ground), pct(total.messages), pct(total.controllers),
+                           pct(total.wheels), format_number(summarise(scores).mean))
                    .c_str(),
                stdout);
   }

@@ -5,8 +5,6 @@
 
 namespace automode::sim {
 
-const Readings RobotData::kNoReadings{};
-
 RobotData::RobotData(const Model& model)
     : model_(&model),
       max_speed_(model.max_wheel_speed),
@@ -27,7 +25,7 @@ void RobotData::reset() {
 
 void RobotData::update(const Readings& r) {
   const SensorMask sensed = r.sensed;
-  readings_ = &r;
+  readings_ = r;
   const Model& m = *model_;
   const int step = step_++;
 

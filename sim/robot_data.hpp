@@ -37,17 +37,16 @@ class RobotData {
   // (from different steps) all count.
   Vec2 attraction(double alpha) const { return alpha * attraction_unit_; }
 
-  // The readings of the last update(); valid while the caller's Readings object lives
-  // (during the controller's step).
-  const Readings& readings() const { return *readings_; }
+  // The readings of the last update() (a copy; its messages span is valid during the
+  // controller's step only).
+  const Readings& readings() const { return readings_; }
   double max_speed() const { return max_speed_; }
 
  private:
 
   const Model* model_;
   double max_speed_;
-  const Readings* readings_ = &kNoReadings;
-  static const Readings kNoReadings;
+  Readings readings_;
   Vec2 proximity_{0, 0}, light_{0, 0};
   double ground_ = 0.5;
   int neighbours_ = 0;

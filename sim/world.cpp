@@ -124,8 +124,11 @@ void World::command(int i, Wheels w) {
 }
 
 void World::physics_step() {
-  Section s(profiling_, profile_.physics);
-  physics_->step(wheels_, poses_);
+  {
+    Section s(profiling_, profile_.physics);
+    physics_->step(wheels_, poses_);
+  }
+  Section s(profiling_, profile_.neighbours);
   moved();
 }
 
@@ -141,6 +144,7 @@ void World::moved(bool with_near) {
 }
 
 void World::route(int i) {
+  Section s(profiling_, profile_.messages);
   if (!neighbours_.has_near()) neighbours_.refresh(poses_, true);
   const auto k = static_cast<std::size_t>(i);
   rab_.route(poses_[k], cos_[k], sin_[k], neighbours_.near(i), perturbations_[k],
@@ -150,12 +154,10 @@ void World::route(int i) {
 }
 
 void World::route_messages() {
-  Section s(profiling_, profile_.sensors);
   for (int i = 0; i < robot_count(); ++i) route(i);
 }
 
 void World::sense(int i, Readings& out, SensorMask mask) {
-  Section s(profiling_, profile_.sensors);
   const auto k = static_cast<std::size_t>(i);
   const Pose& pi = poses_[k];
   const Perturbation& pt = perturbations_[k];
@@ -163,12 +165,14 @@ void World::sense(int i, Readings& out, SensorMask mask) {
   const double c = cos_[k], sn = sin_[k];
   // Each device's noise is its own counter-based stream: the order does not matter.
   if (mask & kSenseGround) {
+    Section s(profiling_, profile_.ground);
     const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kGround, step_);
     ground_.read(p, c, sn, noise_.ground && model_.ground_noise > 0.0 ? &noise : nullptr, pt,
                  out.ground);
     ++counts_.ground;
   }
   if (mask & kSenseLight) {
+    Section s(profiling_, profile_.light);
     const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kLight, step_);
     // Without near lists the light tests every robot's shadow from the poses.
     const bool near = neighbours_.has_near();
@@ -178,6 +182,7 @@ void World::sense(int i, Readings& out, SensorMask mask) {
     ++counts_.light;
   }
   if (mask & kSenseProximity) {
+    Section s(profiling_, profile_.proximity);
     const NoiseStream noise = sensor_noise_.stream(i, NoiseDevice::kProximity, step_);
     proximity_.read(p, c, sn, neighbours_.close(i),
                     noise_.proximity && model_.prox_noise > 0.0 ? &noise : nullptr, pt,
@@ -203,6 +208,9 @@ void World::tick() {
   {
     Section s(profiling_, profile_.physics);
     physics_->step(wheels_, poses_);
+  }
+  {
+    Section s(profiling_, profile_.neighbours);
     moved((any & kSenseMessages) != 0);
   }
   Readings readings;
@@ -214,6 +222,7 @@ void World::tick() {
       w = controllers_[static_cast<std::size_t>(i)]->step(readings,
                                                          robot_rng_[static_cast<std::size_t>(i)]);
     }
+    Section s(profiling_, profile_.wheels);
     command(i, w);
   }
   {

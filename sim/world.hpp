@@ -46,9 +46,22 @@ struct DeviceCounts {
   long proximity = 0, light = 0, ground = 0, messages = 0;
 };
 
-// Wall-clock time spent in each part of a run (filled when profiling is on).
+// Wall-clock time spent in each part of a run (filled when profiling is on). `controllers`
+// includes the data layer; `other` is the objective's bookkeeping. bench/instructions gives
+// the exact split in instructions.
 struct Profile {
-  std::chrono::nanoseconds physics{0}, sensors{0}, controllers{0}, other{0};
+  std::chrono::nanoseconds physics{0}, neighbours{0}, proximity{0}, light{0}, ground{0},
+      messages{0}, controllers{0}, wheels{0}, other{0};
+  Profile& operator+=(const Profile& o) {
+    physics += o.physics, neighbours += o.neighbours, proximity += o.proximity;
+    light += o.light, ground += o.ground, messages += o.messages;
+    controllers += o.controllers, wheels += o.wheels, other += o.other;
+    return *this;
+  }
+  std::chrono::nanoseconds total() const {
+    return physics + neighbours + proximity + light + ground + messages + controllers + wheels +
+           other;
+  }
 };
 
 class World {
