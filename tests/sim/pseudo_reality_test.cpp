@@ -180,17 +180,18 @@ RunResult probe_run(const char* mission_name, const Model& model, std::uint32_t 
   return run(mission, model, probe(), seed, o);
 }
 
-// Hashes of the whole traces of reference runs, recorded with the simulator as it was
-// before the pseudo-reality features existed (commit 3bb186a): the features cost the
-// reference nothing. If a deliberate change of the reference simulation alters them,
-// re-record them (and say so in the commit).
+// Hashes of the whole traces of reference runs, recorded before the pseudo-reality features
+// existed (commit 3bb186a) and re-recorded once when the noise became counter-based and the
+// simulator was sped up (docs/model.md, "Noise"): the features cost the reference nothing.
+// If a deliberate change of the reference simulation alters them, re-record them (and say
+// so in the commit).
 TEST(DisabledFeatures, ReferenceRunsAreThoseOfTheSimulatorBeforeTheFeatures) {
   const Model planar = testing::reference_model();
   const Model bullet = testing::with_engine(planar, PhysicsEngine::kBullet);
-  EXPECT_EQ(trace_hash(probe_run("aggregation", planar, 42)), 0xf3fc37380984d4e1ull);
-  EXPECT_EQ(trace_hash(probe_run("foraging", planar, 42)), 0x2674263a183a0ea6ull);
-  EXPECT_EQ(trace_hash(probe_run("aggregation", bullet, 42)), 0x446ff55cf020aa59ull);
-  EXPECT_EQ(trace_hash(probe_run("foraging", bullet, 42)), 0xdc11fe9c9569bb33ull);
+  EXPECT_EQ(trace_hash(probe_run("aggregation", planar, 42)), 0x54bdf664f30208b3ull);
+  EXPECT_EQ(trace_hash(probe_run("foraging", planar, 42)), 0x0cb9fd9798f4e42dull);
+  EXPECT_EQ(trace_hash(probe_run("aggregation", bullet, 42)), 0xf8e403cd1bf935d6ull);
+  EXPECT_EQ(trace_hash(probe_run("foraging", bullet, 42)), 0x1fdcaf89a2b556b3ull);
 }
 
 namespace fs = std::filesystem;
