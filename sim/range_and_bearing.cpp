@@ -60,6 +60,7 @@ void RangeAndBearing::route(const Pose& pose, double c, double s, std::span<cons
   const double loss = on_.rab_loss_offset ? clamp01(model_.rab_loss + pt.rab_loss_offset)
                                           : model_.rab_loss;
   const bool lossy = lossy_ && (loss > 0.0 || by_distance_);
+  const double loss_threshold = loss * 4294967296.0;  // a message is lost when its word is below
   // The loss word of sender j is a half of the hash of j / 2; lists come in id order, so
   // consecutive senders often share one hash.
   std::uint64_t hashed = ~std::uint64_t{0}, bits = 0;
@@ -74,8 +75,10 @@ void RangeAndBearing::route(const Pose& pose, double c, double s, std::span<cons
         bits = loss_draws.bits(hashed);
       }
       const double word = static_cast<double>(static_cast<std::uint32_t>(id & 1 ? bits : bits >> 32));
-      const double p = by_distance_ ? loss_probability(pt, std::sqrt(nb.d2)) : loss;
-      if (word < p * 4294967296.0) continue;
+      const double threshold = by_distance_
+                                   ? loss_probability(pt, std::sqrt(nb.d2)) * 4294967296.0
+                                   : loss_threshold;
+      if (word < threshold) continue;
     }
     // Only robots closer than the sender can stand between it and the receiver: k blocks
     // when it is ahead of the receiver along the segment and its disc cuts it, i.e. its
