@@ -1,6 +1,7 @@
 #include "sim/range_and_bearing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace automode::sim {
@@ -25,6 +26,7 @@ RangeAndBearing::RangeAndBearing(const Mission& mission, const Model& model,
                                  const PerturbationSwitches& on, bool lossy)
     : mission_(mission),
       model_(model),
+      robots_(mission.robot_count),
       on_(on),
       lossy_(lossy),
       by_distance_(!model.rab_loss_by_distance.empty()),
@@ -61,25 +63,39 @@ void RangeAndBearing::route(const Pose& pose, double c, double s, std::span<cons
                                           : model_.rab_loss;
   const bool lossy = lossy_ && (loss > 0.0 || by_distance_);
   const double loss_threshold = loss * 4294967296.0;  // a message is lost when its word is below
-  // The loss word of sender j is a half of the hash of j / 2; lists come in id order, so
-  // consecutive senders often share one hash.
-  std::uint64_t hashed = ~std::uint64_t{0}, bits = 0;
-  for (const Neighbour& nb : near) {
-    if (nb.d2 >= range2) continue;
-    // Loss is independent of line of sight: draw it first and skip the geometry of the
-    // messages that are lost anyway.
-    if (lossy) {
-      const auto id = static_cast<std::uint64_t>(nb.id);
-      if ((id >> 1) != hashed) {
-        hashed = id >> 1;
-        bits = loss_draws.bits(hashed);
-      }
-      const double word = static_cast<double>(static_cast<std::uint32_t>(id & 1 ? bits : bits >> 32));
+  // Pass 1, without branches: the senders in range whose message is not lost. The loss
+  // word of sender j is a half of the hash of j / 2 (NoiseStream::word); for a few robots
+  // all words are made at once, two per hash.
+  const std::size_t n = near.size();
+  if (survivors_.size() < n) survivors_.resize(n);
+  std::size_t kept = 0;
+  std::array<std::uint32_t, 2 * kAllWords> words;
+  const bool all_words = lossy && !by_distance_ && robots_ <= 2 * kAllWords;
+  if (all_words) {
+    for (int j = 0; 2 * j < robots_; ++j) {
+      const std::uint64_t b = loss_draws.bits(static_cast<std::uint64_t>(j));
+      words[static_cast<std::size_t>(2 * j)] = static_cast<std::uint32_t>(b >> 32);
+      words[static_cast<std::size_t>(2 * j + 1)] = static_cast<std::uint32_t>(b);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Neighbour& nb = near[k];
+    bool heard = nb.d2 < range2;
+    if (all_words) {
+      heard = heard && static_cast<double>(words[static_cast<std::size_t>(nb.id)]) >= loss_threshold;
+    } else if (lossy) {
       const double threshold = by_distance_
                                    ? loss_probability(pt, std::sqrt(nb.d2)) * 4294967296.0
                                    : loss_threshold;
-      if (word < threshold) continue;
+      heard = heard && static_cast<double>(loss_draws.word(static_cast<std::uint64_t>(nb.id))) >=
+                           threshold;
     }
+    survivors_[kept] = static_cast<std::uint32_t>(k);
+    kept += heard;
+  }
+  // Pass 2: line of sight for the messages that arrived.
+  for (std::size_t q = 0; q < kept; ++q) {
+    const Neighbour& nb = near[survivors_[q]];
     // Only robots closer than the sender can stand between it and the receiver: k blocks
     // when it is ahead of the receiver along the segment and its disc cuts it, i.e. its
     // squared distance to the segment's line, k.d2 - proj^2 / nb.d2, is below r^2.

@@ -39,8 +39,12 @@ class RangeAndBearing {
   RabMessage perturbed_message(const Neighbour& sender, double c, double s,
                                const Perturbation& pt, const NoiseStream& packet) const;
 
+  static constexpr int kAllWords = 32;  // up to 64 robots: all loss words at once
+
   const Mission& mission_;
   const Model& model_;
+  int robots_;
+  mutable std::vector<std::uint32_t> survivors_;  // scratch of route()
   PerturbationSwitches on_;
   bool lossy_;
   bool by_distance_;  // loss from Model::rab_loss_by_distance
