@@ -43,7 +43,6 @@ double half_extent(const Mission& mission, const Model& model) {
 World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noise noise)
     : mission_(mission),
       model_(model),
-      seed_(seed),
       noise_(noise),
       sensor_noise_(seed),
       perturbed_(switches_of(model.perturbation)),

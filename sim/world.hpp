@@ -84,7 +84,8 @@ class World {
   // Gives every robot its controller (and resets it).
   void set_controllers(const ControllerFactory& factory);
 
-  // One control tick in the order of SPEC §1 (actuate, physics, RAB, sense+control, score).
+  // One control tick in the order of docs/model.md, "The tick" (needs, physics, neighbour
+  // lists, sense on demand + control per robot, objective).
   void tick();
   // Runs the remaining ticks of the mission.
   void run_to_end();
@@ -133,7 +134,6 @@ class World {
  private:
   const Mission& mission_;
   const Model& model_;
-  std::uint32_t seed_;
   Noise noise_;
   int steps_total_ = 0;
   int step_ = 0;
