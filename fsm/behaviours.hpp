@@ -1,5 +1,5 @@
 #pragma once
-// Factories of the six Vanilla behaviours (R§3.3-R§3.6 with SPEC §0's fixes). Parameters
+// Factories of the six Vanilla behaviours (docs/modules.md). Parameters
 // arrive in registry order and already validated.
 #include <memory>
 #include <span>

@@ -1,4 +1,4 @@
-// The six conditions (R§4): floor colours on the voted ground value g, neighbour counts
+// The six conditions (docs/modules.md): floor colours on the voted ground value g, neighbour counts
 // through z(n), and a fixed probability. A condition draws only when it may fire.
 #include "fsm/conditions.hpp"
 

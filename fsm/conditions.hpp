@@ -1,5 +1,5 @@
 #pragma once
-// Factories of the six Vanilla conditions (R§4).
+// Factories of the six Vanilla conditions (docs/modules.md).
 #include <memory>
 #include <span>
 

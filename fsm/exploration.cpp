@@ -1,5 +1,5 @@
 // Exploration (id 0): straight ahead; on an obstacle in front, turn on the spot away from
-// it for max(k, 1) steps, k uniform on {0, ..., tau - 1} (R§3.3).
+// it for max(k, 1) steps, k uniform on {0, ..., tau - 1} (docs/modules.md).
 #include <cmath>
 
 #include "fsm/behaviours.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// fsm::Machine: runs one robot's PFSM as a sim::Controller (R§2 with SPEC §0's fixes).
+// fsm::Machine: runs one robot's PFSM as a sim::Controller (docs/modules.md).
 // Each step: on entering a state, reset its behaviour; run the behaviour (its wheels are
 // sent this step); on the entry step test nothing, otherwise try the outgoing transitions
 // in a random order drawn from the robot's stream and take the first that fires.

@@ -1,6 +1,6 @@
-// The behaviours that steer towards a target vector (R§3.5, R§3.6): phototaxis L - 5P,
+// The behaviours that steer towards a target vector (docs/modules.md): phototaxis L - 5P,
 // anti-phototaxis -L - 5P, attraction A(alpha) - 6P, repulsion -A(alpha) - 5P (alpha once,
-// SPEC §0 fix 3). A target shorter than 0.1 becomes straight ahead (1, 0).
+// docs/modules.md). A target shorter than 0.1 becomes straight ahead (1, 0).
 #include "fsm/behaviours.hpp"
 #include "sim/model.hpp"
 #include "sim/robot_data.hpp"

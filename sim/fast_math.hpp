@@ -1,9 +1,9 @@
 #pragma once
 // Our own sine and cosine (docs/model.md, "Numerics"): a Cody-Waite reduction by pi/2 and
 // the classic minimax polynomials on [-pi/4, pi/4] (the coefficients of Sun's fdlibm), in
-// plain IEEE double arithmetic. Within 1 ulp of the exact value over [-1e5, 1e5]
-// (tests/sim/fast_math_test.cpp checks 2 ulp against libm), the same on every machine and
-// C library, and about three times cheaper than glibc's sin and cos together.
+// plain IEEE double arithmetic. Within 2 ulp of the C library over [-1e5, 1e5] (as
+// tests/sim/fast_math_test.cpp checks), the same on every machine and C library, and
+// about three times cheaper than glibc's sin and cos together.
 #include <cmath>
 
 namespace automode::sim {

@@ -22,8 +22,10 @@ bool LightSensor::blocked(int i, std::span<const Pose> poses, std::span<const Ne
            blocks(ray_circle(p, d, c, model_.radius), model_.height);
   };
   if (robot_reach < reach) {
+    // The centres from the poses, as the full scan takes them, so both paths agree bit for bit.
     for (const Neighbour& nb : near) {
-      if (test_robot(Vec2(pi.x + nb.dx, pi.y + nb.dy))) return true;
+      const Pose& q = poses[static_cast<std::size_t>(nb.id)];
+      if (test_robot(Vec2(q.x, q.y))) return true;
     }
   } else {
     for (std::size_t j = 0; j < poses.size(); ++j) {

@@ -19,8 +19,8 @@ enum class NoiseDevice : std::uint64_t {
   kProximity = 1,
   kLight = 2,
   kGround = 3,
-  kRabLoss = 4,    // channel: the sender
-  kRabPacket = 5,  // channel: sender * 2^16 + the packet's draw index
+  kRabLoss = 4,    // 32-bit word: the sender's id
+  kRabPacket = 5,  // per draw slot q of sender j: channels 2 (j 2^16 + q) (+ 1 for normals)
 };
 
 // SplitMix64's finaliser (Stafford's variant 13): a bijection of 64-bit words whose output

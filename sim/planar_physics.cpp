@@ -173,9 +173,9 @@ class PlanarPhysics final : public Physics {
 
   std::vector<Wall> walls_;
   std::size_t arena_walls_;  // walls_[0, arena_walls_) are the arena's
-  double clear2_ = 0.0;
+  double clear2_ = 0.0;         // squared distance from the centre within which no arena wall is near
   std::vector<Vec2> normals_;   // outward unit normal of each arena wall
-  std::vector<double> inner_;   // per arena wall: the largest p . normal without overlap      // squared distance from the centre within which no arena wall is near
+  std::vector<double> inner_;   // per arena wall: the largest p . normal without overlap
   const Model& model_;
   Grid grid_;
   std::vector<SinCos> heading0_;

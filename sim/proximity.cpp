@@ -36,7 +36,7 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
       const double along = fx * rd.x() + fy * rd.y();
       const double across = fy * rd.x() - fx * rd.y();
       const double h2 = r2 - across * across;
-      if (along <= 0.0 || h2 <= 0.0) continue;
+      if (h2 <= 0.0) continue;
       const double h = std::sqrt(h2);
       if (along + h <= ring) continue;  // wholly behind the ray's start
       best[k] = std::min(best[k], std::max(along - h - ring, 0.0));

@@ -1,8 +1,8 @@
 #pragma once
 // The range-and-bearing medium (docs/model.md, "Range and bearing"): a robot hears another
 // within Model::rab_range (centres) when no third robot or obstacle stands between them;
-// each message is lost with the model's probability; range = 100 d - offset cm, bearing in
-// the receiver's frame in [-pi, pi]. Pseudo-reality models add loss by distance, per-robot
+// each message is lost with the model's probability; range = 100 d - offset cm, the bearing
+// a unit vector in the receiver's frame. Pseudo-reality models add loss by distance, per-robot
 // loss offsets, position and bearing noise, the empirical range noise and per-robot range
 // maps, gains and bearing offsets.
 #include <span>
@@ -24,8 +24,9 @@ class RangeAndBearing {
                   bool lossy);
 
   // The messages a receiver at `pose`, with neighbours `near`, receives this step (one per
-  // sender), in the order of `near`. Loss draws come from `loss` (channel: the sender),
-  // per-packet noise from `packet` (channels from sender * 2^16).
+  // sender), in the order of `near`. Loss draws come from `loss` (32-bit word: the
+  // sender's id), per-packet noise from `packet` (draw slot q of sender j: 53-bit uniform
+  // channel 2 (j 2^16 + q), a normal from channels 2 (j 2^16 + q) and that + 1).
   // (c, s) are the cosine and sine of the receiver's heading.
   void route(const Pose& pose, double c, double s, std::span<const Neighbour> near,
              const Perturbation& pt,

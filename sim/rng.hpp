@@ -1,5 +1,5 @@
 #pragma once
-// Deterministic random numbers (SPEC §8): one engine type (pcg32) and our own
+// Deterministic random numbers (docs/model.md, "Noise"): one engine type (pcg32) and our own
 // distribution functions, so a seed gives the same numbers with every standard library,
 // build type and thread count.
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // The robot data layer of the reference model RM 1.2 (the reference stack's DAO,
-// argos3-automode-stack.md R§3.1, R§3.7): what modules and EvoStick read instead of raw
-// readings. Vectors are in the robot frame (x forward, y left).
+// docs/model.md): what modules and EvoStick read instead of raw readings. Vectors are in
+// the robot frame (x forward, y left).
 #include <array>
 #include <vector>
 
@@ -20,8 +20,9 @@ class RobotData {
   // Takes this step's readings (call once per control step, before the modules run),
   // updating only what derives from the sensors in readings.sensed: the other values keep
   // those of the last step that sensed them (a controller that senses on demand does not
-  // read them). The message buffer and the ground window advance only on steps that sense
-  // messages or ground, so a controller that reads them senses them every step.
+  // read them). The ground window takes readings only on steps that sense ground, and the
+  // message buffer's slot of a step that senses no messages keeps an old sum: a controller
+  // that reads either must sense it on every step (fsm::Machine does).
   void update(const Readings& readings);
 
   // Sum of (proximity_i at reported angle a_i), length capped at Model::dao_proximity_cap.
@@ -61,11 +62,12 @@ class RobotData {
   std::vector<Vec2> step_pull_;
 };
 
-// Reference-model wheel speeds that turn towards `target` (R§3.2): with theta its angle in
-// [0, 2 pi): 0 < theta < pi gives right = v, left = v cos(theta); otherwise left = v,
-// right = v cos(theta).
+// Reference-model wheel speeds that turn towards `target` (docs/model.md, "Numerics"): with
+// theta its angle in [0, 2 pi): 0 < theta < pi gives right = v, left = v cos(theta);
+// otherwise left = v, right = v cos(theta).
 Wheels wheels_towards(const Vec2& target, double max_speed);
-// Below this |y| / |x| (x < 0) a target counts as straight behind: half an ulp of pi.
-inline constexpr double kBehindSlope = 2.220446049250313e-16;
+// Below this |y| / |x| (x < 0) a target counts as straight behind: where atan2(y, x) rounds
+// to the double nearest pi, (pi - that double) plus half an ulp of pi.
+inline constexpr double kBehindSlope = 3.4450928483976664e-16;
 
 }  // namespace automode::sim

@@ -288,5 +288,20 @@ TEST(RobotDataWheels, VectorToWheels) {
   expect_wheels(wheels_towards(Vec2(3, 4), 0.16), 0.16 * 0.6, 0.16);  // speed is a parameter
 }
 
+// Without the angle, the side is the one the reference's atan2 gives: a target just left of
+// straight behind turns left only once atan2(y, x) no longer rounds to pi.
+TEST(RobotDataWheels, StraightBehindSpinsLikeTheReferencesAtan2) {
+  const double v = model().max_wheel_speed;
+  for (double x : {-1.0, -0.37, -5.0}) {
+    for (double slope : {1e-17, 1e-16, 2.5e-16, 3e-16, 3.44e-16, 3.46e-16, 4e-16, 1e-15, 1e-9}) {
+      const double y = slope * -x;
+      const double theta = wrap_unsigned(std::atan2(y, x));
+      const bool left = theta > 0.0 && theta < kPi;  // the reference's rule
+      const Wheels w = wheels_towards(Vec2(x, y), v);
+      EXPECT_EQ(w.right == v && w.left != v, left) << "x " << x << " y/|x| " << slope;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace automode::sim
