@@ -15,10 +15,14 @@ class Grid {
   Grid() = default;
   Grid(double half_extent, double cell, int robots) { configure(half_extent, cell, robots); }
 
+  // At most kMaxSide cells a side: a larger arena gets larger cells (each still covers at
+  // least `cell`, so the 3 x 3 cells around a point still hold everything within `cell`).
+  static constexpr int kMaxSide = 1024;
+
   void configure(double half_extent, double cell, int robots) {
     origin_ = -half_extent;
-    cell_ = cell;
-    n_ = std::max(1, static_cast<int>(std::ceil(2.0 * half_extent / cell)));
+    cell_ = std::max(cell, 2.0 * half_extent / kMaxSide);
+    n_ = std::clamp(static_cast<int>(std::ceil(2.0 * half_extent / cell_)), 1, kMaxSide);
     start_.assign(static_cast<std::size_t>(n_ * n_ + 1), 0);
     cell_of_.assign(static_cast<std::size_t>(robots), 0);
     items_.assign(static_cast<std::size_t>(robots), 0);
@@ -55,6 +59,7 @@ class Grid {
   }
 
   double cell() const { return cell_; }
+  int side() const { return n_; }
 
  private:
   int coord(double v) const {

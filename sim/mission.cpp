@@ -151,7 +151,7 @@ Mission load_mission(const std::string& path) {
     if (kind != "disc") pl.fail("shape", "must be \"disc\", got \"" + kind + "\"");
     m.placement_radius = pl.positive("radius");
     const long long tries = pl.integer("tries");
-    if (tries < 1) pl.fail("tries", "must be an integer >= 1");
+    if (tries < 1 || tries > 1000000000) pl.fail("tries", "must be an integer in [1, 1e9]");
     m.placement_tries = static_cast<int>(tries);
     pl.finish();
     rb.finish();

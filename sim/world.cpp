@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/error.hpp"
 #include "sim/fast_math.hpp"
 #include "sim/placement.hpp"
 
@@ -53,7 +54,15 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
       proximity_(model, arena_, perturbed_.proximity_map),
       objective_(mission, mission.robot_count) {
   const int n = mission.robot_count;
-  steps_total_ = static_cast<int>(std::llround(mission.duration / model.control_step));
+  // A run has at least one step and at most 10^8 (a 100 ms step: 115 days).
+  const double steps = std::round(mission.duration / model.control_step);
+  if (!(steps >= 1.0 && steps <= 1e8)) {
+    throw Error(mission.source + ": duration: " + std::to_string(mission.duration) +
+                " s at the model's control step of " + std::to_string(model.control_step) +
+                " s makes " + (steps >= 1.0 ? "more than 10^8" : "no") +
+                " control steps; a run needs 1 to 10^8");
+  }
+  steps_total_ = static_cast<int>(steps);
   wheels_.assign(static_cast<std::size_t>(n), Wheels{});
   inbox_.resize(static_cast<std::size_t>(n));
   for (auto& box : inbox_) box.reserve(16);
