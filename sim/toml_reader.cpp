@@ -173,12 +173,25 @@ void TomlReader::finish() const {
 }
 
 toml::table parse_toml_file(const std::string& path) {
+  // Only a regular file of bounded size: a device (/dev/zero, /dev/urandom) or a pipe would
+  // be read until memory runs out.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw Error(path + ": cannot open file (no such file)");
+  if (fs::is_directory(status)) throw Error(path + ": is a directory, not a TOML file");
+  if (!fs::is_regular_file(status))
+    throw Error(path + ": not a regular file (a device, pipe or socket), not a TOML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  std::string text(kMaxTomlBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxTomlBytes)
+    throw Error(path + ": larger than " + std::to_string(kMaxTomlBytes >> 20) +
+                " MiB, the most a mission or model file may be");
   try {
-    return toml::parse(buf.str(), path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
     throw Error(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +

@@ -65,7 +65,11 @@ class TomlReader {
   std::set<std::string, std::less<>> used_;
 };
 
-// Parses a TOML file; a missing file or a syntax error throws Error naming the file.
+// The largest mission or model file read (bytes).
+inline constexpr std::size_t kMaxTomlBytes = std::size_t{4} << 20;
+
+// Parses a TOML file; a missing file, a directory, anything but a regular file (devices,
+// pipes), a file beyond kMaxTomlBytes or a syntax error throws Error naming the file.
 toml::table parse_toml_file(const std::string& path);
 
 // Parses a TOML file that may start from another one: a top-level string key
