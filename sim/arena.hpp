@@ -27,12 +27,8 @@ class Arena {
   bool arena_wall_beyond(const Vec2& p, std::size_t w, double reach) const {
     return apothem_ - (*walls_)[w].half_thickness - p.dot(normals_[w]) > reach;
   }
-  // Ray parameter t >= 0 at which origin + t dir enters wall w (an arena wall: leaves the
-  // arena's inside through its face), or none.
-  std::optional<double> ray(const Vec2& origin, const Vec2& dir, std::size_t w) const {
-    if (w < static_cast<std::size_t>(sides_)) return exit(origin, dir, w);
-    return ray_capsule(origin, dir, (*walls_)[w]);
-  }
+  // Ray parameter t >= 0 at which origin + t dir leaves the arena's inside through arena
+  // wall w's face, or none.
   // Arena wall w's outward unit normal, and the distance from the centre to its inner face.
   const Vec2& normal(std::size_t w) const { return normals_[w]; }
   double inner_face(std::size_t w) const { return apothem_ - (*walls_)[w].half_thickness; }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/arena.hpp"
 #include "sim/fast_math.hpp"
 #include "sim/grid.hpp"
 #include "sim/mission.hpp"
@@ -23,15 +24,13 @@ class PlanarPhysics final : public Physics {
   PlanarPhysics(const Mission& mission, const Model& model, int robots)
       : walls_(mission.walls),
         arena_walls_(static_cast<std::size_t>(mission.arena_sides)),
+        arena_(mission),
         model_(model) {
     const double clear = mission.arena_apothem() - mission.wall_thickness - 2.0 * model.radius;
     clear2_ = clear > 0.0 ? clear * clear : 0.0;
-    for (std::size_t k = 0; k < arena_walls_; ++k) {
-      const Wall& w = walls_[k];
-      normals_.push_back((0.5 * (w.a + w.b)).normalized());
-      // A robot centre beyond this distance along the normal overlaps the wall's inner face.
-      inner_.push_back(mission.arena_apothem() - w.half_thickness - model.radius);
-    }
+    // A robot centre beyond this distance along an arena wall's normal overlaps its face.
+    for (std::size_t k = 0; k < arena_walls_; ++k)
+      inner_.push_back(arena_.inner_face(k) - model.radius);
     double extent = 0.0;
     for (const Wall& w : walls_) extent = std::max({extent, w.a.norm(), w.b.norm()});
     grid_.configure(extent + model.radius, std::max(4.0 * model.radius, 0.1), robots);
@@ -130,11 +129,12 @@ class PlanarPhysics final : public Physics {
       // The arena is convex and the robot inside it: each arena wall is the half-plane
       // beyond its inner face, and the robot is pushed back along the wall's normal.
       for (std::size_t wi = 0; rim && wi < arena_walls_; ++wi) {
-        const double overlap = p.dot(normals_[wi]) - inner_[wi];
+        const Vec2& normal = arena_.normal(wi);
+        const double overlap = p.dot(normal) - inner_[wi];
         if (overlap <= 0.0) continue;
         worst = std::max(worst, overlap);
-        poses[i].x -= normals_[wi].x() * overlap;
-        poses[i].y -= normals_[wi].y() * overlap;
+        poses[i].x -= normal.x() * overlap;
+        poses[i].y -= normal.y() * overlap;
         moved_now_[i] = 1;
       }
       for (std::size_t wi = arena_walls_; wi < walls_.size(); ++wi) {
@@ -174,7 +174,7 @@ class PlanarPhysics final : public Physics {
   std::vector<Wall> walls_;
   std::size_t arena_walls_;  // walls_[0, arena_walls_) are the arena's
   double clear2_ = 0.0;         // squared distance from the centre within which no arena wall is near
-  std::vector<Vec2> normals_;   // outward unit normal of each arena wall
+  Arena arena_;                 // the arena walls' normals and faces
   std::vector<double> inner_;   // per arena wall: the largest p . normal without overlap
   const Model& model_;
   Grid grid_;

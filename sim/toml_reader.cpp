@@ -1,5 +1,6 @@
 #include "sim/toml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -184,7 +185,10 @@ toml::table parse_toml_file(const std::string& path) {
     throw Error(path + ": not a regular file (a device, pipe or socket), not a TOML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open file");
-  std::string text(kMaxTomlBytes + 1, '\0');
+  // The buffer as large as the file (one byte more shows a file that grew past the cap).
+  const std::uintmax_t size = fs::file_size(path, ec);
+  std::string text(ec ? kMaxTomlBytes + 1 : std::min<std::uintmax_t>(size, kMaxTomlBytes) + 1,
+                   '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxTomlBytes)

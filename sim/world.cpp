@@ -64,6 +64,9 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   }
   steps_total_ = static_cast<int>(steps);
   wheels_.assign(static_cast<std::size_t>(n), Wheels{});
+  cos_.assign(static_cast<std::size_t>(n), 1.0);
+  sin_.assign(static_cast<std::size_t>(n), 0.0);
+  needs_.assign(static_cast<std::size_t>(n), kSenseAll);
   inbox_.resize(static_cast<std::size_t>(n));
   for (auto& box : inbox_) box.reserve(16);
   robot_rng_.reserve(static_cast<std::size_t>(n));
@@ -141,8 +144,6 @@ void World::physics_step() {
 }
 
 void World::moved(bool with_near) {
-  cos_.resize(poses_.size());
-  sin_.resize(poses_.size());
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const SinCos h = sin_cos(poses_[i].theta);
     cos_[i] = h.cos;
@@ -207,7 +208,6 @@ double World::score() const { return objective_.score(poses_); }
 void World::tick() {
   // What each controller reads this tick is known before physics: the near lists are built
   // only when some robot routes messages.
-  needs_.resize(poses_.size());
   SensorMask any = 0;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     needs_[i] = sensing_ == Sensing::kEager ? kSenseAll : controllers_[i]->needs();

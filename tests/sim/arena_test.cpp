@@ -53,10 +53,12 @@ TEST(Arena, ObstaclesAreCapsules) {
                                            Vec2(0.5, 0.2), 0.02);
   const Arena arena(m);
   const std::size_t obstacle = m.walls.size() - 1;
-  const auto t = arena.ray(Vec2(0.0, 0.0), Vec2(1.0, 0.0), obstacle);
+  ASSERT_EQ(arena.walls().size(), m.walls.size());
+  const Wall& wall = arena.walls()[obstacle];
+  const auto t = ray_capsule(Vec2(0.0, 0.0), Vec2(1.0, 0.0), wall);
   ASSERT_TRUE(t.has_value());
   EXPECT_NEAR(*t, 0.49, 1e-12);  // the capsule's face, half the thickness before x = 0.5
-  EXPECT_FALSE(arena.ray(Vec2(0.0, 0.5), Vec2(1.0, 0.0), obstacle).has_value());
+  EXPECT_FALSE(ray_capsule(Vec2(0.0, 0.5), Vec2(1.0, 0.0), wall).has_value());
 }
 
 }  // namespace
