@@ -1,5 +1,8 @@
 #include "sim/neighbours.hpp"
 
+#include <cmath>
+#include <limits>
+
 namespace automode::sim {
 
 namespace {
@@ -40,16 +43,18 @@ void NeighbourLists::for_each_pair(std::span<const Pose> poses, bool use_grid, F
 void NeighbourLists::refresh(std::span<const Pose> poses, bool with_near) {
   for (auto& list : close_) list.clear();
   for (auto& list : near_) list.clear();
-  const double reach2 = reach_ * reach_;
   const double close2 = close_reach_ * close_reach_;
+  // Near pairs are those below `reach`; close pairs those within `close_reach`: without near
+  // lists, d2 >= the next double above close2 is d2 > close2.
+  const double reach2 =
+      with_near ? reach_ * reach_ : std::nextafter(close2, std::numeric_limits<double>::infinity());
   const bool use_grid = static_cast<int>(poses.size()) > kBruteForceRobots;
   for_each_pair(poses, use_grid, [&](int i, int j) {
     const Pose& pi = poses[static_cast<std::size_t>(i)];
     const Pose& pj = poses[static_cast<std::size_t>(j)];
     const double dx = pj.x - pi.x, dy = pj.y - pi.y;
     const double d2 = dx * dx + dy * dy;
-    // Near pairs are those below `reach`; close pairs those within `close_reach`.
-    if (with_near ? d2 >= reach2 : d2 > close2) return;
+    if (d2 >= reach2) return;
     if (with_near) {
       near_[static_cast<std::size_t>(i)].push_back({j, dx, dy, d2});
       near_[static_cast<std::size_t>(j)].push_back({i, -dx, -dy, d2});
