@@ -1,4 +1,4 @@
-add_library(automode_runner_lib evaluate.cpp numbers.cpp)
+add_library(automode_runner_lib evaluate.cpp numbers.cpp probes.cpp)
 target_link_libraries(automode_runner_lib PUBLIC automode_grammar PRIVATE fmt::fmt)
 # EvoStick's end-to-end tests (tests/runner/evostick_cli_test.cpp) also simulate genomes in-process.
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)

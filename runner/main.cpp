@@ -18,6 +18,7 @@
 #include "race/error.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
+#include "runner/probes.hpp"
 #include "runner/evostick_command.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_command.hpp"
@@ -91,7 +92,7 @@ int cmd_run(const Args& all) {
   CLI::App app("Simulates a PFSM on a mission and prints \"Score <value>\". Everything after "
                "--fsm-config is the PFSM (the AutoMoDe string).",
                "automode run");
-  std::string mission_path, model_path, trace_path, seed_text, runs_text = "1";
+  std::string mission_path, model_path, trace_path, probes_path, seed_text, runs_text = "1";
   std::string sensing = "on-demand";
   bool quiet = false;
   app.add_option("--mission", mission_path, "mission file (TOML)")->required();
@@ -99,6 +100,9 @@ int cmd_run(const Args& all) {
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
   app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
   app.add_option("--trace", trace_path, "write the poses of every step as CSV (one run only)");
+  app.add_option("--probes", probes_path,
+                 "write per-step probes (states, spots, pushed stopped robots, messages, "
+                 "contacts) as CSV, docs/fidelity.md (one run only)");
   app.add_flag("--quiet", quiet, "print bare numbers");
   app.add_option("--sensing", sensing,
                  "on-demand (default: only the sensors the current state reads) or eager "
@@ -115,10 +119,19 @@ int cmd_run(const Args& all) {
   if (static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(runs) - 1 > 4294967295ULL)
     throw Error("--runs: seeds beyond 4294967295");
   if (!trace_path.empty() && runs != 1) throw Error("--trace: needs a single run (--runs 1)");
+  if (!probes_path.empty() && runs != 1) throw Error("--probes: needs a single run (--runs 1)");
+  if (!probes_path.empty() && !trace_path.empty())
+    throw Error("--probes: give --trace and --probes in separate runs");
 
   const fsm::Spec spec = grammar::parse(tokens);
   const sim::Mission mission = sim::load_mission(mission_path);
   const sim::Model model = load_model_or_reference(model_path);
+  if (!probes_path.empty()) {
+    const ProbedRun r = probe_run(spec, mission, model, seed);
+    write_file_atomically(probes_path, r.csv);
+    std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
+    return 0;
+  }
   std::vector<double> scores;
   for (int k = 0; k < runs; ++k) {
     sim::RunOptions options;

@@ -23,6 +23,14 @@ struct CliResult {
   std::string out, err;
 };
 
+// A fresh folder of its own under $TMPDIR (or /tmp), named after `stem`; empty on failure.
+inline std::string make_temp_dir(const std::string& stem) {
+  const char* base = std::getenv("TMPDIR");
+  std::string path = std::string(base != nullptr && *base != 0 ? base : "/tmp") + "/automode-" +
+                     stem + "-XXXXXX";
+  return mkdtemp(path.data()) != nullptr ? path : std::string();
+}
+
 inline std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
