@@ -42,7 +42,7 @@ target_include_directories(PkgConfig::BULLET SYSTEM INTERFACE ${_bullet_inc})
 set(AUTOMODE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # race/ and evostick/ join when their issues land.
-foreach(dir sim fsm grammar race evostick runner)
+foreach(dir base sim fsm grammar race evostick runner)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -30,6 +30,9 @@ function(automode_test name)
   set_property(GLOBAL APPEND PROPERTY AUTOMODE_TEST_EXECUTABLES ${name})
 endfunction()
 
+file(GLOB BASE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/base/*_test.cpp)
+automode_test(base_tests SOURCES ${BASE_TESTS} LIBS automode_base)
+
 file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
 automode_test(sim_tests SOURCES ${SIM_TESTS} LIBS automode_sim)
 

@@ -1,0 +1,3 @@
+# Utilities every library may share (docs: base/files.hpp); depends on nothing of ours.
+add_library(automode_base files.cpp)
+target_include_directories(automode_base PUBLIC ${AUTOMODE_SOURCE_DIR})
