@@ -1,10 +1,12 @@
 #include "race/process_evaluator.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,13 +25,30 @@
 #include <memory>
 
 #include "race/error.hpp"
+#include "race/progress.hpp"
 
 namespace automode::race {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The blanks of an unquoted sh word list (IFS) and of R's [[:space:]], which splits output.
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n'; }
+bool is_r_space(char c) { return is_blank(c) || c == '\r' || c == '\v' || c == '\f'; }
+
+bool is_control(unsigned char c) { return c < 0x20 || c == 0x7f; }
+
+std::vector<std::string> split_on(std::string_view text, bool (*blank)(char)) {
+  std::vector<std::string> words;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && blank(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !blank(text[i])) ++i;
+    if (i > start) words.emplace_back(text.substr(start, i - start));
+  }
+  return words;
+}
 
 bool iequals(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
@@ -67,12 +86,13 @@ bool valid_mantissa_exponent(std::string_view s, bool (*digit)(char),
   return exponent_digits > 0 && i == s.size();
 }
 
-// The last `n` lines of `text`, each indented, or "(empty)".
+// The last `n` lines of `text`, each indented and with its control characters escaped (a
+// Windows line ending shows as \r), or "(empty)".
 std::string tail_lines(const std::string& text, int n, bool cut) {
   std::vector<std::string_view> lines;
   std::string_view t = text;
-  while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.remove_suffix(1);
-  if (t.empty()) return "    (empty)\n";
+  while (!t.empty() && t.back() == '\n') t.remove_suffix(1);
+  if (t.empty()) return text.empty() ? "    (empty)\n" : "    (empty lines only)\n";
   for (std::size_t pos = 0;;) {
     const std::size_t nl = t.find('\n', pos);
     lines.push_back(
@@ -84,7 +104,7 @@ std::string tail_lines(const std::string& text, int n, bool cut) {
   std::string out = first > 0 || cut ? "    ...\n" : "";
   for (std::size_t i = first; i < lines.size(); ++i) {
     out += "    | ";
-    out += lines[i];
+    out += escape_control_characters(lines[i]);
     out += '\n';
   }
   return out;
@@ -109,6 +129,7 @@ void close_fd(int& fd) {
 struct Child {
   std::size_t index = 0;
   int attempt = 0;  // 0 = first call
+  Clock::time_point started;
   pid_t pid = -1;
   int out = -1, err = -1, pidfd = -1;
   std::string out_text, err_text;
@@ -172,18 +193,68 @@ class Pool {
   const ProcessEvaluatorOptions& options_;
 };
 
+// The descriptors this process has open (/proc/self/fd); a guess when /proc is missing.
+std::uint64_t open_descriptors() {
+  DIR* dir = ::opendir("/proc/self/fd");
+  if (!dir) return 32;
+  std::uint64_t n = 0;
+  while (const dirent* entry = ::readdir(dir))
+    if (entry->d_name[0] != '.') ++n;
+  ::closedir(dir);
+  return n > 0 ? n - 1 : 0;  // minus the directory's own descriptor
+}
+
+// The soft RLIMIT_NOFILE; UINT64_MAX when unlimited or unknown.
+std::uint64_t open_file_limit() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
+    return std::numeric_limits<std::uint64_t>::max();
+  return static_cast<std::uint64_t>(limit.rlim_cur);
+}
+
 }  // namespace
 
-std::vector<std::string> split_words(std::string_view text) {
-  std::vector<std::string> words;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && is_blank(text[i])) ++i;
-    const std::size_t start = i;
-    while (i < text.size() && !is_blank(text[i])) ++i;
-    if (i > start) words.emplace_back(text.substr(start, i - start));
+std::vector<std::string> split_words(std::string_view text) { return split_on(text, is_blank); }
+
+std::string escape_control_characters(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (!is_control(c)) {
+      out += ch;
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      out += fmt::format("\\x{:02x}", c);
+    }
   }
-  return words;
+  return out;
+}
+
+std::string quoted_output(std::string_view text, std::size_t limit) {
+  std::string out(1, '"');
+  out += escape_control_characters(text.substr(0, limit));
+  out += text.size() > limit ? "...\"" : "\"";
+  return out;
+}
+
+int calls_within_open_file_limit(int requested, std::uint64_t limit, std::uint64_t open) {
+  requested = std::max(1, requested);
+  if (limit == std::numeric_limits<std::uint64_t>::max()) return requested;
+  const std::uint64_t fixed = open + kFdsReserved + kFdsToStart;
+  if (limit <= fixed + kFdsPerCall) return 1;
+  const std::uint64_t fit = (limit - fixed) / kFdsPerCall;
+  return fit >= static_cast<std::uint64_t>(requested) ? requested : static_cast<int>(fit);
+}
+
+std::uint64_t open_files_needed(int calls, std::uint64_t open) {
+  return open + kFdsReserved + kFdsToStart +
+         static_cast<std::uint64_t>(std::max(1, calls)) * kFdsPerCall;
 }
 
 std::string shell_quote(const std::vector<std::string>& argv) {
@@ -196,6 +267,21 @@ std::string shell_quote(const std::vector<std::string>& argv) {
     });
     if (safe) {
       out += word;
+      continue;
+    }
+    if (std::any_of(word.begin(), word.end(),
+                    [](char c) { return is_control(static_cast<unsigned char>(c)); })) {
+      // bash's $'...' keeps the word copy-pasteable and on one line.
+      out += "$'";
+      for (char c : word) {
+        if (c == '\\' || c == '\'') out += '\\';
+        if (is_control(static_cast<unsigned char>(c))) {
+          out += escape_control_characters(std::string_view(&c, 1));
+        } else {
+          out += c;
+        }
+      }
+      out += '\'';
       continue;
     }
     out += '\'';
@@ -239,16 +325,19 @@ std::optional<double> parse_r_number(std::string_view token) {
 }
 
 Result parse_runner_output(std::string_view output, bool require_time, double min_measurable_time) {
-  const auto words = split_words(output);
+  const auto words = split_on(output, is_r_space);
   if (words.empty()) {
-    throw RaceError("output should be one or two numbers (cost [time]), got nothing on stdout");
+    throw RaceError(
+        fmt::format("output should be one or two numbers (cost [time]), got {} on stdout: {}",
+                    output.empty() ? "nothing" : "only blanks", quoted_output(output)));
   }
   std::vector<double> numbers;
   for (const auto& word : words) {
     const auto number = parse_r_number(word);
     if (!number) {
-      throw RaceError(fmt::format(
-          "output should be one or two numbers (cost [time]), but '{}' is not a number", word));
+      throw RaceError(
+          fmt::format("output should be one or two numbers (cost [time]), but '{}' is not a number",
+                      escape_control_characters(word)));
     }
     numbers.push_back(*number);
   }
@@ -260,8 +349,8 @@ Result parse_runner_output(std::string_view output, bool require_time, double mi
   result.cost = numbers[0];
   if (numbers.size() == 2) {
     if (numbers[1] < 0) {
-      throw RaceError(
-          fmt::format("the time printed by the target runner is negative: {}", words[1]));
+      throw RaceError(fmt::format("the time printed by the target runner is negative: {}",
+                                  escape_control_characters(words[1])));
     }
     result.time = std::max(numbers[1], min_measurable_time);
   } else if (require_time) {
@@ -307,6 +396,20 @@ ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options) : options_(s
   options_.parallel = std::max(1, options_.parallel);
 }
 
+double ProcessEvaluator::long_call_seconds() {
+  if (!median_ && !durations_.empty()) {
+    std::vector<double> d = durations_;
+    const std::size_t m = d.size() / 2;
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(m), d.end());
+    double median = d[m];
+    if (d.size() % 2 == 0)
+      median =
+          0.5 * (median + *std::max_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(m)));
+    median_ = median;
+  }
+  return std::max(options_.heartbeat_seconds, median_ ? kLongCallFactor * *median_ : 0.0);
+}
+
 std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const {
   std::vector<std::string> argv{options_.target_runner, std::to_string(e.configuration_id),
                                 std::to_string(e.instance_index), std::to_string(e.seed)};
@@ -331,19 +434,43 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
   Pool pool(options_);
   const auto timeout = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(options_.timeout_seconds));
+  const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+
+  // Calls at once: --parallel, unless the open-file limit cannot hold that many pipes.
+  const std::uint64_t limit = open_file_limit();
+  const std::uint64_t open = open_descriptors();
+  const int parallel = calls_within_open_file_limit(options_.parallel, limit, open);
+  if (parallel < options_.parallel && batch.size() > static_cast<std::size_t>(parallel) &&
+      !cap_reported_) {
+    cap_reported_ = true;
+    log(fmt::format(
+        "at most {} target-runner calls at once instead of {} (parallel): the "
+        "open-file limit is {} (ulimit -n) and each call holds {} descriptors; "
+        "raise it to {} (ulimit -n {}) to run {} at once",
+        parallel, options_.parallel, limit, kFdsPerCall, open_files_needed(options_.parallel, open),
+        open_files_needed(options_.parallel, open), options_.parallel));
+  }
 
   const auto start = [&](std::size_t index, int attempt) {
     auto child = std::make_unique<Child>();
     child->index = index;
     child->attempt = attempt;
     int out_pipe[2], err_pipe[2];
-    if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
-      throw RaceError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
-    }
+    const auto pipe_error = [&](int error) {
+      std::string advice;
+      if (error == EMFILE || error == ENFILE)
+        advice = fmt::format(
+            " ({} calls running, open-file limit {}: raise it with ulimit -n, "
+            "or lower parallel)",
+            pool.children.size(), limit);
+      return RaceError(fmt::format("cannot create a pipe: {}{}", std::strerror(error), advice));
+    };
+    if (::pipe2(out_pipe, O_CLOEXEC) != 0) throw pipe_error(errno);
     if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
+      const int error = errno;
       ::close(out_pipe[0]);
       ::close(out_pipe[1]);
-      throw RaceError(fmt::format("cannot create a pipe: {}", std::strerror(errno)));
+      throw pipe_error(error);
     }
     child->out = out_pipe[0];
     child->err = err_pipe[0];
@@ -384,6 +511,7 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
       return std::optional<std::string>(fmt::format("cannot start: {}", std::strerror(rc)));
     }
     child->pid = pid;
+    child->started = Clock::now();
     ::fcntl(child->out, F_SETFL, ::fcntl(child->out, F_GETFL) | O_NONBLOCK);
     ::fcntl(child->err, F_SETFL, ::fcntl(child->err, F_GETFL) | O_NONBLOCK);
     // A pidfd makes poll() wake up when the child exits even if a grandchild keeps the
@@ -403,11 +531,16 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
                         const std::string& out, bool out_cut, const std::string& err,
                         bool err_cut) {
     failures[index].push_back(what);
+    const Experiment& e = batch[index];
     if (attempt < options_.retries) {
+      const int left = options_.retries - attempt - 1;
+      log(fmt::format(
+          "target runner call failed for configuration {} on instance {} (seed {}): "
+          "{}; retrying (retry {} of {}, {} left after it)",
+          e.configuration_id, e.instance_index, e.seed, what, attempt + 1, options_.retries, left));
       pending.emplace_front(index, attempt + 1);
       return;
     }
-    const Experiment& e = batch[index];
     std::string message = fmt::format(
         "target runner failed for configuration {} on instance {} (seed {}){}: {}\n"
         "  call: {}\n  cwd: {}\n",
@@ -448,6 +581,8 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
       }
     }
     if (what.empty()) {
+      durations_.push_back(seconds(Clock::now() - c.started));
+      median_.reset();
       results[c.index] = result;
       if (on_result) on_result(c.index, result);
       return;
@@ -461,17 +596,75 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
       throw RaceError(
           fmt::format("interrupted: {} target runner call(s) killed", pool.children.size()));
     }
-    while (!pending.empty() && pool.children.size() < static_cast<std::size_t>(options_.parallel)) {
+    while (!pending.empty() && pool.children.size() < static_cast<std::size_t>(parallel)) {
       const auto [index, attempt] = pending.front();
       pending.pop_front();
       if (auto error = start(index, attempt)) fail(index, attempt, *error, "", false, "", false);
     }
     if (pool.children.empty()) continue;
 
-    // Sleep until output, an exit, the nearest deadline or (stop flag) a periodic check.
+    // The heartbeat: the calls running long, at most once a period.
+    const auto now = Clock::now();
+    std::optional<Clock::time_point> next_heartbeat;
+    if (options_.heartbeat_seconds > 0 && options_.log) {
+      const auto period = std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(options_.heartbeat_seconds));
+      const auto long_after = std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(long_call_seconds()));
+      const bool due = !last_heartbeat_ || now - *last_heartbeat_ >= period;
+      std::vector<const Child*> long_calls;
+      std::optional<Clock::time_point> first_long;  // when the next call becomes long
+      for (const auto& c : pool.children) {
+        if (now - c->started >= long_after) {
+          long_calls.push_back(c.get());
+        } else if (!first_long || c->started + long_after < *first_long) {
+          first_long = c->started + long_after;
+        }
+      }
+      if (due && !long_calls.empty()) {
+        std::sort(long_calls.begin(), long_calls.end(),
+                  [](const Child* a, const Child* b) { return a->started < b->started; });
+        std::string line =
+            fmt::format("heartbeat: {} target-runner call{} running long ({}):", long_calls.size(),
+                        long_calls.size() == 1 ? "" : "s",
+                        median_ ? fmt::format("the median call took {}", duration_text(*median_))
+                                : std::string("no call has finished yet"));
+        constexpr std::size_t kShown = 5;
+        for (std::size_t k = 0; k < long_calls.size() && k < kShown; ++k) {
+          const Child& c = *long_calls[k];
+          const Experiment& e = batch[c.index];
+          line += fmt::format("{} configuration {} on instance {} ({}, seed {}) for {}{}",
+                              k == 0 ? "" : ";", e.configuration_id, e.instance_index,
+                              escape_control_characters(e.instance), e.seed,
+                              duration_text(seconds(now - c.started)),
+                              c.attempt > 0 ? fmt::format(" (retry {})", c.attempt) : "");
+        }
+        if (long_calls.size() > kShown)
+          line += fmt::format("; and {} more", long_calls.size() - kShown);
+        log(line);
+        last_heartbeat_ = now;
+      }
+      // Wake up when the next line may be due: a period after the last one, and not before
+      // some call is long.
+      if (last_heartbeat_) {
+        const auto allowed = *last_heartbeat_ + period;
+        if (!long_calls.empty()) next_heartbeat = allowed;
+        if (first_long)
+          next_heartbeat = std::min(next_heartbeat.value_or(Clock::time_point::max()),
+                                    std::max(allowed, *first_long));
+      } else if (first_long) {
+        next_heartbeat = first_long;
+      }
+    }
+
+    // Sleep until output, an exit, the nearest deadline, the next heartbeat or (stop flag) a
+    // periodic check.
     fds.clear();
     int wait_ms = -1;
-    const auto now = Clock::now();
+    if (next_heartbeat) {
+      const auto left = std::chrono::ceil<std::chrono::milliseconds>(*next_heartbeat - now);
+      wait_ms = static_cast<int>(std::clamp<std::int64_t>(left.count(), 0, 1 << 30));
+    }
     for (const auto& c : pool.children) {
       if (c->out >= 0) fds.push_back({c->out, POLLIN, 0});
       if (c->err >= 0) fds.push_back({c->err, POLLIN, 0});

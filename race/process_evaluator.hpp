@@ -9,12 +9,15 @@
 // The runner runs in execDir, with stdin from /dev/null, in its own process group.
 //
 // Unlike irace (pain point I§6.1), only stdout is parsed: one number = cost, two = cost and
-// time (seconds), anything else is an error; numbers use R's syntax (Inf, -Inf, 1e3, 0x1A).
-// stderr is kept (its tail) and shown only when the call fails. A failure is a non-zero exit
-// status, a signal, a timeout or unparsable output; the call is retried targetRunnerRetries
-// times, then evaluate() throws a RaceError with the exact argv, cwd, exit status or signal
-// and the last lines of stderr and stdout.
+// time (seconds), anything else is an error; numbers use R's syntax (Inf, -Inf, 1e3, 0x1A),
+// and blanks are R's [[:space:]] (space, \t, \n, \r, \v, \f), so Windows line endings pass as
+// they do in R irace. stderr is kept (its tail) and shown only when the call fails. A failure
+// is a non-zero exit status, a signal, a timeout or unparsable output; the call is retried
+// targetRunnerRetries times (each retry is logged), then evaluate() throws a RaceError with
+// the exact argv, cwd, exit status or signal and the last lines of stderr and stdout, control
+// characters escaped (\r, \t, \x01). docs/target-runners.md tells the whole story.
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -56,10 +59,31 @@ struct ProcessEvaluatorOptions {
   std::size_t stderr_limit = 64 * 1024;    // bytes of stderr kept per run (the tail)
   std::size_t stdout_limit = 1024 * 1024;  // more stdout than this is an error
   int tail_lines = 20;                     // lines of stderr / stdout shown in an error
+  // Seconds between two heartbeat lines; 0 = none. A heartbeat names the calls that have run
+  // longer than this period and than kLongCallFactor times the median successful call.
+  double heartbeat_seconds = 0.0;
+  // Where the evaluator says what the user should know while it runs: heartbeats, retries,
+  // the cap on calls at once. One line each, without the newline; empty = silent.
+  std::function<void(const std::string&)> log;
 };
 
+// A running call is "long" once it has run this many times the median successful call.
+inline constexpr double kLongCallFactor = 10.0;
+// Descriptors a running call holds (stdout and stderr pipes, a pidfd), the extra ones while
+// it starts (the pipes' write ends), and those kept free for the rest of the program.
+inline constexpr int kFdsPerCall = 3;
+inline constexpr int kFdsToStart = 2;
+inline constexpr int kFdsReserved = 16;
+
+// How many calls fit at once in an open-file limit of `limit` descriptors with `open` in use:
+// `requested` if they all fit, else as many as fit (at least 1). limit = UINT64_MAX: none.
+int calls_within_open_file_limit(int requested, std::uint64_t limit, std::uint64_t open);
+// The open-file limit that `calls` calls at once need with `open` descriptors in use.
+std::uint64_t open_files_needed(int calls, std::uint64_t open);
+
 // The options a scenario implies (targetRunner, execDir, targetRunnerRetries, parallel,
-// boundMax, maxTime > 0, minMeasurableTime); the timeout is automode's own option.
+// boundMax, maxTime > 0, minMeasurableTime); the timeout is automode's own (`--timeout`, else
+// the scenario's `.automode_timeout`: the caller resolves which), as is the heartbeat.
 ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout_seconds = 0.0);
 
 class ProcessEvaluator final : public StreamingEvaluator {
@@ -84,23 +108,42 @@ class ProcessEvaluator final : public StreamingEvaluator {
   const ProcessEvaluatorOptions& options() const { return options_; }
 
  private:
+  void log(const std::string& line) const {
+    if (options_.log) options_.log(line);
+  }
+  // Seconds after which a running call is long (see heartbeat_seconds).
+  double long_call_seconds();
+
   ProcessEvaluatorOptions options_;
   const std::atomic<bool>* stop_ = nullptr;
+  // Durations of the successful calls so far (seconds), and their median when known.
+  std::vector<double> durations_;
+  std::optional<double> median_;
+  std::optional<std::chrono::steady_clock::time_point> last_heartbeat_;
+  bool cap_reported_ = false;
 };
 
 // R's as.numeric() for one token: decimal (1, -2.5, .5, 1e3), hexadecimal (0x1A, 0x1p3),
 // Inf / -Inf / infinity (any case). nullopt for NA, NaN and anything else.
 std::optional<double> parse_r_number(std::string_view token);
 
-// Parses a runner's stdout: one number (cost) or two (cost, time). Throws RaceError with the
-// problem ("should be one or two numbers, got 3", "'abc' is not a number").
+// Parses a runner's stdout: one number (cost) or two (cost, time), separated by any of R's
+// blanks (\r included). Throws RaceError with the problem ("should be one or two numbers, got
+// 3", "'abc' is not a number"), the text shown with its control characters escaped.
 Result parse_runner_output(std::string_view output, bool require_time = false,
                            double min_measurable_time = 0.01);
 
 // Splits on spaces, tabs and newlines as sh does for an unquoted string (no quoting rules).
 std::vector<std::string> split_words(std::string_view text);
 
-// argv as one copy-pasteable shell line (words quoted only when needed).
+// argv as one copy-pasteable shell line (words quoted only when needed; a word with control
+// characters as bash's $'...' with them escaped).
 std::string shell_quote(const std::vector<std::string>& argv);
+
+// `text` with every control character escaped so that it shows on one line: \t, \r, \n, and
+// \xNN for the others (and DEL). Other bytes, backslashes included, are kept.
+std::string escape_control_characters(std::string_view text);
+// `text` escaped and in double quotes, cut to `limit` characters of text ("..." marks a cut).
+std::string quoted_output(std::string_view text, std::size_t limit = 80);
 
 }  // namespace automode::race

@@ -3,15 +3,18 @@
 #include "race/process_evaluator.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -356,6 +359,299 @@ TEST(ProcessEvaluator, OptionsFromScenario) {
   EXPECT_EQ(o.bound_max, 5);
   EXPECT_TRUE(o.require_time);
   EXPECT_EQ(o.timeout_seconds, 1.5);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output as R irace reads it: any of R's blanks separate the numbers (Windows line endings
+// included), and every error shows what the runner printed with its control characters
+// escaped, an empty output in quotes.
+
+struct OutputCase {
+  const char* name;
+  std::string output;
+  std::optional<double> cost, time;  // expected when there is no error
+  std::string error;                 // a part of the expected error, else ""
+};
+
+TEST(RunnerOutput, BlanksAndControlCharactersTable) {
+  const std::vector<OutputCase> cases = {
+      {"crlf", "0.5\r\n", 0.5, std::nullopt, ""},
+      {"crlf_cost_and_time", "3\r\n0.25\r\n", 3.0, 0.25, ""},
+      {"bare_cr_between", "1\r2", 1.0, 2.0, ""},
+      {"vertical_tab_form_feed", "\v\f7\f", 7.0, std::nullopt, ""},
+      {"tabs", "\t-2\t\n", -2.0, std::nullopt, ""},
+      {"empty", "", std::nullopt, std::nullopt, "got nothing on stdout: \"\""},
+      {"only_crlf", "\r\n", std::nullopt, std::nullopt, "got only blanks on stdout: \"\\r\\n\""},
+      {"control_character", "1\x01", std::nullopt, std::nullopt, "but '1\\x01' is not a number"},
+      {"ansi_colour", "\x1b[32m0.5\x1b[0m\n", std::nullopt, std::nullopt,
+       "but '\\x1b[32m0.5\\x1b[0m' is not a number"},
+      {"nul", std::string("4\0", 2), std::nullopt, std::nullopt, "but '4\\x00' is not a number"},
+      {"del_in_time", "1 2\x7f", std::nullopt, std::nullopt, "but '2\\x7f' is not a number"},
+  };
+  for (const OutputCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    try {
+      const Result r = parse_runner_output(c.output);
+      EXPECT_TRUE(c.error.empty()) << "accepted; expected: " << c.error;
+      if (c.cost) {
+        EXPECT_EQ(r.cost, *c.cost);
+      }
+      EXPECT_EQ(r.time, c.time);
+    } catch (const RaceError& e) {
+      const std::string what = e.what();
+      EXPECT_FALSE(c.error.empty()) << what;
+      if (!c.error.empty()) {
+        EXPECT_NE(what.find(c.error), std::string::npos) << what;
+      }
+      // One line, nothing raw: no control character reaches the terminal.
+      for (char ch : what)
+        EXPECT_FALSE(static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) << what;
+    }
+  }
+}
+
+TEST(EscapeControlCharacters, NamedAndHexEscapes) {
+  EXPECT_EQ(escape_control_characters("a\tb\r\n"), "a\\tb\\r\\n");
+  EXPECT_EQ(escape_control_characters(std::string("\0\x01\x1f\x7f", 4)), "\\x00\\x01\\x1f\\x7f");
+  EXPECT_EQ(escape_control_characters("C:\\runs\\é"), "C:\\runs\\é");  // kept as they are
+  EXPECT_EQ(quoted_output(""), "\"\"");
+  EXPECT_EQ(quoted_output("abcdef", 3), "\"abc...\"");
+  EXPECT_EQ(shell_quote({"/bin/x", "inst\r", "a\tb'c"}), "/bin/x $'inst\\r' $'a\\tb\\'c'");
+}
+
+// What a runner prints reaches the error message escaped: stdout and stderr tails, the parse
+// error and the call line.
+struct RunnerErrorCase {
+  const char* name;
+  std::string body;                   // the runner's script after #!/bin/bash
+  std::string instance;               // the experiment's instance string
+  std::vector<std::string> expected;  // parts of the error, each must be there
+};
+
+TEST(ProcessEvaluator, ErrorsEscapeWhatTheRunnerPrintedTable) {
+  const std::vector<RunnerErrorCase> cases = {
+      {"control_character_on_stdout",
+       "printf '\\001\\r\\n'",
+       "i",
+       {"but '\\x01' is not a number", "stdout (last 20 lines):\n    | \\x01\\r"}},
+      {"crlf_but_exit_status_3",
+       "printf '1\\r\\n'\nexit 3",
+       "i",
+       {"exit status 3", "stdout (last 20 lines):\n    | 1\\r"}},
+      {"tab_and_cr_on_stderr",
+       "printf 'bad\\tthing\\r\\n' >&2\nexit 1",
+       "i",
+       {"exit status 1", "stderr (last 20 lines):\n    | bad\\tthing\\r\n"}},
+      {"empty_stdout",
+       "true",
+       "i",
+       {"got nothing on stdout: \"\"", "stdout (last 20 lines):\n    (empty)"}},
+      {"blank_lines_only",
+       "printf '\\r\\n\\r\\n'",
+       "i",
+       {"got only blanks on stdout: \"\\r\\n\\r\\n\"", "    | \\r\n    | \\r"}},
+      {"control_character_in_the_call", "exit 2", "inst\x01", {"exit status 2", "$'inst\\x01'"}},
+  };
+  for (const RunnerErrorCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = temp_dir() / c.name;
+    fs::create_directories(dir);
+    ProcessEvaluator evaluator(options_for(script(dir / "runner", c.body), dir));
+    const std::string error = error_of(evaluator, {experiment(1, 1, 1, c.instance, "")});
+    for (const std::string& part : c.expected)
+      EXPECT_NE(error.find(part), std::string::npos) << "missing: " << part << "\n" << error;
+    for (char ch : error) EXPECT_FALSE(ch != '\n' && static_cast<unsigned char>(ch) < 0x20);
+  }
+  // A Windows line ending is no error at all.
+  const fs::path dir = temp_dir();
+  ProcessEvaluator crlf(options_for(script(dir / "runner", "printf '2.5\\r\\n'"), dir));
+  EXPECT_EQ(crlf.evaluate({experiment(1, 1, 1, "i", "")})[0].cost, 2.5);
+}
+
+TEST(ProcessEvaluator, RetriesAreLogged) {
+  const fs::path dir = temp_dir();
+  const std::string runner = script(
+      dir / "runner", "echo call >> calls\nif [ $(wc -l < calls) -lt 3 ]; then exit 4; fi\necho 7");
+  auto options = options_for(runner, dir);
+  options.retries = 3;
+  std::vector<std::string> lines;
+  options.log = [&](const std::string& line) { lines.push_back(line); };
+  ProcessEvaluator evaluator(options);
+  EXPECT_EQ(evaluator.evaluate({experiment(5, 2, 9, "i", "")})[0].cost, 7.0);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0],
+            "target runner call failed for configuration 5 on instance 2 (seed 9): exit status "
+            "4; retrying (retry 1 of 3, 2 left after it)");
+  EXPECT_NE(lines[1].find("retrying (retry 2 of 3, 1 left after it)"), std::string::npos)
+      << lines[1];
+}
+
+// ---------------------------------------------------------------------------------------------
+// The heartbeat names the calls running long. The blocked calls wait until they are killed;
+// the test raises the stop flag once a heartbeat names every one of them, so nothing depends
+// on how fast the machine is.
+
+struct HeartbeatCase {
+  const char* name;
+  int parallel;
+  std::vector<int> ids;      // the batch's configurations (instance = id, seed = 10 * id)
+  std::vector<int> blocked;  // those whose call blocks; as many as `parallel`
+  std::string instance_prefix = "inst";
+};
+
+TEST(ProcessEvaluator, HeartbeatNamesTheBlockedCallsTable) {
+  const std::vector<HeartbeatCase> cases = {
+      {"single_call_nothing_finished", 1, {1}, {1}},
+      {"second_call_blocks", 1, {1, 2}, {2}},
+      {"two_of_four_in_parallel", 2, {1, 2, 3, 4}, {1, 3}},
+      {"three_of_six_in_parallel", 3, {1, 2, 3, 4, 5, 6}, {2, 4, 6}},
+      {"instance_with_spaces", 2, {1, 2, 3}, {2, 3}, "mission file "},
+  };
+  for (const HeartbeatCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = temp_dir() / c.name;
+    fs::create_directories(dir);
+    for (int id : c.blocked) std::ofstream(dir / ("block." + std::to_string(id))) << "\n";
+    const std::string runner =
+        script(dir / "runner", "if [ -e \"block.$1\" ]; then exec sleep 1000; fi\necho $1");
+    auto options = options_for(runner, dir);
+    options.parallel = c.parallel;
+    options.heartbeat_seconds = 0.05;
+    std::atomic<bool> stop{false};
+    std::vector<std::string> beats;
+    const auto names = [](const std::string& line, int id, const std::string& instance) {
+      return line.find("configuration " + std::to_string(id) + " on instance " +
+                       std::to_string(id) + " (" + instance + std::to_string(id) + ", seed " +
+                       std::to_string(10 * id) + ") for ") != std::string::npos;
+    };
+    options.log = [&](const std::string& line) {
+      beats.push_back(line);
+      bool all = true;
+      for (int id : c.blocked) all = all && names(line, id, c.instance_prefix);
+      if (all) stop = true;
+    };
+    ProcessEvaluator evaluator(options);
+    evaluator.set_stop_flag(&stop);
+    std::vector<Experiment> batch;
+    for (int id : c.ids)
+      batch.push_back(experiment(id, id, static_cast<std::uint32_t>(10 * id),
+                                 c.instance_prefix + std::to_string(id), ""));
+    const std::string error = error_of(evaluator, batch);
+    EXPECT_NE(error.find("interrupted"), std::string::npos) << error;
+    ASSERT_FALSE(beats.empty());
+    // The line that named them all names nothing else: every slot holds a blocked call.
+    const std::string& last = beats.back();
+    EXPECT_EQ(
+        last.rfind("heartbeat: " + std::to_string(c.blocked.size()) + " target-runner call", 0), 0u)
+        << last;
+    for (int id : c.ids) {
+      const bool blocked = std::count(c.blocked.begin(), c.blocked.end(), id) > 0;
+      EXPECT_EQ(names(last, id, c.instance_prefix), blocked) << id << ": " << last;
+    }
+    const bool finished_any = c.blocked.size() < c.ids.size();
+    EXPECT_EQ(last.find("no call has finished yet") == std::string::npos, finished_any) << last;
+    expect_no_children();
+  }
+}
+
+TEST(ProcessEvaluator, NoHeartbeatWhenItIsOff) {
+  // Off: a blocked call ends at its timeout without a single line.
+  const fs::path dir = temp_dir();
+  auto options = options_for(script(dir / "runner", "exec sleep 1000"), dir);
+  options.timeout_seconds = 0.3;
+  options.heartbeat_seconds = 0.0;
+  std::vector<std::string> lines;
+  options.log = [&](const std::string& line) { lines.push_back(line); };
+  ProcessEvaluator evaluator(options);
+  const std::string error = error_of(evaluator, {experiment(1, 1, 1, "i", "")});
+  EXPECT_NE(error.find("timed out after 0.3 s"), std::string::npos) << error;
+  EXPECT_TRUE(lines.empty()) << lines.front();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The open-file limit caps the calls at once instead of dying with "Too many open files".
+
+TEST(OpenFileLimit, CallsThatFitTable) {
+  struct Case {
+    int requested;
+    std::uint64_t limit, open;
+    int expected;
+  };
+  const std::uint64_t unlimited = std::numeric_limits<std::uint64_t>::max();
+  const std::vector<Case> cases = {
+      {4, unlimited, 10, 4}, {100, 1024, 10, 100}, {1000, 1024, 10, 332}, {1000, 64, 5, 13},
+      {5, 20, 10, 1},        {0, 1024, 10, 1},     {332, 1024, 10, 332},  {333, 1024, 10, 332},
+  };
+  for (const Case& c : cases)
+    EXPECT_EQ(calls_within_open_file_limit(c.requested, c.limit, c.open), c.expected)
+        << c.requested << " calls, limit " << c.limit << ", " << c.open << " open";
+  EXPECT_EQ(open_files_needed(1000, 10), 10u + kFdsReserved + kFdsToStart + 3000u);
+  EXPECT_GE(calls_within_open_file_limit(1000, open_files_needed(1000, 10), 10), 1000);
+}
+
+// Lowers this process's soft RLIMIT_NOFILE for its lifetime.
+class SoftFileLimit {
+ public:
+  explicit SoftFileLimit(rlim_t soft) {
+    ::getrlimit(RLIMIT_NOFILE, &old_);
+    rlimit lowered = old_;
+    lowered.rlim_cur = std::min<rlim_t>(soft, old_.rlim_max);
+    ok_ = ::setrlimit(RLIMIT_NOFILE, &lowered) == 0;
+  }
+  ~SoftFileLimit() { ::setrlimit(RLIMIT_NOFILE, &old_); }
+  bool ok() const { return ok_; }
+
+ private:
+  rlimit old_{};
+  bool ok_ = false;
+};
+
+TEST(ProcessEvaluator, OpenFileLimitCapsTheCallsAtOnceTable) {
+  struct Case {
+    const char* name;
+    rlim_t soft_limit;
+    int parallel, batch;
+    bool capped;
+  };
+  const std::vector<Case> cases = {
+      {"far_beyond_the_limit", 64, 200, 60, true},       {"just_beyond", 48, 12, 20, true},
+      {"batch_smaller_than_the_cap", 64, 200, 5, false}, {"within_the_limit", 64, 5, 30, false},
+      {"tiny_limit_one_at_a_time", 24, 10, 6, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = temp_dir() / c.name;
+    fs::create_directories(dir);
+    const std::string runner = script(dir / "runner", "echo $1");
+    auto options = options_for(runner, dir);
+    options.parallel = c.parallel;
+    std::vector<std::string> lines;
+    options.log = [&](const std::string& line) { lines.push_back(line); };
+    std::vector<Experiment> batch;
+    for (int id = 1; id <= c.batch; ++id) batch.push_back(experiment(id, 1, 1, "i", ""));
+    std::vector<Result> results;
+    {
+      SoftFileLimit limit(c.soft_limit);
+      ASSERT_TRUE(limit.ok());
+      ProcessEvaluator evaluator(options);
+      ASSERT_NO_THROW(results = evaluator.evaluate(batch));
+      ASSERT_NO_THROW(evaluator.evaluate(batch));  // said once only
+    }
+    ASSERT_EQ(results.size(), batch.size());
+    for (int id = 1; id <= c.batch; ++id) EXPECT_EQ(results[id - 1].cost, id);
+    if (c.capped) {
+      ASSERT_EQ(lines.size(), 1u) << ::testing::PrintToString(lines);
+      EXPECT_NE(lines[0].find("target-runner calls at once instead of " +
+                              std::to_string(c.parallel) + " (parallel): the open-file limit is " +
+                              std::to_string(c.soft_limit) + " (ulimit -n)"),
+                std::string::npos)
+          << lines[0];
+      EXPECT_NE(lines[0].find("(ulimit -n "), std::string::npos) << lines[0];
+    } else {
+      EXPECT_TRUE(lines.empty()) << lines.front();
+    }
+    expect_no_children();
+  }
 }
 
 }  // namespace
