@@ -112,6 +112,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
 
   std::deque<Candidate> all;  // stable addresses
   ResultStore store;
+  // The forbidden file's rules plus, as in irace, every configuration rejected so far.
+  Forbidden active_forbidden = forbidden;
   Model model(space, s.budget.elitist);
   std::vector<const Candidate*> elites;
   std::int64_t used = 0;
@@ -168,15 +170,15 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
         fresh.push_back({0, 0, c});
       }
       while (static_cast<int>(fresh.size()) < n_new)
-        fresh.push_back({0, 0, sample_uniform(space, forbidden, rng)});
+        fresh.push_back({0, 0, sample_uniform(space, active_forbidden, rng)});
     } else {
       model.update(j, n_iterations, n_new, elites);
-      for (int k = 0; k < n_new; ++k) fresh.push_back(model.sample(elites, forbidden, rng));
+      for (int k = 0; k < n_new; ++k) fresh.push_back(model.sample(elites, active_forbidden, rng));
       if (scenario.soft_restart &&
           model.soft_restart(elites, fresh, n_new,
                              scenario.effective_soft_restart_threshold())) {
         restarted = true;
-        for (Candidate& c : fresh) c = model.sample(elites, forbidden, rng);
+        for (Candidate& c : fresh) c = model.sample(elites, active_forbidden, rng);
       }
     }
 
@@ -240,6 +242,9 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     const RaceOutcome out = run_race(rs, rows, racers, is_elite, store, context, report);
     used += out.experiments;
     result.rejected.insert(result.rejected.end(), out.rejected.begin(), out.rejected.end());
+    // irace adds an exact-equality forbidden expression for each: never sampled again.
+    for (int id : out.rejected)
+      active_forbidden.add_configuration(all[static_cast<std::size_t>(id - 1)].configuration);
 
     // Elites: the survivors best first, duplicates removed, at most N_min.
     std::vector<const Candidate*> next;

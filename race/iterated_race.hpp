@@ -73,6 +73,9 @@ struct IteratedRaceResult {
   std::int64_t experiments = 0;               // used
   std::vector<Candidate> configurations;      // every configuration raced, by ID - 1
   std::vector<IterationRecord> iterations;
+  // IDs rejected for an infinite cost, in order. As in irace 3.5, such a configuration leaves
+  // the race at once and is forbidden from then on (never sampled again); when every
+  // configuration of a race is rejected the tuning stops with no elites.
   std::vector<int> rejected;
 };
 

@@ -508,7 +508,20 @@ void Forbidden::add(Expression expression, int line, const ParameterSpace& space
   rules_.push_back({std::move(expression), line});
 }
 
+void Forbidden::add_configuration(const Configuration& config) {
+  configurations_.push_back(config);
+}
+
 bool Forbidden::is_forbidden(const ParameterSpace& space, const Configuration& config) const {
+  for (const Configuration& f : configurations_) {
+    bool same = f.size() == config.size();
+    for (std::size_t p = 0; same && p < f.size(); ++p) {
+      if (f[p].na) continue;
+      same = !config[p].na && f[p].number == config[p].number && f[p].string == config[p].string;
+    }
+    if (same) return true;
+  }
+  if (rules_.empty()) return false;
   const Resolver resolve = resolver_for(space, config);
   for (const Rule& r : rules_) {
     if (r.expression.evaluate(resolve).is_true()) return true;

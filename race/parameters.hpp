@@ -118,13 +118,20 @@ class Forbidden {
   Forbidden() = default;
   // Adds a rule; its names must be parameters of `space` (else RaceError).
   void add(Expression expression, int line, const ParameterSpace& space);
+  // Forbids `config` itself, as irace's buildForbiddenExp does for a configuration rejected
+  // for an infinite cost: every configuration with the same value for each parameter that
+  // `config` has a value for (inactive parameters are not compared).
+  void add_configuration(const Configuration& config);
   const std::vector<Rule>& rules() const { return rules_; }
-  bool empty() const { return rules_.empty(); }
-  // True if any rule evaluates to TRUE on `config` (NA counts as not forbidden).
+  const std::vector<Configuration>& configurations() const { return configurations_; }
+  bool empty() const { return rules_.empty() && configurations_.empty(); }
+  // True if any rule evaluates to TRUE on `config` (NA counts as not forbidden), or `config`
+  // matches a forbidden configuration.
   bool is_forbidden(const ParameterSpace& space, const Configuration& config) const;
 
  private:
   std::vector<Rule> rules_;
+  std::vector<Configuration> configurations_;
 };
 
 Forbidden read_forbidden(const std::string& path, const ParameterSpace& space);

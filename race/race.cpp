@@ -150,6 +150,7 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
 
     // Run the alive configurations lacking a result on this pair.
     std::vector<Experiment> batch;
+    std::vector<Rejection> rejected;
     batch.reserve(to_run.size());
     const InstanceSeed& is = (*context.pairs)[pair];
     for (std::size_t c : to_run) {
@@ -176,6 +177,8 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
         if (std::isinf(cost)) {
           alive[to_run[k]] = false;
           out.rejected.push_back(batch[k].configuration_id);
+          rejected.push_back({batch[k].configuration_id, batch[k].instance_index, batch[k].instance,
+                              batch[k].seed, cost});
         }
       }
     }
@@ -190,6 +193,7 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
     report.step = static_cast<int>(step);
     report.pair = pair;
     report.run = static_cast<int>(batch.size());
+    report.rejected = std::move(rejected);
     if (cols.empty()) {
       out.stop = "all configurations rejected";
       t = t + 1;

@@ -62,6 +62,15 @@ struct RaceContext {
   Evaluator* evaluator = nullptr;
 };
 
+// A configuration rejected at once for an infinite cost (irace's immediate rejection).
+struct Rejection {
+  int configuration_id = 0;
+  int instance_index = 0;  // irace's IID (1-based)
+  std::string instance;
+  std::uint32_t seed = 0;
+  double cost = 0.0;  // +Inf or -Inf
+};
+
 // One line of irace's race table, reported after every step.
 struct RaceStep {
   int step = 0;            // t (1-based row of the race)
@@ -72,11 +81,13 @@ struct RaceStep {
   double best_mean = 0.0;  // mean of the best over the rows of this race
   std::int64_t experiments = 0;  // used by this race so far
   int run = 0;             // experiments run at this step
+  std::vector<Rejection> rejected;  // configurations rejected at this step
 };
 
 struct RaceOutcome {
   std::vector<int> alive;       // IDs of the surviving configurations, best first
-  std::vector<int> rejected;    // IDs rejected for an infinite cost
+  std::vector<int> rejected;    // IDs rejected for an infinite cost (+-Inf: irace's immediate
+                                // rejection; NaN is an error, RaceError)
   std::int64_t experiments = 0;
   int steps = 0;                // rows reached
   std::string stop;             // why the race ended

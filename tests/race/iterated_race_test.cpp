@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "race/budget.hpp"
 #include "race/error.hpp"
+#include "race/process_evaluator.hpp"
 
 namespace automode::race {
 namespace {
@@ -177,6 +180,131 @@ TEST(IteratedRace, ConfigurationsFileComesFirst) {
   ASSERT_FALSE(r.configurations.empty());
   EXPECT_EQ(space.command_line(r.configurations.front().configuration),
             "--x 1 --y -2 --algo c --z 0.1");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Infinite costs (I§3, irace 3.5's immediate rejection): the configuration leaves the race at
+// once, is recorded as rejected and is never sampled again; if every configuration is
+// rejected, the tuning stops without elites. NaN is an error, as in irace ("not numeric").
+
+// Two categorical parameters, 12 configurations in all, so that a rejected one would come
+// back unless it is forbidden. "a" and "1" are the best values: without the rejection, (a, 1)
+// would win, and the models of the elites keep sampling both values.
+const char* kSmallSpace =
+    "algo  \"--algo \"  c (a, b, c, d)\n"
+    "level \"--level \" c (1, 2, 3)\n";
+
+struct InfiniteCase {
+  const char* name;
+  std::string output;      // what the target-runner prints for the (a, 1) configuration
+  bool every_one = false;  // every configuration prints it
+  double expected = 0.0;   // the cost it stands for (+-Inf) when it rejects
+  std::string error;       // a part of the expected error when it does not parse
+};
+
+TEST(IteratedRace, InfiniteCostRejectsAndForbidsTable) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<InfiniteCase> cases = {
+      {"inf", "Inf\n", false, inf, ""},
+      {"minus_inf", "-Inf\n", false, -inf, ""},
+      {"beyond_double", "1e309\n", false, inf, ""},
+      {"minus_beyond_double", "-1e309", false, -inf, ""},
+      {"inf_with_windows_line_ending", "Inf\r\n", false, inf, ""},
+      {"infinity_lowercase", "infinity", false, inf, ""},
+      {"nan", "NaN\n", false, 0.0, "'NaN' is not a number"},
+      {"every_configuration_inf", "Inf\n", true, inf, ""},
+  };
+  const ParameterSpace space = parse_parameters(kSmallSpace, "small.txt", 4);
+  Configuration rejected_one = space.empty_configuration();
+  rejected_one[0] = Scalar{false, 0, "a"};
+  rejected_one[1] = Scalar{false, 0, "1"};
+  for (const InfiniteCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto is_rejected_one = [&](const Configuration& config) {
+      return same_configuration(config, rejected_one);
+    };
+    std::atomic<int> max_id{0};
+    CallbackEvaluator eval(
+        [&](const Experiment& e) {
+          max_id = std::max(max_id.load(), e.configuration_id);
+          if (c.every_one || is_rejected_one(*e.configuration))
+            return parse_runner_output(c.output);
+          const double rank = static_cast<double>((*e.configuration)[0].string[0] - 'a') +
+                              std::stod((*e.configuration)[1].string);
+          Random noise(e.seed * 1000003ULL + static_cast<std::uint64_t>(e.configuration_id));
+          return Result{rank * (1.0 + 0.05 * noise.normal()), {}};
+        },
+        1);
+    Scenario scenario = synthetic_scenario(1000);
+    IteratedRaceOptions options;
+    options.seed = 3;
+    std::vector<Rejection> reported;
+    std::vector<int> newest_at_rejection;  // the largest ID that existed at each rejection
+    const auto run = [&] {
+      return iterated_race(scenario, space, {}, {rejected_one}, instance_names(6), eval, options,
+                           [&](const RaceProgress& p) {
+                             for (const Rejection& r : p.step.rejected) {
+                               reported.push_back(r);
+                               newest_at_rejection.push_back(max_id.load());
+                             }
+                           });
+    };
+    if (!c.error.empty()) {
+      try {
+        run();
+        ADD_FAILURE() << "no error";
+      } catch (const RaceError& e) {
+        EXPECT_NE(std::string(e.what()).find(c.error), std::string::npos) << e.what();
+      }
+      continue;
+    }
+    const IteratedRaceResult r = run();
+    // Rejected at once (the configurations file's row is raced first: ID 1), reported with
+    // its instance and the sign of its cost.
+    ASSERT_FALSE(r.rejected.empty());
+    EXPECT_EQ(r.rejected.front(), 1);
+    ASSERT_EQ(reported.size(), r.rejected.size());
+    for (std::size_t k = 0; k < reported.size(); ++k) {
+      EXPECT_EQ(reported[k].configuration_id, r.rejected[k]);
+      EXPECT_EQ(reported[k].cost, c.expected);
+      EXPECT_GE(reported[k].instance_index, 1);
+      EXPECT_EQ(reported[k].instance, "inst" + std::to_string(reported[k].instance_index));
+    }
+    if (c.every_one) {
+      EXPECT_TRUE(r.elite_ids.empty());
+      EXPECT_EQ(r.stop_reason, "All configurations were rejected");
+      EXPECT_EQ(r.rejected.size(), r.configurations.size());
+      continue;
+    }
+    // Never an elite, never sampled again after its rejection.
+    for (const Configuration& e : r.elites) EXPECT_FALSE(is_rejected_one(e));
+    for (double m : r.elite_means) EXPECT_TRUE(std::isfinite(m));
+    for (const Candidate& k : r.configurations) {
+      if (k.id > newest_at_rejection.front()) {
+        EXPECT_FALSE(is_rejected_one(k.configuration)) << "configuration " << k.id;
+      }
+    }
+    EXPECT_GE(r.iterations.size(), 3u);
+  }
+}
+
+TEST(Forbidden, RejectedConfigurationIsForbiddenOnItsActiveValues) {
+  const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
+  Configuration c = space.empty_configuration();
+  c[0] = Scalar{false, 1.5, ""};
+  c[1] = Scalar{false, -2, ""};
+  c[2] = Scalar{false, 0, "a"};  // z inactive (NA)
+  Forbidden forbidden;
+  EXPECT_TRUE(forbidden.empty());
+  forbidden.add_configuration(c);
+  EXPECT_FALSE(forbidden.empty());
+  EXPECT_TRUE(forbidden.is_forbidden(space, c));
+  Configuration other = c;
+  other[0].number = 1.5001;
+  EXPECT_FALSE(forbidden.is_forbidden(space, other));
+  other = c;
+  other[2].string = "b";
+  EXPECT_FALSE(forbidden.is_forbidden(space, other));
 }
 
 TEST(FRace, UsesTheBudgetWhileSeveralCandidatesLive) {
