@@ -321,6 +321,18 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
   return s;
 }
 
+std::optional<double> extra_seconds(const Scenario& scenario, const std::string& name) {
+  const auto it = scenario.extras.find(name);
+  if (it == scenario.extras.end()) return std::nullopt;
+  double seconds = 0.0;
+  if (!r_parse_number(it->second, seconds) || !std::isfinite(seconds) || seconds < 0) {
+    throw RaceError(fmt::format("{}{}{} must be a number of seconds >= 0, not \"{}\"",
+                                scenario.scenario_file, scenario.scenario_file.empty() ? "" : ": ",
+                                name, it->second));
+  }
+  return seconds;
+}
+
 Scenario read_scenario(const std::string& path) {
   return parse_scenario(read_text_file(path), path);
 }

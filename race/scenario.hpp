@@ -6,7 +6,8 @@
 // '#' comments, values that are R expressions of literals and of variables assigned earlier
 // in the file (strings, numbers, TRUE/FALSE, NA, arithmetic, c(...) is not an option value).
 // Unknown names are errors; names starting with '.' are ignored by irace and kept here in
-// `extras` (e.g. `.automode_mode = "frace"`, `.automode_evaluator = "builtin"`).
+// `extras` (e.g. `.automode_mode = "frace"`, `.automode_evaluator = "builtin"`,
+// `.automode_timeout = 60`: irace 3.5 rejects unknown names, so ours keep the dot).
 // R objects irace accepts only from R (targetRunnerData, instances, forbiddenExps, ...) are
 // errors: they cannot be set from a file that R irace also reads as plain values.
 //
@@ -104,6 +105,11 @@ struct Scenario {
   // logFile against execDir). Throws RaceError.
   void validate();
 };
+
+// A dot-prefixed variable of the file that holds seconds (`.automode_timeout = 30`): nullopt
+// when the file does not set it, else its value, a finite number >= 0 (or a string holding
+// one); RaceError "FILE: NAME must be a number of seconds >= 0, not VALUE" otherwise.
+std::optional<double> extra_seconds(const Scenario& scenario, const std::string& name);
 
 // Reads a scenario file (RaceError "PATH:LINE: problem").
 Scenario read_scenario(const std::string& path);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -128,6 +129,47 @@ seed = NA
   Scenario v = s;
   v.validate();
   EXPECT_EQ(v.log_file, base + "/logs/irace.Rdata");
+}
+
+// `.automode_timeout` (and `.automode_heartbeat`) in seconds: a dot-prefixed variable, which
+// irace 3.5 ignores (it rejects unknown names without the dot).
+TEST(Scenario, TimeoutVariableTable) {
+  struct Case {
+    const char* line;
+    std::optional<double> seconds;  // expected when there is no error
+    std::string error;              // a part of the expected error, else ""
+  };
+  const std::vector<Case> cases = {
+      {"", std::nullopt, ""},
+      {".automode_timeout = 30", 30.0, ""},
+      {".automode_timeout = 0.5", 0.5, ""},
+      {".automode_timeout <- 2 * 60", 120.0, ""},
+      {".automode_timeout = \"45\"", 45.0, ""},
+      {".automode_timeout = 0", 0.0, ""},
+      {".automode_timeout = -1", std::nullopt,
+       "/s/scenario.txt: .automode_timeout must be a number of seconds >= 0, not \"-1\""},
+      {".automode_timeout = \"soon\"", std::nullopt, "not \"soon\""},
+      {".automode_timeout = NA", std::nullopt, "not \"NA\""},
+      {".automode_timeout = TRUE", std::nullopt, "not \"TRUE\""},
+      {".automode_timeout = 1e999", std::nullopt, "not \"Inf\""},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.line);
+    const Scenario s =
+        parse_scenario(std::string("maxExperiments = 10\n") + c.line + "\n", "/s/scenario.txt");
+    try {
+      EXPECT_EQ(extra_seconds(s, ".automode_timeout"), c.seconds);
+      EXPECT_TRUE(c.error.empty()) << "accepted; expected: " << c.error;
+    } catch (const RaceError& e) {
+      EXPECT_FALSE(c.error.empty()) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.error), std::string::npos) << e.what();
+    }
+  }
+  // Without the dot it is an unknown option, as it would be for irace.
+  EXPECT_EQ(error_of("automode_timeout = 30\n"),
+            "/s/scenario.txt:1: unknown scenario option 'automode_timeout'");
+  EXPECT_EQ(extra_seconds(parse_scenario(".automode_heartbeat = 5\n", "s"), ".automode_heartbeat"),
+            5.0);
 }
 
 TEST(Scenario, BadFilesNameLineAndProblem) {
