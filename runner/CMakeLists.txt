@@ -4,7 +4,7 @@ target_link_libraries(automode_runner_lib PUBLIC automode_grammar PRIVATE fmt::f
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)
 
 add_executable(automode main.cpp cli_support.cpp race_command.cpp builtin_evaluator.cpp
-               evostick_command.cpp)
+               evostick_command.cpp stop_signals.cpp)
 target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar automode_race automode_evostick
                       nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
 target_compile_definitions(automode PRIVATE AUTOMODE_VERSION="${PROJECT_VERSION}"

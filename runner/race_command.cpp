@@ -26,6 +26,7 @@
 #include "runner/builtin_evaluator.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/numbers.hpp"
+#include "runner/stop_signals.hpp"
 
 namespace automode::runner {
 namespace {
@@ -55,10 +56,19 @@ constexpr const char* kHelp =
     "                          overrides (--parallel and --evaluator may change); experiments\n"
     "                          in the journal are not run again, new ones are appended;\n"
     "                          the iterations the journal records must end the same again\n"
-    "  --timeout SECONDS       process evaluator: kill a target-runner call after this long\n"
+    "  --timeout SECONDS       process evaluator: kill a target-runner call (its process\n"
+    "                          group) after this long, then retry it targetRunnerRetries\n"
+    "                          times (default: the scenario's .automode_timeout, else none)\n"
+    "  --heartbeat SECONDS     process evaluator: at most one line this often naming the calls\n"
+    "                          running longer than this and 10x the median call (default:\n"
+    "                          .automode_heartbeat, else 60; 0 = none)\n"
     "\n"
-    "Ctrl-C stops the race cleanly (exit status 130): finished experiments stay in the\n"
-    "journal and the command to resume is printed. A second Ctrl-C kills at once.\n"
+    "Ctrl-C, SIGTERM and SIGHUP stop the race cleanly (exit status 128 + the signal: 130,\n"
+    "143, 129): running target-runners are killed with their process groups, finished\n"
+    "experiments stay in the journal and the command to resume is printed. A second signal\n"
+    "of the same kind kills at once. A cost of Inf or -Inf (also 1e309) rejects the\n"
+    "configuration at once, as in irace: a warning names it, and it is never sampled again.\n"
+    "docs/target-runners.md has the details.\n"
     "\n"
     "irace options override the scenario file, with irace's names: --max-experiments N,\n"
     "--parallel N, --seed S, --first-test N, --each-test N, --confidence X, --iterations N,\n"
@@ -70,7 +80,7 @@ using race::duration_text;
 
 struct Options {
   std::string scenario, mode, evaluator, summary, journal, resume;
-  double timeout = 0.0;
+  std::optional<double> timeout, heartbeat;
   bool verbose = false, no_cap = false, help = false;
   std::vector<std::string> overrides;
 };
@@ -105,12 +115,14 @@ Options parse_options(const std::vector<std::string>& args) {
       o.journal = take();
     } else if (flag == "--resume") {
       o.resume = take();
-    } else if (flag == "--timeout") {
+    } else if (flag == "--timeout" || flag == "--heartbeat") {
       const std::string t = take();
       char* end = nullptr;
-      o.timeout = std::strtod(t.c_str(), &end);
-      if (t.empty() || *end != '\0' || !(o.timeout >= 0))
-        throw race::RaceError(fmt::format("race: --timeout \"{}\" is not a number of seconds", t));
+      const double seconds = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0' || !std::isfinite(seconds) || seconds < 0)
+        throw race::RaceError(
+            fmt::format("race: {} \"{}\" is not a number of seconds >= 0", flag, t));
+      (flag == "--timeout" ? o.timeout : o.heartbeat) = seconds;
     } else if (flag == "--verbose" || flag == "-v") {
       o.verbose = true;
     } else if (flag == "--no-cap") {
@@ -261,17 +273,28 @@ int cmd_race(const std::vector<std::string>& args) {
     }
   }
 
-  SigintGuard sigint;
+  // The timeout and the heartbeat: the command line, else the scenario's variables.
+  const double timeout =
+      o.timeout ? *o.timeout : race::extra_seconds(scenario, ".automode_timeout").value_or(0.0);
+  const double heartbeat =
+      o.heartbeat ? *o.heartbeat
+                  : race::extra_seconds(scenario, ".automode_heartbeat").value_or(60.0);
+
+  StopSignals stop_signals;
   std::unique_ptr<race::Evaluator> evaluator;
   const int threads = std::max(1, scenario.parallel);
   if (evaluator_name == "builtin") {
     auto builtin = std::make_unique<BuiltinEvaluator>(threads);
-    builtin->set_stop_flag(&SigintGuard::stop_flag());
+    builtin->set_stop_flag(&StopSignals::stop_flag());
     evaluator = std::move(builtin);
   } else {
-    auto process =
-        std::make_unique<race::ProcessEvaluator>(race::process_options(scenario, o.timeout));
-    process->set_stop_flag(&SigintGuard::stop_flag());
+    race::ProcessEvaluatorOptions process_options = race::process_options(scenario, timeout);
+    process_options.heartbeat_seconds = heartbeat;
+    process_options.log = [](const std::string& line) {
+      std::fputs(fmt::format("automode race: {}\n", line).c_str(), stderr);
+    };
+    auto process = std::make_unique<race::ProcessEvaluator>(std::move(process_options));
+    process->set_stop_flag(&StopSignals::stop_flag());
     evaluator = std::move(process);
   }
   std::unique_ptr<race::JournalEvaluator> journaled;
@@ -301,6 +324,17 @@ int cmd_race(const std::vector<std::string>& args) {
                   plan.mode == race::Mode::kFRace ? " (B/6, no cap)" : "")
           .c_str(),
       stderr);
+  if (evaluator_name == "process")
+    std::fputs(fmt::format("# target-runner: {}, timeout {}, {} retr{}, heartbeat {}\n",
+                           scenario.target_runner,
+                           timeout > 0 ? fmt::format("{} s per call", format_number(timeout))
+                                       : std::string("none"),
+                           scenario.target_runner_retries,
+                           scenario.target_runner_retries == 1 ? "y" : "ies",
+                           heartbeat > 0 ? fmt::format("every {} s", format_number(heartbeat))
+                                         : std::string("off"))
+                   .c_str(),
+               stderr);
   if (journal) {
     std::string done = "none";
     if (!journal->iterations.empty()) {
@@ -319,6 +353,14 @@ int cmd_race(const std::vector<std::string>& args) {
   int current_iteration = 1;
   auto on_step = [&](const race::RaceProgress& p) {
     current_iteration = p.iteration;
+    for (const race::Rejection& r : p.step.rejected)
+      std::fputs(fmt::format("automode race: warning: configuration {} rejected: cost {} on "
+                             "instance {} ({}, seed {}); as in irace, it leaves the race and is "
+                             "never sampled again\n",
+                             r.configuration_id, r.cost > 0 ? "Inf" : "-Inf", r.instance_index,
+                             race::escape_control_characters(r.instance), r.seed)
+                     .c_str(),
+                 stderr);
     if (journaled) journaled->set_position(p.iteration, p.step.step + 1);
     // Experiments answered from a journal take no time: the pace is that of those run.
     const std::int64_t run = journaled ? static_cast<std::int64_t>(journaled->run()) : p.used;
@@ -366,9 +408,14 @@ int cmd_race(const std::vector<std::string>& args) {
   try {
     result = race::iterated_race(scenario, space, forbidden, initial, instances, used_evaluator,
                                  options, on_step, on_iteration);
-  } catch (const std::exception&) {
-    if (!SigintGuard::stop_flag().load()) throw;
+  } catch (const std::exception& error) {
+    if (!StopSignals::stop_flag().load()) throw;
+    const int signal = StopSignals::received();
     std::fflush(stdout);
+    std::fputs(
+        fmt::format("automode race: {} received: {}\n", StopSignals::name(signal), error.what())
+            .c_str(),
+        stderr);
     if (journaled)
       std::fputs(fmt::format("automode race: interrupted in iteration {}; {} finished experiments "
                              "are in {}; resume with: {}\n",
@@ -379,7 +426,7 @@ int cmd_race(const std::vector<std::string>& args) {
     else
       std::fputs("automode race: interrupted (no --journal was given: nothing to resume)\n",
                  stderr);
-    return 130;
+    return StopSignals::exit_status(signal);
   }
   std::size_t from_journal = 0, run_now = static_cast<std::size_t>(result.experiments);
   if (journaled) {
@@ -405,6 +452,16 @@ int cmd_race(const std::vector<std::string>& args) {
                          result.experiments, plan.budget)
                  .c_str(),
              stderr);
+  if (result.elite_ids.empty() && !result.rejected.empty()) {
+    std::string ids;
+    for (std::size_t k = 0; k < result.rejected.size(); ++k)
+      ids += fmt::format("{}{}", k == 0 ? "" : ", ", result.rejected[k]);
+    throw race::RaceError(fmt::format(
+        "race: every configuration raced was rejected for an infinite cost (the target-runner "
+        "printed Inf, -Inf or a number beyond 1.8e308 for configurations {}); irace 3.5 stops "
+        "the same way: check what the target-runner prints",
+        ids));
+  }
   if (result.elite_ids.empty())
     throw race::RaceError(fmt::format("race: no configuration survived ({})", result.stop_reason));
   std::size_t width = 0;
@@ -458,6 +515,7 @@ int cmd_race(const std::vector<std::string>& args) {
                             {"soft_restart", r.soft_restart},
                             {"elites", r.elites}});
     j["iterations"] = iterations;
+    j["rejected"] = result.rejected;
     j["evaluator"] = evaluator_name;
     j["from_journal"] = from_journal;
     j["run"] = run_now;

@@ -4,7 +4,6 @@
 // iteration, closeness to the optimum). The interrupted runs go through a target-runner that
 // blocks after a given number of calls, so they never depend on the speed of the simulator.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,7 +12,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <utility>
 
@@ -170,16 +171,20 @@ struct Interruption {
   int wstatus = 0;
   std::string err;             // the interrupted race's stderr
   std::string journal;         // its journal when it had ended
-  std::vector<pid_t> blocked;  // the target-runner calls blocked when SIGINT was sent
+  std::vector<pid_t> blocked;  // the target-runner calls blocked when the signal was sent
+  std::vector<std::string> blocked_calls;  // "ID IID" of each blocked call
 };
 
 // Runs `race` (which must give --journal `journal`) with the process evaluator and the blocking
 // target-runner in front of `target` (the first `after` calls run, later ones block), sends
-// SIGINT once `after` experiments are journaled and a call is blocked, and waits for the end.
-void interrupt_blocked_race(std::vector<std::string> race, const std::string& journal,
-                            const std::string& target, long after,
-                            std::vector<std::pair<std::string, std::string>> env,
-                            Interruption* result) {
+// `signal` once `after` experiments are journaled and a call is blocked (and `ready`, when
+// given, holds for the race's stderr and the blocked calls), and waits for the end.
+void interrupt_blocked_race(
+    std::vector<std::string> race, const std::string& journal, const std::string& target,
+    long after, std::vector<std::pair<std::string, std::string>> env, Interruption* result,
+    int signal = SIGINT,
+    const std::function<bool(const std::string& err, const std::vector<std::string>& calls)>&
+        ready_too = {}) {
   std::string dir = temp_path("block-XXXXXX");
   ASSERT_NE(mkdtemp(dir.data()), nullptr) << dir;
   env.emplace_back("AUTOMODE_TEST_BLOCK_DIR", dir);
@@ -190,22 +195,26 @@ void interrupt_blocked_race(std::vector<std::string> race, const std::string& jo
   const pid_t pid = start_cli(race, err_path, env);
   ASSERT_GT(pid, 0);
   const std::string blocked_path = dir + "/blocked";
+  const std::string calls_path = dir + "/blocked-calls";
   const bool ready = wait_while_running(
       pid,
       [&] {
-        return journaled_experiments(read_all(journal)) >= after && !read_all(blocked_path).empty();
+        return journaled_experiments(read_all(journal)) >= after &&
+               !read_all(blocked_path).empty() &&
+               (!ready_too || ready_too(read_all(err_path), lines_of(read_all(calls_path))));
       },
       &result->wstatus);
   if (ready) {
     // Nothing can finish now: every call in flight is blocked.
     EXPECT_EQ(journaled_experiments(read_all(journal)), after);
-    ::kill(pid, SIGINT);
+    ::kill(pid, signal);
     EXPECT_EQ(waitpid(pid, &result->wstatus, 0), pid);
   }
   result->err = read_all(err_path);
   result->journal = read_all(journal);
   for (const std::string& line : lines_of(read_all(blocked_path)))
     result->blocked.push_back(static_cast<pid_t>(std::stol(line)));
+  result->blocked_calls = lines_of(read_all(calls_path));
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(ready) << "the race ended (or hung) before " << after
                      << " experiments were journaled and a call was blocked: status "
@@ -527,6 +536,368 @@ TEST(RaceCli, InterruptedIteratedRaceResumesInALaterIteration) {
   }
   std::remove(journal.c_str());
   std::remove(summary.c_str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue 17, class 4: target-runners. Every test below waits on a blocking target-runner or on
+// the race's own output, never on a sleep.
+
+// SIGTERM and SIGHUP (what schedulers and a closed terminal send) stop the race as Ctrl-C
+// does: the blocked calls' process groups are killed, the journal keeps what finished, the
+// last line says how to resume, and the exit status is 128 + the signal.
+TEST(RaceCli, StopSignalsKillTheCallsAndPrintTheResumeCommandTable) {
+  struct Case {
+    const char* name;
+    int signal;
+    int parallel;
+    long after;
+  };
+  const std::vector<Case> cases = {
+      {"sigint_one_call", SIGINT, 1, 6},    {"sigterm_one_call", SIGTERM, 1, 6},
+      {"sighup_one_call", SIGHUP, 1, 6},    {"sigint_two_calls", SIGINT, 2, 9},
+      {"sigterm_two_calls", SIGTERM, 2, 9}, {"sighup_two_calls", SIGHUP, 2, 9},
+  };
+  const int budget = 240, seed = 5;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string journal = temp_path(std::string(c.name) + ".jsonl");
+    std::remove(journal.c_str());
+    Interruption stopped;
+    ASSERT_NO_FATAL_FAILURE(interrupt_blocked_race(
+        synthetic_race(budget, seed, c.parallel, {"--journal", journal}), journal,
+        kSynthetic + "/target-runner", c.after, {}, &stopped, c.signal));
+    const std::string& err = stopped.err;
+    ASSERT_TRUE(WIFEXITED(stopped.wstatus)) << err;
+    EXPECT_EQ(WEXITSTATUS(stopped.wstatus), 128 + c.signal) << err;
+    const std::vector<std::string> lines = lines_of(err);
+    ASSERT_GE(lines.size(), 2u) << err;
+    const std::string& last = lines.back();
+    EXPECT_NE(last.find("interrupted in iteration 1; " + std::to_string(c.after) +
+                        " finished experiments are in " + journal + "; resume with: "),
+              std::string::npos)
+        << err;
+    EXPECT_NE(last.find("--resume " + journal), std::string::npos) << err;
+    const std::string signal_name = std::string("SIG") + sigabbrev_np(c.signal);
+    EXPECT_EQ(lines[lines.size() - 2].rfind("automode race: " + signal_name + " received: ", 0), 0u)
+        << err;
+    EXPECT_EQ(journaled_experiments(stopped.journal), c.after);
+    if (c.signal == SIGTERM && c.parallel == 2) {
+      // The printed command resumes the run to the end an uninterrupted run reaches.
+      const CliResult whole = run_cli(synthetic_race(budget, seed, 2));
+      ASSERT_EQ(whole.status, 0) << whole.err;
+      const CliResult resumed = run_cli(synthetic_race(budget, seed, 2, {"--resume", journal}));
+      ASSERT_EQ(resumed.status, 0) << resumed.err;
+      EXPECT_EQ(resumed.out, whole.out);
+    }
+    std::remove(journal.c_str());
+  }
+}
+
+// A scenario file with the synthetic target's parameters and instances (absolute paths),
+// `target_runner` as its runner and `extra` lines appended.
+std::string synthetic_scenario_file(const std::string& name, const std::string& target_runner,
+                                    const std::string& extra) {
+  const std::string path = temp_path(name + "-scenario.txt");
+  std::ofstream(path) << "parameterFile = \"" << kSynthetic << "/parameters.txt\"\n"
+                      << "trainInstancesDir = \"\"\n"
+                      << "trainInstancesFile = \"" << kSynthetic << "/instances.txt\"\n"
+                      << "targetRunner = \"" << target_runner << "\"\n"
+                      << "maxExperiments = 200\n"
+                      << extra;
+  return path;
+}
+
+// The target-runner timeout comes from --timeout, else from the scenario's .automode_timeout
+// (a dot name: irace 3.5 ignores it; without the dot it would reject the file). Every call
+// blocks, so each race ends at its first timeout, whatever the machine's speed.
+TEST(RaceCli, TimeoutFromTheScenarioOrTheCommandLineTable) {
+  struct Case {
+    const char* name;
+    std::string scenario_lines;
+    std::vector<std::string> flags;
+    std::vector<std::string> expected;  // parts of stderr
+  };
+  const std::vector<Case> cases = {
+      {"scenario_only",
+       ".automode_timeout = 0.5\n",
+       {},
+       {"# target-runner: " + kBlockingRunner + ", timeout 0.5 s per call, 0 retries",
+        "timed out after 0.5 s (process group killed)"}},
+      {"command_line_wins",
+       ".automode_timeout = 30\n",
+       {"--timeout", "0.3"},
+       {"timeout 0.3 s per call", "timed out after 0.3 s"}},
+      {"command_line_only",
+       "",
+       {"--timeout", "0.4"},
+       {"timeout 0.4 s per call", "timed out after 0.4 s"}},
+      {"scenario_string",
+       ".automode_timeout = \"0.2\"\n",
+       {},
+       {"timeout 0.2 s per call", "timed out after 0.2 s"}},
+      {"scenario_with_a_retry",
+       ".automode_timeout = 0.25\ntargetRunnerRetries = 1\n",
+       {},
+       {"timeout 0.25 s per call, 1 retry,",
+        "automode race: target runner call failed for configuration 1 on instance ",
+        "timed out after 0.25 s (process group killed); retrying (retry 1 of 1, 0 left after "
+        "it)",
+        "after 2 attempts: timed out after 0.25 s"}},
+      {"scenario_negative",
+       ".automode_timeout = -1\n",
+       {},
+       {".automode_timeout must be a number of seconds >= 0, not \"-1\""}},
+      {"command_line_not_a_number",
+       "",
+       {"--timeout", "soon"},
+       {"race: --timeout \"soon\" is not a number of seconds >= 0"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::string dir = temp_path("timeout-XXXXXX");
+    ASSERT_NE(mkdtemp(dir.data()), nullptr);
+    const std::string scenario = synthetic_scenario_file(c.name, kBlockingRunner, c.scenario_lines);
+    std::vector<std::string> args = {"race", "--scenario", scenario, "--seed", "1"};
+    args.insert(args.end(), c.flags.begin(), c.flags.end());
+    RunOptions options;
+    options.env = {{"AUTOMODE_TEST_BLOCK_DIR", dir},
+                   {"AUTOMODE_TEST_BLOCK_AFTER", "0"},
+                   {"AUTOMODE_TEST_BLOCK_TARGET", kSynthetic + "/target-runner"}};
+    const CliResult r = run_program(AUTOMODE_BINARY, args, options);
+    EXPECT_EQ(r.status, 1) << r.err;
+    for (const std::string& part : c.expected)
+      EXPECT_NE(r.err.find(part), std::string::npos) << "missing: " << part << "\n" << r.err;
+    // Every blocked call was killed with its process group.
+    for (const std::string& line : lines_of(read_all(dir + "/blocked"))) {
+      errno = 0;
+      EXPECT_TRUE(::kill(static_cast<pid_t>(std::stol(line)), 0) != 0 && errno == ESRCH) << line;
+    }
+    std::filesystem::remove_all(dir);
+    std::remove(scenario.c_str());
+  }
+}
+
+// With no timeout a hanging call blocks the race, but not silently: a heartbeat line names
+// every call running longer than 10x the median call (and the heartbeat period), with its
+// configuration, instance and time. The race is signalled once the heartbeat has named all
+// the blocked calls.
+TEST(RaceCli, HeartbeatNamesTheBlockedCallsTable) {
+  struct Case {
+    const char* name;
+    int parallel;
+    long after;
+  };
+  const std::vector<Case> cases = {
+      {"first_call_blocks", 1, 0}, {"after_four_calls", 1, 4}, {"two_blocked_at_once", 2, 0},
+      {"two_after_seven", 2, 7},   {"three_after_five", 3, 5},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string journal = temp_path(std::string(c.name) + "-heartbeat.jsonl");
+    std::remove(journal.c_str());
+    const auto named = [](const std::string& line, const std::string& call) {
+      const std::vector<std::string> id_iid = words(call);
+      return id_iid.size() == 2 &&
+             line.find("configuration " + id_iid[0] + " on instance " + id_iid[1] + " (inst" +
+                       id_iid[1] + ", seed ") != std::string::npos;
+    };
+    // Ready once all `parallel` calls are blocked and one heartbeat line names them all.
+    const auto all_named = [&](const std::string& err, const std::vector<std::string>& calls) {
+      if (calls.size() < static_cast<std::size_t>(c.parallel)) return false;
+      for (const std::string& line : lines_of(err)) {
+        if (line.rfind("automode race: heartbeat: ", 0) != 0) continue;
+        if (std::all_of(calls.begin(), calls.end(),
+                        [&](const std::string& call) { return named(line, call); }))
+          return true;
+      }
+      return false;
+    };
+    Interruption stopped;
+    ASSERT_NO_FATAL_FAILURE(interrupt_blocked_race(
+        synthetic_race(240, 5, c.parallel, {"--journal", journal, "--heartbeat", "0.1"}), journal,
+        kSynthetic + "/target-runner", c.after, {}, &stopped, SIGTERM, all_named));
+    ASSERT_EQ(stopped.blocked_calls.size(), static_cast<std::size_t>(c.parallel));
+    EXPECT_NE(stopped.err.find("# target-runner: " + kBlockingRunner +
+                               ", timeout none, 0 retries, heartbeat every 0.1 s"),
+              std::string::npos)
+        << stopped.err;
+    // The heartbeat line says how long the call has run and how long calls usually take.
+    std::string beat;
+    for (const std::string& line : lines_of(stopped.err))
+      if (line.rfind("automode race: heartbeat: ", 0) == 0) beat = line;
+    EXPECT_NE(beat.find(std::to_string(c.parallel) + " target-runner call"), std::string::npos)
+        << beat;
+    EXPECT_NE(beat.find(c.after > 0 ? "the median call took " : "no call has finished yet"),
+              std::string::npos)
+        << beat;
+    EXPECT_NE(beat.find(") for "), std::string::npos) << beat;
+    EXPECT_EQ(WEXITSTATUS(stopped.wstatus), 128 + SIGTERM) << stopped.err;
+    std::remove(journal.c_str());
+  }
+}
+
+// A target-runner printing Inf, -Inf or 1e309 (R reads it as Inf) rejects that configuration
+// at once, as irace 3.5 does, with a warning naming it and the instance; a rejected
+// configuration is never an elite. The race is the same for all four outputs (Windows line
+// endings included), and when every configuration is rejected the race stops with one error.
+const std::string kInfiniteRunner =
+    std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/infinite-target-runner";
+
+// `budget` experiments of the iterated race (or of F-Race with "--mode frace" in `extra`).
+CliResult infinite_race(const std::string& token, const std::string& above, bool crlf,
+                        const std::vector<std::string>& extra = {}, int budget = 200) {
+  std::vector<std::string> args =
+      synthetic_race(budget, 2, 2, {"--target-runner", kInfiniteRunner});
+  args.insert(args.end(), extra.begin(), extra.end());
+  RunOptions options;
+  options.env = {{"AUTOMODE_TEST_INF_TOKEN", token},
+                 {"AUTOMODE_TEST_INF_ABOVE", above},
+                 {"AUTOMODE_TEST_CRLF", crlf ? "1" : "0"}};
+  return run_program(AUTOMODE_BINARY, args, options);
+}
+
+std::vector<std::string> rejection_warnings(const std::string& err) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines_of(err))
+    if (line.rfind("automode race: warning: configuration ", 0) == 0) out.push_back(line);
+  return out;
+}
+
+TEST(RaceCli, InfiniteCostsRejectAsIraceDoesTable) {
+  struct Case {
+    const char* name;
+    std::string token;
+    bool crlf;
+    const char* shown;  // the cost in the warning
+  };
+  const std::vector<Case> cases = {
+      {"inf", "Inf", false, "Inf"},
+      {"minus_inf", "-Inf", false, "-Inf"},
+      {"beyond_double", "1e309", false, "Inf"},
+      {"inf_crlf", "Inf", true, "Inf"},
+      {"minus_beyond_double_crlf", "-1e309", true, "-Inf"},
+  };
+  std::string first_out;
+  std::size_t first_warnings = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string summary = temp_path(std::string(c.name) + "-summary.json");
+    // F-Race keeps it short: 15 configurations, about a third of them above x = 2.
+    const CliResult r =
+        infinite_race(c.token, "2", c.crlf, {"--summary", summary, "--mode", "frace"}, 90);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<std::string> warnings = rejection_warnings(r.err);
+    ASSERT_FALSE(warnings.empty()) << r.err;
+    for (const std::string& w : warnings) {
+      EXPECT_NE(w.find(std::string(" rejected: cost ") + c.shown + " on instance "),
+                std::string::npos)
+          << w;
+      EXPECT_NE(w.find(", seed "), std::string::npos) << w;
+      EXPECT_NE(w.find("never sampled again"), std::string::npos) << w;
+    }
+    // No elite has x above 2, and the summary lists the rejected IDs.
+    const std::vector<std::string> best = lines_of(best_section(r.out));
+    ASSERT_GT(best.size(), 1u) << r.out;
+    for (std::size_t k = 1; k < best.size(); ++k) {
+      const std::vector<std::string> w = words(best[k]);
+      const auto x = std::find(w.begin(), w.end(), "--x");
+      ASSERT_TRUE(x != w.end() && x + 1 != w.end()) << best[k];
+      EXPECT_LE(std::stod(*(x + 1)), 2.0) << best[k];
+    }
+    const std::string json = read_all(summary);
+    EXPECT_NE(json.find("\"rejected\": ["), std::string::npos) << json;
+    std::remove(summary.c_str());
+    // The same race whatever the token: the same rejections and the same elites.
+    if (first_out.empty()) {
+      first_out = r.out;
+      first_warnings = warnings.size();
+    } else {
+      EXPECT_EQ(r.out, first_out);
+      EXPECT_EQ(warnings.size(), first_warnings);
+    }
+  }
+  // Everything rejected: one error, exit status 1.
+  const CliResult all = infinite_race("Inf", "all", false, {"--mode", "frace"}, 90);
+  EXPECT_EQ(all.status, 1) << all.err;
+  const std::vector<std::string> lines = lines_of(all.err);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().rfind("automode: race: every configuration raced was rejected for an "
+                               "infinite cost",
+                               0),
+            0u)
+      << all.err;
+}
+
+// A resumed race replays the journal's Inf results and so the same rejections: the same
+// warnings, the same elites, from a journal cut anywhere after a rejection.
+TEST(RaceCli, ResumedRaceRejectsTheSameConfigurations) {
+  const std::string journal = temp_path("inf-journal.jsonl");
+  const std::string cut = temp_path("inf-journal-cut.jsonl");
+  std::remove(journal.c_str());
+  std::remove(cut.c_str());
+  const CliResult whole = infinite_race("Inf", "2", false, {"--journal", journal});
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const std::vector<std::string> warnings = rejection_warnings(whole.err);
+  ASSERT_FALSE(warnings.empty());
+  // Keep the header and the experiments up to a little after the first infinite cost.
+  const std::vector<std::string> lines = lines_of(read_all(journal));
+  std::size_t first_inf = 0;
+  while (first_inf < lines.size() && lines[first_inf].find("\"cost\":\"Inf\"") == std::string::npos)
+    ++first_inf;
+  ASSERT_LT(first_inf, lines.size()) << "no Inf in the journal";
+  {
+    std::ofstream out(cut);
+    for (std::size_t k = 0; k <= first_inf + 5 && k < lines.size(); ++k) out << lines[k] << "\n";
+  }
+  const CliResult resumed = infinite_race("Inf", "2", false, {"--resume", cut});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(resumed.out, whole.out);
+  EXPECT_EQ(rejection_warnings(resumed.err), warnings);
+  std::remove(journal.c_str());
+  std::remove(cut.c_str());
+}
+
+// --parallel beyond what the open-file limit allows runs as many calls at once as fit, says
+// so once with the limit to raise, and gives the race it would give with any parallelism.
+TEST(RaceCli, OpenFileLimitCapsTheCallsAtOnceTable) {
+  struct Case {
+    const char* name;
+    int soft_limit;
+    int parallel;
+    bool capped;
+  };
+  const std::vector<Case> cases = {
+      {"far_beyond", 64, 100, true},        {"beyond", 48, 18, true},
+      {"tiny_limit", 32, 50, true},         {"within", 256, 4, false},
+      {"within_a_low_limit", 64, 6, false},
+  };
+  // F-Race: its first step runs B/6 = 20 configurations at once.
+  const std::vector<std::string> frace = {"--mode", "frace"};
+  const CliResult reference = run_cli(synthetic_race(120, 3, 2, frace));
+  ASSERT_EQ(reference.status, 0) << reference.err;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::vector<std::string> args = {
+        "-c", "ulimit -Sn " + std::to_string(c.soft_limit) + " && exec \"$0\" \"$@\"",
+        AUTOMODE_BINARY};
+    const std::vector<std::string> race = synthetic_race(120, 3, c.parallel, frace);
+    args.insert(args.end(), race.begin(), race.end());
+    const CliResult r = run_program("/bin/bash", args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, reference.out);
+    std::size_t caps = 0;
+    for (const std::string& line : lines_of(r.err)) {
+      if (line.find("target-runner calls at once instead of") == std::string::npos) continue;
+      ++caps;
+      EXPECT_NE(line.find("instead of " + std::to_string(c.parallel) +
+                          " (parallel): the open-file limit is " + std::to_string(c.soft_limit) +
+                          " (ulimit -n)"),
+                std::string::npos)
+          << line;
+      EXPECT_NE(line.find("; raise it to "), std::string::npos) << line;
+    }
+    EXPECT_EQ(caps, c.capped ? 1u : 0u) << r.err;
+  }
 }
 
 }  // namespace
