@@ -19,4 +19,4 @@ add_library(automode_sim
 )
 target_include_directories(automode_sim PUBLIC ${AUTOMODE_SOURCE_DIR})
 target_compile_definitions(automode_sim PRIVATE AUTOMODE_SOURCE_DIR="${AUTOMODE_SOURCE_DIR}")
-target_link_libraries(automode_sim PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus PRIVATE PkgConfig::BULLET)
+target_link_libraries(automode_sim PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus PRIVATE automode_base PkgConfig::BULLET)

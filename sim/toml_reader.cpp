@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "base/files.hpp"
 
 namespace automode::sim {
 
@@ -176,24 +176,24 @@ void TomlReader::finish() const {
 toml::table parse_toml_file(const std::string& path) {
   // Only a regular file of bounded size: a device (/dev/zero, /dev/urandom) or a pipe would
   // be read until memory runs out.
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw Error(path + ": cannot open file (no such file)");
-  if (fs::is_directory(status)) throw Error(path + ": is a directory, not a TOML file");
-  if (!fs::is_regular_file(status))
-    throw Error(path + ": not a regular file (a device, pipe or socket), not a TOML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open file");
-  // The buffer as large as the file (one byte more shows a file that grew past the cap).
-  const std::uintmax_t size = fs::file_size(path, ec);
-  std::string text(ec ? kMaxTomlBytes + 1 : std::min<std::uintmax_t>(size, kMaxTomlBytes) + 1,
-                   '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxTomlBytes)
-    throw Error(path + ": larger than " + std::to_string(kMaxTomlBytes >> 20) +
-                " MiB, the most a mission or model file may be");
+  base::FileText file = base::read_regular_file(path, kMaxTomlBytes);
+  using Problem = base::FileText::Problem;
+  switch (file.problem) {
+    case Problem::kNone:
+      break;
+    case Problem::kMissing:
+      throw Error(path + ": cannot open file (no such file)");
+    case Problem::kDirectory:
+      throw Error(path + ": is a directory, not a TOML file");
+    case Problem::kNotRegular:
+      throw Error(path + ": not a regular file (" + file.detail + "), not a TOML file");
+    case Problem::kTooLarge:
+      throw Error(path + ": larger than " + std::to_string(kMaxTomlBytes >> 20) +
+                  " MiB, the most a mission or model file may be");
+    case Problem::kUnreadable:
+      throw Error(path + ": cannot open file (" + file.detail + ")");
+  }
+  const std::string& text = file.text;
   try {
     return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
