@@ -17,4 +17,4 @@ add_library(automode_race
 )
 target_include_directories(automode_race PUBLIC ${AUTOMODE_SOURCE_DIR})
 target_link_libraries(automode_race PUBLIC fmt::fmt Boost::boost Threads::Threads)
-target_link_libraries(automode_race PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(automode_race PUBLIC nlohmann_json::nlohmann_json PRIVATE automode_base)

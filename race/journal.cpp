@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/files.hpp"
 #include "race/error.hpp"
 
 namespace automode::race {
@@ -47,20 +49,31 @@ const json& field(const json& record, const char* name) {
   return *it;
 }
 
-std::int64_t integer_field(const json& record, const char* name) {
+// An integer field in [lo, hi]; the message names the field, its value and the range.
+std::int64_t integer_field(const json& record, const char* name,
+                           std::int64_t lo = std::numeric_limits<std::int64_t>::min(),
+                           std::int64_t hi = std::numeric_limits<std::int64_t>::max()) {
   const json& value = field(record, name);
   if (!value.is_number_integer()) {
     throw RecordError{fmt::format("field '{}' must be an integer", name)};
   }
-  return value.get<std::int64_t>();
+  // nlohmann keeps integers beyond int64 as unsigned: get<int64_t> would wrap them.
+  const bool too_big = value.is_number_unsigned() &&
+                       value.get<std::uint64_t>() >
+                           static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  const std::int64_t v = too_big ? 0 : value.get<std::int64_t>();
+  if (too_big || v < lo || v > hi) {
+    throw RecordError{fmt::format("field '{}' is out of range: {} (expected {} to {})", name,
+                                  value.dump(), lo, hi)};
+  }
+  return v;
 }
 
-int int_field(const json& record, const char* name) {
-  const std::int64_t value = integer_field(record, name);
-  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
-    throw RecordError{fmt::format("field '{}' is out of range", name)};
-  }
-  return static_cast<int>(value);
+constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
+
+// An int field in [lo, INT_MAX].
+int int_field(const json& record, const char* name, int lo) {
+  return static_cast<int>(integer_field(record, name, lo, kIntMax));
 }
 
 std::string string_field(const json& record, const char* name) {
@@ -69,69 +82,85 @@ std::string string_field(const json& record, const char* name) {
   return value.get<std::string>();
 }
 
-// A cost (or a mean cost): a JSON number, or "Inf", "-Inf", "NaN"; `name` is for messages.
-double cost_value(const json& value, const char* name) {
+// A cost (or a mean cost, or a time): a JSON number, or "Inf", "-Inf", "NaN"; `name` is for
+// messages. A cost is never NaN: the race refuses one, so a journal holding it cannot be
+// replayed.
+double cost_value(const json& value, const char* name, bool nan_allowed) {
   if (value.is_number()) return value.get<double>();
   if (value.is_string()) {
     const std::string text = value.get<std::string>();
     if (text == "Inf") return std::numeric_limits<double>::infinity();
     if (text == "-Inf") return -std::numeric_limits<double>::infinity();
-    if (text == "NaN") return std::numeric_limits<double>::quiet_NaN();
+    if (text == "NaN") {
+      if (!nan_allowed)
+        throw RecordError{
+            fmt::format("field '{}' is NaN: a finished experiment has a cost (a number, \"Inf\" or "
+                        "\"-Inf\")",
+                        name)};
+      return std::numeric_limits<double>::quiet_NaN();
+    }
   }
   throw RecordError{fmt::format("field '{}' must be a number, \"Inf\" or \"-Inf\"", name)};
 }
 
-double cost_field(const json& record, const char* name) {
-  return cost_value(field(record, name), name);
+double cost_field(const json& record, const char* name, bool nan_allowed = false) {
+  return cost_value(field(record, name), name, nan_allowed);
 }
 
 JournalHeader decode_header(const json& r) {
   JournalHeader h;
-  h.version = int_field(r, "version");
+  h.version = int_field(r, "version", 0);
   if (h.version != 1) throw RecordError{fmt::format("unsupported journal version {}", h.version)};
   h.parameter_file = string_field(r, "parameter_file");
   h.parameter_hash = string_field(r, "parameter_hash");
   if (!field(r, "seed").is_null()) h.seed = integer_field(r, "seed");
-  h.max_experiments = integer_field(r, "max_experiments");
-  h.max_time = integer_field(r, "max_time");
+  h.max_experiments = integer_field(r, "max_experiments", 0);
+  h.max_time = integer_field(r, "max_time", 0);
   h.mode = string_field(r, "mode");
   if (r.contains("setup")) h.setup = string_field(r, "setup");
   return h;
 }
 
+// Configuration IDs and instance indices count from 1 (irace's), iterations and race steps
+// from 1 (0 when a JournalEvaluator was never given a position).
 JournalExperiment decode_experiment(const json& r) {
   JournalExperiment e;
-  e.configuration_id = int_field(r, "configuration_id");
+  e.configuration_id = int_field(r, "configuration_id", 1);
   e.command_line = string_field(r, "command_line");
-  e.instance_index = int_field(r, "instance_index");
+  e.instance_index = int_field(r, "instance_index", 1);
   e.instance = string_field(r, "instance");
-  const std::int64_t seed = integer_field(r, "seed");
-  if (seed < 0 || seed > std::numeric_limits<std::uint32_t>::max()) {
-    throw RecordError{"field 'seed' is out of range"};
-  }
-  e.seed = static_cast<std::uint32_t>(seed);
+  e.seed = static_cast<std::uint32_t>(
+      integer_field(r, "seed", 0, std::numeric_limits<std::uint32_t>::max()));
   e.result.cost = cost_field(r, "cost");
-  if (!field(r, "time").is_null()) e.result.time = cost_field(r, "time");
-  e.iteration = int_field(r, "iteration");
-  e.step = int_field(r, "step");
+  if (!field(r, "time").is_null()) e.result.time = cost_field(r, "time", true);
+  e.iteration = int_field(r, "iteration", 0);
+  e.step = int_field(r, "step", 0);
   return e;
 }
 
 JournalIteration decode_iteration(const json& r) {
   JournalIteration it;
-  it.iteration = int_field(r, "iteration");
+  it.iteration = int_field(r, "iteration", 0);
   const json& elites = field(r, "elites");
   if (!elites.is_array()) throw RecordError{"field 'elites' must be an array"};
   for (const auto& id : elites) {
     if (!id.is_number_integer()) throw RecordError{"field 'elites' must hold integers"};
-    it.elites.push_back(id.get<int>());
+    // Not get<int>(): it would truncate an ID beyond int silently.
+    const bool beyond =
+        id.is_number_unsigned() && id.get<std::uint64_t>() > static_cast<std::uint64_t>(kIntMax);
+    const std::int64_t v = beyond ? 0 : id.get<std::int64_t>();
+    if (beyond || v < 1 || v > kIntMax)
+      throw RecordError{
+          fmt::format("field 'elites' holds {}, not a configuration ID (expected 1 to {})",
+                      id.dump(), kIntMax)};
+    it.elites.push_back(static_cast<int>(v));
   }
   if (r.contains("elite_means")) {
     const json& means = r["elite_means"];
     if (!means.is_array()) throw RecordError{"field 'elite_means' must be an array"};
-    for (const auto& m : means) it.elite_means.push_back(cost_value(m, "elite_means"));
+    for (const auto& m : means) it.elite_means.push_back(cost_value(m, "elite_means", false));
   }
-  it.experiments_used = integer_field(r, "experiments_used");
+  it.experiments_used = integer_field(r, "experiments_used", 0);
   return it;
 }
 
@@ -163,6 +192,81 @@ std::string read_file(const std::string& path, const char* what) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A journal file: regular, at most kMaxJournalBytes.
+std::string read_journal_file(const std::string& path) {
+  base::FileText file = base::read_regular_file(path, kMaxJournalBytes);
+  using Problem = base::FileText::Problem;
+  switch (file.problem) {
+    case Problem::kNone:
+      return std::move(file.text);
+    case Problem::kMissing:
+      throw RaceError(fmt::format("{}: cannot open the journal (no such file)", path));
+    case Problem::kDirectory:
+      throw RaceError(fmt::format("{}: is a directory, not a journal", path));
+    case Problem::kNotRegular:
+      throw RaceError(fmt::format("{}: not a regular file ({}), not a journal", path, file.detail));
+    case Problem::kTooLarge:
+      throw RaceError(fmt::format("{}: larger than {} GiB, the most a journal may be", path,
+                                  kMaxJournalBytes >> 30));
+    case Problem::kUnreadable:
+      break;
+  }
+  throw RaceError(fmt::format("{}: cannot read the journal ({})", path, file.detail));
+}
+
+// The checksum that ends every journal line (docs/journals.md): the line is
+//   <record without its last '}'>,"chain":"<16 hex digits>"}
+// and the digits are FNV-1a 64 of the previous line's 16 digits (16 zeros for the first line)
+// followed by the record, the line with its ,"chain":"..." field removed. Each line so vouches
+// for every line before it: a changed, removed or reordered line breaks the chain there.
+constexpr std::string_view kChainField = ",\"chain\":\"";
+constexpr std::size_t kChainDigits = 16;
+constexpr std::size_t kChainSuffix = kChainField.size() + kChainDigits + 2;  // + "}
+
+std::uint64_t fnv1a64(std::uint64_t h, std::string_view bytes) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::uint64_t chain_of(std::uint64_t previous, std::string_view record) {
+  const std::string digits = fmt::format("{:016x}", previous);
+  return fnv1a64(fnv1a64(14695981039346656037ull, digits), record);
+}
+
+// The line for `record` (a JSON object's text) after the line whose checksum is `previous`.
+std::string sealed_line(std::uint64_t previous, const std::string& record, std::uint64_t* chain) {
+  *chain = chain_of(previous, record);
+  return fmt::format("{}{}{:016x}\"}}", std::string_view(record).substr(0, record.size() - 1),
+                     kChainField, *chain);
+}
+
+// Splits a sealed line into its record and its checksum; false when the line does not end
+// with a well-formed "chain" field.
+bool unseal(std::string_view line, std::string* record, std::uint64_t* chain) {
+  if (line.size() < kChainSuffix + 1 || !line.ends_with("\"}")) return false;
+  const std::size_t at = line.size() - kChainSuffix;
+  if (line.substr(at, kChainField.size()) != kChainField) return false;
+  const std::string_view digits = line.substr(at + kChainField.size(), kChainDigits);
+  std::uint64_t value = 0;
+  for (char c : digits) {
+    int d = 0;
+    if (c >= '0' && c <= '9') {
+      d = c - '0';
+    } else if (c >= 'a' && c <= 'f') {
+      d = c - 'a' + 10;
+    } else {
+      return false;
+    }
+    value = value << 4 | static_cast<std::uint64_t>(d);
+  }
+  *record = std::string(line.substr(0, at)) + "}";
+  *chain = value;
+  return true;
 }
 
 }  // namespace
@@ -242,6 +346,7 @@ Journal parse_journal(const std::string& text, const std::string& path) {
   std::size_t pos = 0;
   int line_number = 0;
   bool any_record = false;
+  std::uint64_t chain = 0;  // the checksum of the last record line
   while (pos < text.size()) {
     ++line_number;
     const std::size_t nl = text.find('\n', pos);
@@ -260,6 +365,33 @@ Journal parse_journal(const std::string& text, const std::string& path) {
       }
       throw RaceError(
           fmt::format("{}:{}: malformed journal line (not JSON: {})", path, line_number, problem));
+    }
+    // The checksum first: a line that was edited is reported as such, whatever it now says.
+    const bool sealed = record->is_object() && record->contains("chain");
+    if (!any_record) journal.checksums = sealed;
+    if (sealed && !journal.checksums)
+      throw RaceError(
+          fmt::format("{}:{}: journal line has a checksum, but the journal's first line has none",
+                      path, line_number));
+    if (!sealed && journal.checksums)
+      throw RaceError(fmt::format(
+          "{}:{}: journal line has no checksum (\"chain\"), but the journal's first line has "
+          "one: every line must",
+          path, line_number));
+    if (sealed) {
+      std::string unsealed;
+      std::uint64_t found = 0;
+      if (!unseal(line, &unsealed, &found))
+        throw RaceError(
+            fmt::format("{}:{}: malformed journal line: the checksum must be the last field, "
+                        "\"chain\":\"<16 lower-case hex digits>\"",
+                        path, line_number));
+      if (found != chain_of(chain, unsealed))
+        throw RaceError(fmt::format(
+            "{}:{}: journal line does not match its checksum: this line, or one before it, was "
+            "changed, removed or reordered since it was written; not resuming from it",
+            path, line_number));
+      chain = found;
     }
     try {
       if (!record->is_object()) throw RecordError{"a record must be a JSON object"};
@@ -336,43 +468,92 @@ bool check_journal_iteration(const Journal& journal, const JournalIteration& now
 }
 
 Journal read_journal(const std::string& path) {
-  return parse_journal(read_file(path, "journal"), path);
+  return parse_journal(read_journal_file(path), path);
 }
 
 JournalWriter::JournalWriter(const std::string& path, Mode mode, bool sync)
     : path_(path), sync_(sync) {
-  int flags = O_WRONLY | O_APPEND | O_CLOEXEC | O_CREAT;
+  // Only a regular file holds a journal: a directory, a device or a fifo is refused before it
+  // is opened (opening a fifo would block, writing to /dev/full would fail later).
+  const base::FileKind kind = base::file_kind(path);
+  if (kind != base::FileKind::kMissing && kind != base::FileKind::kRegular)
+    throw RaceError(fmt::format("{}: is {}, not a journal file", path, base::file_kind_name(kind)));
+  int flags = O_WRONLY | O_APPEND | O_CLOEXEC | O_CREAT | O_NOCTTY;
   if (mode == Mode::kCreate) flags |= O_EXCL;
   if (mode == Mode::kTruncate) flags |= O_TRUNC;
   if (mode == Mode::kAppend) flags = (flags & ~O_WRONLY) | O_RDWR;
   fd_ = ::open(path.c_str(), flags, 0644);
   if (fd_ < 0) {
+    const int error = errno;
+    std::error_code ec;
+    if (error == EEXIST && kind == base::FileKind::kMissing &&
+        std::filesystem::is_symlink(path, ec))
+      throw RaceError(fmt::format(
+          "{}: is a symbolic link to a missing file, not a journal file (give the path of the "
+          "journal itself)",
+          path));
     throw RaceError(
-        fmt::format("{}: cannot open the journal for writing: {}", path, std::strerror(errno)));
+        fmt::format("{}: cannot open the journal for writing: {}", path, std::strerror(error)));
   }
   if (mode != Mode::kAppend) return;
+  try {
+    continue_journal();
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
+}
+
+void JournalWriter::continue_journal() {
+  std::string text = read_journal_file(path_);
   // A line cut short by a kill: drop it so the next record starts on its own line; a complete
   // record that only lacks its newline gets the newline.
-  const std::string text = read_file(path, "journal");
   const std::size_t last_nl = text.rfind('\n');
   const std::size_t tail_start = last_nl == std::string::npos ? 0 : last_nl + 1;
-  if (tail_start == text.size()) return;
-  if (parse_line(text.substr(tail_start), nullptr)) {
-    write_all(fd_, "\n", path_);
-  } else if (::ftruncate(fd_, static_cast<off_t>(tail_start)) != 0) {
-    const int error = errno;
-    ::close(fd_);
-    throw RaceError(fmt::format("{}: cannot truncate the journal: {}", path, std::strerror(error)));
+  if (tail_start != text.size()) {
+    if (parse_line(text.substr(tail_start), nullptr)) {
+      write_all(fd_, "\n", path_);
+    } else if (::ftruncate(fd_, static_cast<off_t>(tail_start)) != 0) {
+      throw RaceError(
+          fmt::format("{}: cannot truncate the journal: {}", path_, std::strerror(errno)));
+    } else {
+      text.resize(tail_start);
+    }
   }
+  // The chain goes on from the last record line. A journal whose first record has no checksum
+  // was written before checksums existed: it is continued as it was, without them.
+  std::vector<std::string_view> records;
+  for (std::size_t pos = 0; pos < text.size();) {
+    const std::size_t nl = std::min(text.find('\n', pos), text.size());
+    const std::string_view line(text.data() + pos, nl - pos);
+    if (line.find_first_not_of(" \t\r") != std::string_view::npos) records.push_back(line);
+    pos = nl + 1;
+  }
+  if (records.empty()) return;
+  std::string record;
+  std::uint64_t chain = 0;
+  checksums_ = unseal(records.front(), &record, &chain);
+  if (!checksums_) return;
+  if (!unseal(records.back(), &record, &chain))
+    throw RaceError(
+        fmt::format("{}: cannot continue the journal: its last line has no checksum", path_));
+  chain_ = chain;
 }
 
 JournalWriter::~JournalWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void JournalWriter::write_line(const std::string& line) {
+void JournalWriter::write_line(const std::string& record) {
   const std::lock_guard lock(mutex_);
-  write_all(fd_, line + "\n", path_);
+  if (!checksums_) {
+    write_all(fd_, record + "\n", path_);
+  } else {
+    std::uint64_t chain = 0;
+    write_all(fd_, sealed_line(chain_, record, &chain) + "\n", path_);
+    chain_ = chain;
+  }
   if (sync_) ::fsync(fd_);
 }
 
@@ -449,8 +630,11 @@ std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& ba
     JournalExperiment entry{e.configuration_id, e.command_line, e.instance_index,
                             e.instance,         e.seed,         result,
                             iteration_,         step_};
-    writer_.write(entry);
-    known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = result;
+    // The race refuses a NaN cost: a journal holding one could not be resumed.
+    if (!std::isnan(result.cost)) {
+      writer_.write(entry);
+      known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = result;
+    }
     results[todo[k]] = result;
     recorded[k] = true;
     ++run_;

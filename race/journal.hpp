@@ -1,23 +1,36 @@
 #pragma once
 // The race journal: an append-only JSON-lines file of every finished experiment, so that an
 // interrupted race (killed, SIGINT, a crashed runner) resumes losing nothing (pain point
-// I§6.4). One JSON object per line, written with a single write() and flushed at once:
+// I§6.4). One JSON object per line, written with a single write() and flushed at once
+// (docs/journals.md has the full format):
 //
 //   {"type":"header","version":1,"parameter_file":"/abs/parameters.txt",
 //    "parameter_hash":"fnv1a64:...","seed":42,"max_experiments":2000,"max_time":0,
-//    "mode":"irace"}
+//    "mode":"irace","chain":"9c0e..."}
 //   {"type":"experiment","configuration_id":3,"command_line":"--x 1","instance_index":2,
-//    "instance":"/abs/inst2","seed":123,"cost":0.5,"time":null,"iteration":1,"step":4}
+//    "instance":"/abs/inst2","seed":123,"cost":0.5,"time":null,"iteration":1,"step":4,
+//    "chain":"51f2..."}
 //   {"type":"iteration","iteration":1,"elites":[3,7],"elite_means":[0.41,0.52],
-//    "experiments_used":120}
+//    "experiments_used":120,"chain":"07aa..."}
+//
+// Every line ends with a checksum, a hash chain: "chain" holds 16 lower-case hex digits of
+// FNV-1a 64 over the previous line's 16 digits (16 zeros for the first line) followed by this
+// line without its ,"chain":"..." field. A resume refuses a journal whose lines do not match
+// ("FILE:LINE: journal line does not match its checksum"): a changed cost, a changed ID, a
+// removed or reordered line. The chain guards against accidents (an edit, a merge, a copy gone
+// wrong), not against someone who recomputes it. A journal written before checksums (its first
+// line has no "chain") is still read and continued without them; the caller warns.
 //
 // An iteration record is appended as soon as its iteration ends, so the journal shows how far
 // a run got; a resumed run replays the race (the journal answers the finished experiments)
 // and checks that every iteration the journal records ends the same way again.
 //
-// A cost of +-Inf (not representable in JSON) is written as the string "Inf" / "-Inf".
-// Reading tolerates a last line cut short (a run killed mid-write: that experiment was not
-// finished); any other malformed line is a RaceError "FILE:LINE: problem".
+// A cost of +-Inf (not representable in JSON) is written as the string "Inf" / "-Inf"; a NaN
+// cost is never journaled (the race refuses it) and refused when read. Integers are checked
+// against their type and meaning (IDs and instance indices from 1, seeds below 2^32, budgets
+// not negative). Reading tolerates a last line cut short (a run killed mid-write: that
+// experiment was not finished); any other malformed line is a RaceError "FILE:LINE: problem".
+// A journal is a regular file of at most kMaxJournalBytes.
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -74,7 +87,12 @@ struct Journal {
   std::vector<JournalExperiment> experiments;  // in file order
   std::vector<JournalIteration> iterations;    // in file order
   bool truncated_tail = false;                 // the last line was cut short and ignored
+  bool checksums = true;  // false: written before checksums, its lines could not be checked
 };
+
+// The largest journal read (1 GiB): a journal line is well under 1 KiB for the Vanilla space,
+// so this holds more than a million experiments, five times the paper's largest budget.
+inline constexpr std::size_t kMaxJournalBytes = std::size_t{1} << 30;
 
 // "fnv1a64:<hex>" of the bytes.
 std::string content_hash(const std::string& bytes);
@@ -97,19 +115,24 @@ void check_journal_iterations(const Journal& journal, const std::string& path);
 bool check_journal_iteration(const Journal& journal, const JournalIteration& now,
                              const std::string& path);
 
-// Reads a journal file (RaceError when it cannot be opened or a line is malformed).
+// Reads a journal file. RaceError naming the file when it is missing, a directory, not a
+// regular file (a device, fifo or socket), larger than kMaxJournalBytes, or when a line is
+// malformed or does not match its checksum (then naming the line too).
 Journal read_journal(const std::string& path);
 // Same from text; `path` names it in messages.
 Journal parse_journal(const std::string& text, const std::string& path);
 
-// Appends records to a journal file. Thread-safe; each record is one write() of one line.
+// Appends records to a journal file, each line with its checksum. Thread-safe; each record
+// is one write() of one line. The path must be a regular file or nothing (RaceError "PATH: is a
+// directory, not a journal file" and the like otherwise).
 class JournalWriter {
  public:
   enum class Mode {
     kCreate,    // a new file; RaceError if it exists
     kTruncate,  // a new file, replacing any existing one
     kAppend,    // continue an existing file (created if missing); a cut-short last line
-                // is removed first so the next record starts on a line of its own
+                // is removed first so the next record starts on a line of its own, and the
+                // chain goes on from the last line (a journal without checksums stays so)
   };
   // `sync` = fsync after every record (slower; survives a power loss, not just a kill).
   JournalWriter(const std::string& path, Mode mode, bool sync = false);
@@ -121,19 +144,25 @@ class JournalWriter {
   void write(const JournalExperiment& experiment);
   void write(const JournalIteration& iteration);
   const std::string& path() const { return path_; }
+  bool checksums() const { return checksums_; }
 
  private:
-  void write_line(const std::string& line);
+  void continue_journal();  // kAppend: mends a cut-short last line, picks up the chain
+  void write_line(const std::string& record);
   std::string path_;
   int fd_ = -1;
   bool sync_ = false;
+  bool checksums_ = true;    // false: continuing a journal written before checksums
+  std::uint64_t chain_ = 0;  // the checksum of the last line written
   std::mutex mutex_;
 };
 
 // Answers experiments already in a journal without running them (matched by command line,
 // instance index and seed); runs the others with the wrapped evaluator and appends each to
 // the journal as soon as it finishes (at once when the wrapped evaluator streams results,
-// e.g. ProcessEvaluator; after its batch otherwise). Both references must outlive this.
+// e.g. ProcessEvaluator; after its batch otherwise). A NaN cost is passed on (the race stops
+// on it) but not journaled, so a resume runs that experiment again. Both references must
+// outlive this.
 class JournalEvaluator final : public StreamingEvaluator {
  public:
   JournalEvaluator(Evaluator& inner, JournalWriter& writer,

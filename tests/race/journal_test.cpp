@@ -1,14 +1,18 @@
 // The race journal: append-only JSON lines, tolerant of a cut-short last line, strict about
-// every other line, and the evaluator that answers finished experiments from it (I§6.4).
+// every other line (its checksum, its numbers), read only from a bounded regular file, and the
+// evaluator that answers finished experiments from it (I§6.4).
 #include "race/journal.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -401,6 +405,398 @@ TEST(JournalEvaluator, RecordsStreamedResultsAsTheyFinish) {
   ASSERT_EQ(j.experiments.size(), 2u);
   EXPECT_EQ(j.experiments[0].configuration_id, 2);  // completion order
   EXPECT_EQ(inner.calls, 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checksums (issue 17, class 5): every line ends with "chain", a hash of the previous line's
+// chain and this line, so an edited, removed or reordered line is refused, naming the line.
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string text_of(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& line : lines) text += line + "\n";
+  return text;
+}
+
+// Replaces the first `from` in `line` by `to` (the test fails if there is none).
+std::string replaced(std::string line, const std::string& from, const std::string& to) {
+  const std::size_t at = line.find(from);
+  EXPECT_NE(at, std::string::npos) << from << " not in " << line;
+  if (at != std::string::npos) line.replace(at, from.size(), to);
+  return line;
+}
+
+// The line without its ,"chain":"..." field: what a journal written before checksums holds.
+std::string unsealed(const std::string& line) {
+  const std::size_t at = line.rfind(",\"chain\":\"");
+  return at == std::string::npos ? line : line.substr(0, at) + "}";
+}
+
+// A journal of five lines: the header, three experiments (line 4 with cost 2.5, the last
+// finished one of iteration 1), the record of iteration 1.
+std::vector<std::string> sealed_journal() {
+  const fs::path path =
+      fs::temp_directory_path() / ("automode-journal-sealed-" + std::to_string(::getpid()));
+  fs::remove(path);
+  {
+    JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
+    writer.write(header());
+    writer.write(JournalExperiment{3, "--x 1", 1, "i1", 11, {1.5, std::nullopt}, 1, 1});
+    writer.write(JournalExperiment{4, "--x 2", 1, "i1", 11, {2.25, std::nullopt}, 1, 1});
+    writer.write(JournalExperiment{3, "--x 1", 2, "i2", 12, {2.5, std::nullopt}, 1, 2});
+    writer.write(JournalIteration{1, {3, 4}, 3, {2.0, 2.25}});
+  }
+  const std::vector<std::string> lines = lines_of(read(path));
+  fs::remove(path);
+  return lines;
+}
+
+TEST(JournalChecksums, EveryLineEndsWithItsChain) {
+  const std::vector<std::string> lines = sealed_journal();
+  ASSERT_EQ(lines.size(), 5u);
+  for (const auto& line : lines) {
+    // ,"chain":"<16 hex digits>"} closes every line.
+    ASSERT_GE(line.size(), 28u);
+    EXPECT_EQ(line.substr(line.size() - 28, 10), ",\"chain\":\"") << line;
+    EXPECT_EQ(line.substr(line.size() - 18).find_first_not_of("0123456789abcdef"), 16u) << line;
+  }
+  // The documented definition (docs/journals.md): FNV-1a 64 of the previous line's digits
+  // (16 zeros first) and the line without its chain field.
+  std::string previous(16, '0');
+  for (const auto& line : lines) {
+    const std::string digits = line.substr(line.size() - 18, 16);
+    EXPECT_EQ(content_hash(previous + unsealed(line)), "fnv1a64:" + digits) << line;
+    previous = digits;
+  }
+  const Journal j = parse_journal(text_of(lines), "/j/journal.jsonl");
+  EXPECT_TRUE(j.checksums);
+  EXPECT_EQ(j.experiments.size(), 3u);
+}
+
+TEST(JournalChecksums, TamperedJournalsAreRefusedNamingTheLine) {
+  using Lines = std::vector<std::string>;
+  const struct Case {
+    const char* name;
+    std::function<Lines(Lines)> tamper;
+    std::string expected;  // "" = accepted
+  } cases[] = {
+      // The issue's case: a cost changed after the last iteration record would resume to
+      // another elite; here a cost of iteration 1 and one after its record.
+      {"changed cost",
+       [](Lines l) {
+         l[3] = replaced(l[3], "\"cost\":2.5", "\"cost\":0.5");
+         return l;
+       },
+       ":4: journal line does not match its checksum"},
+      {"changed id",
+       [](Lines l) {
+         l[2] = replaced(l[2], "\"configuration_id\":4", "\"configuration_id\":5");
+         return l;
+       },
+       ":3: journal line does not match its checksum"},
+      {"changed elite",
+       [](Lines l) {
+         l[4] = replaced(l[4], "[3,4]", "[4,3]");
+         return l;
+       },
+       ":5: journal line does not match its checksum"},
+      {"changed header",
+       [](Lines l) {
+         l[0] = replaced(l[0], "\"seed\":42", "\"seed\":43");
+         return l;
+       },
+       ":1: journal line does not match its checksum"},
+      {"deleted line",
+       [](Lines l) {
+         l.erase(l.begin() + 2);
+         return l;
+       },
+       ":3: journal line does not match its checksum"},
+      {"deleted header",
+       [](Lines l) {
+         l.erase(l.begin());
+         return l;
+       },
+       ":1: journal line does not match its checksum"},
+      {"swapped lines",
+       [](Lines l) {
+         std::swap(l[1], l[2]);
+         return l;
+       },
+       ":2: journal line does not match its checksum"},
+      {"duplicated line",
+       [](Lines l) {
+         l.insert(l.begin() + 3, l[2]);
+         return l;
+       },
+       ":4: journal line does not match its checksum"},
+      {"checksum removed from one line",
+       [](Lines l) {
+         l[2] = unsealed(l[2]);
+         return l;
+       },
+       ":3: journal line has no checksum (\"chain\"), but the journal's first line has one"},
+      {"checksum not last",
+       [](Lines l) {
+         const std::string digits = l[1].substr(l[1].size() - 18, 16);
+         l[1] = "{\"chain\":\"" + digits + "\"," + unsealed(l[1]).substr(1);
+         return l;
+       },
+       ":2: malformed journal line: the checksum must be the last field"},
+      {"checksum not hex",
+       [](Lines l) {
+         l[1][l[1].size() - 3] = 'G';
+         return l;
+       },
+       ":2: malformed journal line: the checksum must be the last field"},
+      // Still accepted: an intact journal, a last line cut short by a kill (the existing rule),
+      // a journal written before checksums (read as such, see the next test).
+      {"intact", [](Lines l) { return l; }, ""},
+      {"cut-short last line",
+       [](Lines l) {
+         l.back().resize(l.back().size() - 9);
+         return l;
+       },
+       ""},
+      {"old format",
+       [](Lines l) {
+         for (auto& line : l) line = unsealed(line);
+         return l;
+       },
+       ""},
+  };
+  const Lines lines = sealed_journal();
+  for (const Case& c : cases) {
+    std::string text = text_of(c.tamper(lines));
+    if (std::string(c.name) == "cut-short last line") text.pop_back();  // no newline: cut short
+    const std::string message = error_of(text);
+    if (c.expected.empty()) {
+      EXPECT_EQ(message, "no error") << c.name;
+    } else {
+      EXPECT_EQ(message.rfind("/j/journal.jsonl" + c.expected, 0), 0u) << c.name << ": " << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << c.name << ": " << message;
+    }
+  }
+}
+
+TEST(JournalChecksums, OldJournalsAreReadAndContinuedWithoutChecksums) {
+  const fs::path path = temp_dir() / "old.jsonl";
+  std::vector<std::string> lines = sealed_journal();
+  for (auto& line : lines) line = unsealed(line);
+  write(path, text_of(lines));
+  const Journal old = read_journal(path.string());
+  EXPECT_FALSE(old.checksums);
+  EXPECT_EQ(old.experiments.size(), 3u);
+  {
+    JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
+    EXPECT_FALSE(writer.checksums());
+    writer.write(JournalExperiment{4, "--x 2", 2, "i2", 12, {3.0, std::nullopt}, 2, 1});
+  }
+  const std::string text = read(path);
+  EXPECT_EQ(text.find("\"chain\""), std::string::npos) << text;  // one format per file
+  const Journal again = read_journal(path.string());
+  EXPECT_FALSE(again.checksums);
+  EXPECT_EQ(again.experiments.size(), 4u);
+}
+
+TEST(JournalChecksums, AppendingContinuesTheChain) {
+  const fs::path path = temp_dir() / "journal.jsonl";
+  std::vector<std::string> lines = sealed_journal();
+  // Killed in the middle of a line: the resume drops it and the chain goes on from line 5.
+  write(path, text_of(lines) + lines[3].substr(0, 30));
+  {
+    JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
+    EXPECT_TRUE(writer.checksums());
+    writer.write(JournalExperiment{4, "--x 2", 2, "i2", 12, {3.0, std::nullopt}, 2, 1});
+  }
+  const Journal j = read_journal(path.string());
+  EXPECT_TRUE(j.checksums);
+  EXPECT_FALSE(j.truncated_tail);
+  ASSERT_EQ(j.experiments.size(), 4u);
+  EXPECT_EQ(j.experiments.back().result.cost, 3.0);
+  // Appending to a journal whose last record lacks only its newline continues the chain too.
+  std::string text = read(path);
+  text.pop_back();
+  write(path, text);
+  {
+    JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
+    writer.write(JournalIteration{2, {4}, 5, {3.0}});
+  }
+  EXPECT_EQ(read_journal(path.string()).iterations.size(), 2u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Numbers (issue 17, class 1 and 5): every integer within its type and meaning, no NaN cost;
+// each a one-line error naming the file and the line. The lines have no checksums (an old
+// journal) so that the decoding itself is what refuses them.
+
+TEST(JournalNumbers, OutOfRangeIntegersAndNanCostsNameFileAndLine) {
+  const std::string good =
+      R"({"type":"iteration","iteration":1,"elites":[1],"experiments_used":10})";
+  const auto experiment_with = [](const std::string& field, const std::string& value) {
+    std::string line = R"({"type":"experiment","configuration_id":1,"command_line":"",)"
+                       R"("instance_index":1,"instance":"i","seed":1,"cost":1,"time":null,)"
+                       R"("iteration":1,"step":1})";
+    const std::size_t at = line.find("\"" + field + "\":");
+    const std::size_t from = at + field.size() + 3;
+    const std::size_t to = line.find_first_of(",}", from);
+    return line.replace(from, to - from, value);
+  };
+  const auto iteration_with = [](const std::string& elites, const std::string& rest) {
+    return R"({"type":"iteration","iteration":1,"elites":)" + elites + rest + "}";
+  };
+  const struct {
+    std::string line, expected;
+  } cases[] = {
+      // Elite IDs were read with get<int>(): beyond int they were truncated (2^32 became 0).
+      {iteration_with("[4294967296]", R"(,"experiments_used":10)"),
+       "field 'elites' holds 4294967296, not a configuration ID (expected 1 to 2147483647)"},
+      {iteration_with("[2147483648]", R"(,"experiments_used":10)"),
+       "field 'elites' holds 2147483648"},
+      {iteration_with("[0]", R"(,"experiments_used":10)"), "field 'elites' holds 0"},
+      {iteration_with("[-3]", R"(,"experiments_used":10)"), "field 'elites' holds -3"},
+      {iteration_with("[1]", R"(,"experiments_used":-5)"),
+       "field 'experiments_used' is out of range: -5"},
+      {iteration_with("[1]", R"(,"elite_means":["NaN"],"experiments_used":10)"),
+       "field 'elite_means' is NaN"},
+      {experiment_with("cost", "\"NaN\""), "field 'cost' is NaN"},
+      {experiment_with("configuration_id", "2147483648"),
+       "field 'configuration_id' is out of range: 2147483648 (expected 1 to 2147483647)"},
+      {experiment_with("configuration_id", "0"), "field 'configuration_id' is out of range: 0"},
+      {experiment_with("instance_index", "0"), "field 'instance_index' is out of range: 0"},
+      {experiment_with("seed", "4294967296"), "field 'seed' is out of range: 4294967296"},
+      // Beyond int64: nlohmann keeps it unsigned, get<int64_t> wrapped it to -1.
+      {experiment_with("step", "18446744073709551615"),
+       "field 'step' is out of range: 18446744073709551615"},
+      {R"({"type":"header","version":1,"parameter_file":"p","parameter_hash":"h","seed":null,)"
+       R"("max_experiments":18446744073709551615,"max_time":0,"mode":"irace"})",
+       "field 'max_experiments' is out of range: 18446744073709551615"},
+  };
+  for (const auto& c : cases) {
+    const bool header_line = c.line.find("\"header\"") != std::string::npos;
+    const std::string message =
+        error_of(header_line ? c.line + "\n" + good + "\n" : good + "\n" + c.line + "\n");
+    const std::string where = header_line ? "/j/journal.jsonl:1: " : "/j/journal.jsonl:2: ";
+    EXPECT_EQ(message.rfind(where + "malformed journal line: " + c.expected, 0), 0u)
+        << c.line << "\n"
+        << message;
+  }
+  // A time may be NaN (it is not a cost); a cost may be infinite.
+  EXPECT_EQ(error_of(good + "\n" + experiment_with("time", "\"NaN\"") + "\n"), "no error");
+  EXPECT_EQ(error_of(good + "\n" + experiment_with("cost", "\"-Inf\"") + "\n"), "no error");
+}
+
+// An evaluator that returns NaN for configuration 2.
+class NanEvaluator final : public Evaluator {
+ public:
+  std::vector<Result> evaluate(const std::vector<Experiment>& batch) override {
+    std::vector<Result> results;
+    for (const auto& e : batch)
+      results.push_back({e.configuration_id == 2 ? std::nan("") : 1.0, std::nullopt});
+    return results;
+  }
+};
+
+TEST(JournalNumbers, ANanCostIsPassedOnButNotJournaled) {
+  const fs::path path = temp_dir() / "journal.jsonl";
+  NanEvaluator inner;
+  {
+    JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
+    JournalEvaluator evaluator(inner, writer);
+    evaluator.set_position(1, 1);
+    const auto results =
+        evaluator.evaluate({experiment(1, 1, 1, "--x 1"), experiment(2, 1, 1, "--x 2")});
+    EXPECT_EQ(results[0].cost, 1.0);
+    EXPECT_TRUE(std::isnan(results[1].cost));  // the race stops on it, naming the experiment
+  }
+  const Journal j = read_journal(path.string());
+  ASSERT_EQ(j.experiments.size(), 1u);  // a resume runs configuration 2 again
+  EXPECT_EQ(j.experiments[0].configuration_id, 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Journal files (issue 17, class 3): read only from a regular file of at most 1 GiB; written
+// only to a regular file or a new one.
+
+TEST(JournalFiles, ReadingRefusesWhatIsNotABoundedRegularFile) {
+  const fs::path dir = temp_dir();
+  const std::string fifo = (dir / "fifo.jsonl").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string big = (dir / "big.jsonl").string();
+  write(big, "");
+  fs::resize_file(big, kMaxJournalBytes + 1);  // sparse: refused by its size, never read
+  const std::string good = (dir / "good.jsonl").string();
+  write(good, text_of(sealed_journal()));
+  const std::string link = (dir / "link.jsonl").string();
+  fs::create_symlink(good, link);
+  const struct {
+    std::string path, expected;  // "" = read
+  } cases[] = {
+      {(dir / "missing.jsonl").string(), "cannot open the journal (no such file)"},
+      {dir.string(), "is a directory, not a journal"},
+      {"/dev/null", "not a regular file (a character device), not a journal"},
+      {"/dev/zero", "not a regular file (a character device), not a journal"},
+      {fifo, "not a regular file (a fifo), not a journal"},
+      {big, "larger than 1 GiB, the most a journal may be"},
+      {link, ""},
+  };
+  for (const auto& c : cases) {
+    std::string message = "no error";
+    try {
+      read_journal(c.path);
+    } catch (const RaceError& e) {
+      message = e.what();
+    }
+    if (c.expected.empty())
+      EXPECT_EQ(message, "no error") << c.path;
+    else
+      EXPECT_EQ(message, c.path + ": " + c.expected) << c.path;
+  }
+  EXPECT_EQ(kMaxJournalBytes, std::size_t{1} << 30);
+}
+
+TEST(JournalFiles, WritingRefusesDirectoriesAndSpecialFiles) {
+  const fs::path dir = temp_dir();
+  const std::string fifo = (dir / "fifo.jsonl").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // A copy of /dev/full of our own, so that nothing under /dev is at stake.
+  const std::string full = (dir / "full").string();
+  const bool have_full = ::mknod(full.c_str(), S_IFCHR | 0600, makedev(1, 7)) == 0;
+  const std::string dangling = (dir / "dangling.jsonl").string();
+  fs::create_symlink(dir / "nowhere.jsonl", dangling);
+  const struct {
+    std::string path;
+    JournalWriter::Mode mode;
+    std::string expected;
+  } cases[] = {
+      {dir.string(), JournalWriter::Mode::kCreate, "is a directory, not a journal file"},
+      {dir.string(), JournalWriter::Mode::kAppend, "is a directory, not a journal file"},
+      {fifo, JournalWriter::Mode::kTruncate, "is a fifo, not a journal file"},
+      {fifo, JournalWriter::Mode::kAppend, "is a fifo, not a journal file"},
+      {"/dev/null", JournalWriter::Mode::kTruncate, "is a character device, not a journal file"},
+      {dangling, JournalWriter::Mode::kCreate, "is a symbolic link to a missing file"},
+  };
+  for (const auto& c : cases) {
+    std::string message = "no error";
+    try {
+      JournalWriter writer(c.path, c.mode);
+    } catch (const RaceError& e) {
+      message = e.what();
+    }
+    EXPECT_EQ(message.rfind(c.path + ": " + c.expected, 0), 0u) << c.path << ": " << message;
+  }
+  if (have_full) {
+    EXPECT_THROW(JournalWriter(full, JournalWriter::Mode::kAppend), RaceError);
+    struct stat st {};
+    ASSERT_EQ(::stat(full.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode));
+  }
 }
 
 }  // namespace
