@@ -14,7 +14,9 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <tuple>
 
+#include "base/files.hpp"
 #include "race/error.hpp"
 #include "race/iterated_race.hpp"
 #include "race/journal.hpp"
@@ -80,6 +82,7 @@ using race::duration_text;
 
 struct Options {
   std::string scenario, mode, evaluator, summary, journal, resume;
+  bool summary_given = false, journal_given = false, resume_given = false;
   std::optional<double> timeout, heartbeat;
   bool verbose = false, no_cap = false, help = false;
   std::vector<std::string> overrides;
@@ -111,10 +114,13 @@ Options parse_options(const std::vector<std::string>& args) {
       o.evaluator = take();
     } else if (flag == "--summary") {
       o.summary = take();
+      o.summary_given = true;
     } else if (flag == "--journal") {
       o.journal = take();
+      o.journal_given = true;
     } else if (flag == "--resume") {
       o.resume = take();
+      o.resume_given = true;
     } else if (flag == "--timeout" || flag == "--heartbeat") {
       const std::string t = take();
       char* end = nullptr;
@@ -171,6 +177,30 @@ std::string setup_fingerprint(const race::Scenario& s, const std::vector<std::st
   return race::content_hash(text);
 }
 
+// The files the race writes, checked before it starts (docs/journals.md, docs/outputs.md): no
+// empty path (which would run silently without a journal or summary), a new journal only
+// where nothing is yet and never on a directory or special file, a summary where it can be
+// written.
+void check_output_paths(const Options& o) {
+  for (const auto& [given, path, flag] : {std::tuple{o.journal_given, &o.journal, "--journal"},
+                                         std::tuple{o.resume_given, &o.resume, "--resume"},
+                                         std::tuple{o.summary_given, &o.summary, "--summary"}})
+    if (given && path->empty()) throw race::RaceError(fmt::format("race: {}: empty path", flag));
+  if (!o.journal.empty() && o.resume.empty()) {
+    const base::FileKind kind = base::file_kind(o.journal);
+    if (kind == base::FileKind::kRegular)
+      throw race::RaceError(fmt::format(
+          "race: journal {} exists (continue it with --resume {}, or remove it)", o.journal,
+          o.journal));
+    if (kind != base::FileKind::kMissing)
+      throw race::RaceError(fmt::format("race: --journal {}: is {}, not a journal file",
+                                        o.journal, base::file_kind_name(kind)));
+  }
+  if (!o.summary.empty())
+    if (const std::string problem = base::check_writable(o.summary); !problem.empty())
+      throw race::RaceError(fmt::format("race: --summary {}: {}", o.summary, problem));
+}
+
 // The arguments again, for the "resume with" line (shell-quoted).
 std::string resume_command(const std::vector<std::string>& args, const std::string& journal) {
   std::vector<std::string> argv{"automode", "race", "--resume", journal};
@@ -200,6 +230,7 @@ int cmd_race(const std::vector<std::string>& args) {
                               : "race: --resume needs the run's --scenario FILE (and overrides)");
   if (!o.journal.empty() && !o.resume.empty() && o.journal != o.resume)
     throw race::RaceError("race: --resume appends to its journal; do not give --journal too");
+  check_output_paths(o);
   race::Scenario scenario = race::read_scenario(o.scenario);
   race::apply_overrides(scenario, o.overrides);
   scenario.validate();
@@ -245,6 +276,12 @@ int cmd_race(const std::vector<std::string>& args) {
   std::optional<race::Journal> journal;
   if (!o.resume.empty()) {
     journal = race::read_journal(o.resume);
+    if (!journal->checksums)
+      std::fputs(fmt::format("automode race: warning: {} has no checksums (written before "
+                             "automode checked its lines): resuming without checking them\n",
+                             o.resume)
+                     .c_str(),
+                 stderr);
     if (!scenario.seed && journal->header && journal->header->seed)
       scenario.seed = journal->header->seed;
     race::check_journal_iterations(*journal, o.resume);
@@ -264,10 +301,6 @@ int cmd_race(const std::vector<std::string>& args) {
       race::check_journal_header(header, *journal, o.resume);
       writer = std::make_unique<race::JournalWriter>(o.resume, race::JournalWriter::Mode::kAppend);
     } else {
-      if (std::filesystem::exists(o.journal))
-        throw race::RaceError(fmt::format(
-            "race: journal {} exists (continue it with --resume {}, or remove it)", o.journal,
-            o.journal));
       writer = std::make_unique<race::JournalWriter>(o.journal, race::JournalWriter::Mode::kCreate);
       writer->write(header);
     }
