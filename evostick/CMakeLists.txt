@@ -5,4 +5,4 @@ add_library(automode_evostick
   parallel.cpp
   perceptron.cpp
 )
-target_link_libraries(automode_evostick PUBLIC automode_sim Threads::Threads PRIVATE fmt::fmt)
+target_link_libraries(automode_evostick PUBLIC automode_sim Threads::Threads PRIVATE automode_base fmt::fmt)

@@ -4,11 +4,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
+#include "base/files.hpp"
 #include "sim/error.hpp"
 
 namespace automode::evostick {
@@ -89,16 +89,8 @@ Genome read_genome(const std::string& path) {
 }
 
 void write_genome(const std::string& path, const Genome& genome) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("{}: cannot write genome file", path));
-    out << format_genome(genome);
-    if (!out.flush()) throw Error(fmt::format("{}: cannot write genome file", path));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("{}: cannot write genome file ({})", path, ec.message()));
+  const std::string problem = base::write_file_atomically(path, format_genome(genome));
+  if (!problem.empty()) throw Error(fmt::format("{}: genome file: {}", path, problem));
 }
 
 Genome random_genome(sim::Rng& rng) {

@@ -30,8 +30,9 @@ Genome parse_genome(std::string_view text, std::string_view source);
 // Reads a genome file; throws automode::Error naming the file when it cannot be read or is
 // not a genome (as parse_genome).
 Genome read_genome(const std::string& path);
-// Writes the genome file through a temporary file and a rename, so `path` always holds a
-// whole genome (or nothing). Throws automode::Error when it cannot be written.
+// Writes the genome file as base::write_file_atomically does (a temporary file and a rename, so
+// `path` always holds a whole genome or nothing; through symbolic links; straight to a device,
+// fifo or /dev/stdout). Throws automode::Error when it cannot be written.
 void write_genome(const std::string& path, const Genome& genome);
 
 // 50 weights uniform in [-5, 5), drawn in index order (50 draws of `rng`).

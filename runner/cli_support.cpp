@@ -4,14 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <numeric>
 
 #include <fmt/format.h>
 
-#include "sim/error.hpp"
+#include "base/files.hpp"
 #include "runner/numbers.hpp"
+#include "sim/error.hpp"
 
 namespace automode::runner {
 namespace {
@@ -62,16 +61,8 @@ bool is_bare_number(const std::string& s) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("{}: cannot write file", path));
-    out << content;
-    if (!out.flush()) throw Error(fmt::format("{}: cannot write file", path));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("{}: cannot write file ({})", path, ec.message()));
+  const std::string problem = base::write_file_atomically(path, content);
+  if (!problem.empty()) throw Error(fmt::format("{}: {}", path, problem));
 }
 
 SigintGuard::SigintGuard() {

@@ -24,8 +24,11 @@ double mean_of(const std::vector<double>& scores);
 // True when `s` is one whole number token (irace's BOUND), not an option like "--s0".
 bool is_bare_number(const std::string& s);
 
-// Writes `content` to `path` through a temporary file and a rename, so no half-written file
-// is ever left; throws Error naming the path.
+// Writes `content` to `path` as base::write_file_atomically does (docs/outputs.md): a regular
+// file is replaced through a temporary file and a rename, so no half-written file is ever
+// left; a symbolic link is written through to its target; /dev/stdout, /dev/stderr, a
+// character device or a fifo is written directly; a directory or a block device is refused.
+// Throws Error "PATH: problem".
 void write_file_atomically(const std::string& path, const std::string& content);
 
 // For a long job's lifetime, the first Ctrl-C raises stop_flag() (the job ends cleanly,

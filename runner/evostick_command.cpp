@@ -1,22 +1,25 @@
 #include "runner/evostick_command.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
 #include <thread>
 
+#include "base/files.hpp"
 #include "evostick/evolution.hpp"
 #include "evostick/genome.hpp"
 #include "evostick/irace_parameters.hpp"
@@ -72,6 +75,39 @@ std::int64_t parse_budget(const std::string& text) {
 
 nlohmann::json genome_json(const evostick::Genome& g) { return nlohmann::json(g); }
 
+// `design --log`: one JSON line per generation, each written at once, opened as
+// base::open_output_stream says (a new file, through a symbolic link, or straight to a device,
+// fifo or /dev/stderr). An empty path, a directory or a failed write (/dev/full) is an error
+// naming the file.
+class GenerationLog {
+ public:
+  explicit GenerationLog(const std::string& path) : path_(path) {
+    if (path.empty()) throw Error("--log: empty path");
+    std::string problem;
+    fd_ = base::open_output_stream(path, problem);
+    if (fd_ < 0) throw Error(fmt::format("--log: {}: {}", path, problem));
+  }
+  ~GenerationLog() { ::close(fd_); }
+  GenerationLog(const GenerationLog&) = delete;
+  GenerationLog& operator=(const GenerationLog&) = delete;
+
+  void write(const nlohmann::json& record) {
+    const std::string line = record.dump() + "\n";
+    std::size_t done = 0;
+    while (done < line.size()) {
+      const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0)
+        throw Error(fmt::format("--log: {}: cannot write ({})", path_, std::strerror(errno)));
+      done += static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
 int cmd_design(const Args& args) {
   CLI::App app(
       "Evolves an EvoStick genome for a mission (SPEC section 7): population 100, 20 elites, "
@@ -105,18 +141,12 @@ int cmd_design(const Args& args) {
       parallel_text.empty() ? hardware : parse_count(parallel_text, "--parallel", 4096);
   const sim::Mission mission = sim::load_mission(mission_path);
   const sim::Model model = load_model_or_reference(model_path);
-  {
-    // Fail now, not after the first generation, when --out cannot be written.
-    const std::string probe = out_path + ".tmp";
-    if (!std::ofstream(probe, std::ios::binary | std::ios::trunc))
-      throw Error(fmt::format("--out: {}: cannot write genome file", out_path));
-    std::remove(probe.c_str());
-  }
-  std::optional<std::ofstream> log;
-  if (!log_path.empty()) {
-    log.emplace(log_path, std::ios::binary | std::ios::trunc);
-    if (!*log) throw Error(fmt::format("--log: {}: cannot write file", log_path));
-  }
+  // Fail now, not after the first generation, when --out or --log cannot be written.
+  if (out_path.empty()) throw Error("--out: empty path");
+  if (const std::string problem = base::check_writable(out_path); !problem.empty())
+    throw Error(fmt::format("--out: {}: {}", out_path, problem));
+  std::optional<GenerationLog> log;
+  if (app.count("--log") > 0) log.emplace(log_path);
 
   evostick::EvolutionSettings settings;
   settings.budget = budget;
@@ -164,17 +194,12 @@ int cmd_design(const Args& args) {
                              {"budget", r.budget},
                              {"elapsed_s", t},
                              {"best_genome", genome_json(r.best_genome)}};
-      *log << line.dump() << '\n' << std::flush;
+      log->write(line);
     }
   });
 
   if (outcome.interrupted) {
-    if (log)
-      *log << nlohmann::json(
-                  {{"interrupted", true}, {"generations_done", outcome.generations_done}})
-                  .dump()
-           << '\n'
-           << std::flush;
+    if (log) log->write({{"interrupted", true}, {"generations_done", outcome.generations_done}});
     if (outcome.has_best)
       std::fputs(fmt::format("automode evostick design: interrupted after {} of {} generations; "
                              "the best genome of generation {} (mean {}) is in {}\n",
@@ -201,7 +226,7 @@ int cmd_design(const Args& args) {
                            {"runs", outcome.runs},
                            {"elapsed_s", elapsed()},
                            {"genome", genome_json(outcome.best)}};
-    *log << line.dump() << '\n' << std::flush;
+    log->write(line);
   }
   say(
       fmt::format("post-evaluation: 100 genomes x {} seeds from {}: winner genome {} of "
@@ -307,14 +332,7 @@ int cmd_grammar(const Args& args) {
     std::fputs(text.c_str(), stdout);
     return 0;
   }
-  const std::string tmp = output + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out || !(out << text) || !out.flush())
-      throw Error(fmt::format("{}: cannot write file", output));
-  }
-  if (std::rename(tmp.c_str(), output.c_str()) != 0)
-    throw Error(fmt::format("{}: cannot write file", output));
+  write_file_atomically(output, text);
   return 0;
 }
 

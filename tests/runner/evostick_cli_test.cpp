@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
@@ -252,7 +253,8 @@ TEST(EvostickCli, BadInputsAreOneLineErrors) {
                         "--parallel");
   expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--seed", "1", "--out",
                                 "/nonexistent-dir/g.txt"}),
-                        "--out: /nonexistent-dir/g.txt: cannot write genome file");
+                        "--out: /nonexistent-dir/g.txt: cannot write: the folder /nonexistent-dir "
+                        "does not exist");
   EXPECT_FALSE(std::ifstream(out).good());
 
   const std::vector<std::string> head{"evostick", "target-runner", "1", "1", "1", mission};
@@ -277,6 +279,37 @@ TEST(EvostickCli, BadInputsAreOneLineErrors) {
   expect_one_line_error(
       run_cli(cat({"evostick", "target-runner", "1", "1", "x", mission}, weights)), "SEED");
   for (const std::string& p : {good, short_genome, word, range}) std::remove(p.c_str());
+}
+
+// --out and --log are checked before the first generation (issue 17, classes 5 and 6): each of
+// these used to run the design, silently without a log or failing only after a generation.
+TEST(EvostickCli, DesignOutputPathsAreCheckedBeforeTheFirstGeneration) {
+  const std::string mission = mission_path("aggregation");
+  const std::string dir = temp_path("outputs-dir");
+  std::filesystem::create_directories(dir);
+  const std::string out = temp_path("outputs-genome.txt");
+  const struct {
+    std::vector<std::string> options;
+    std::string expected;
+  } cases[] = {
+      {{"--out", out, "--log", ""}, "--log: empty path"},
+      {{"--out", out, "--log", dir}, "--log: " + dir + ": is a directory, not a file"},
+      {{"--out", out, "--log", dir + "/no/log.jsonl"},
+       "--log: " + dir + "/no/log.jsonl: cannot write: the folder " + dir + "/no does not exist"},
+      {{"--out", ""}, "--out: empty path"},
+      {{"--out", dir}, "--out: " + dir + ": is a directory, not a file"},
+      {{"--out", dir + "/no/genome.txt"},
+       "--out: " + dir + "/no/genome.txt: cannot write: the folder " + dir + "/no does not exist"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args{"evostick", "design", "--mission", mission,
+                                  "--budget", "1100",   "--seed",    "1"};
+    args.insert(args.end(), c.options.begin(), c.options.end());
+    SCOPED_TRACE(::testing::PrintToString(c.options));
+    expect_one_line_error(run_cli(args), c.expected);
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(EvostickCli, DesignWritesTheWinnerAndIsTheSameOnAnyThreadCount) {
