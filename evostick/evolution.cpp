@@ -6,7 +6,7 @@
 #include <numeric>
 #include <utility>
 
-#include "evostick/parallel.hpp"
+#include "base/parallel.hpp"
 #include "sim/error.hpp"
 
 namespace automode::evostick {
@@ -82,10 +82,11 @@ Outcome Evolution::run(const Listener& on_generation) {
   std::vector<double> last_fitness;
   for (int gen = 1; gen <= split_.generations; ++gen) {
     const std::vector<std::uint32_t> seeds = draw_seeds(rng);
-    const bool finished = parallel_for(
-        scores.size(), settings_.threads,
-        [&](std::size_t t) { scores[t] = fitness_(population[t / per], seeds[t % per]); },
-        settings_.stop);
+    const bool finished =
+        base::parallel_for(
+            scores.size(), settings_.threads,
+            [&](std::size_t t) { scores[t] = fitness_(population[t / per], seeds[t % per]); },
+            {.stop = settings_.stop, .on_done = {}}) == scores.size();
     if (!finished) {
       out.interrupted = true;
       return out;
@@ -135,13 +136,14 @@ Outcome Evolution::run(const Listener& on_generation) {
       rng.uniform_int(static_cast<std::uint32_t>((std::uint64_t{1} << 31) - p + 1));
   out.post_first_seed = static_cast<std::uint32_t>((std::uint64_t{1} << 31) + offset);
   std::vector<double> post(pop * p);
-  const bool finished = parallel_for(
-      post.size(), settings_.threads,
-      [&](std::size_t t) {
-        post[t] =
-            fitness_(population[t / p], out.post_first_seed + static_cast<std::uint32_t>(t % p));
-      },
-      settings_.stop);
+  const bool finished =
+      base::parallel_for(
+          post.size(), settings_.threads,
+          [&](std::size_t t) {
+            post[t] = fitness_(population[t / p],
+                               out.post_first_seed + static_cast<std::uint32_t>(t % p));
+          },
+          {.stop = settings_.stop, .on_done = {}}) == post.size();
   if (!finished) {
     out.interrupted = true;
     return out;

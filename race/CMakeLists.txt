@@ -5,7 +5,6 @@ add_library(automode_race
   parameters.cpp
   scenario.cpp
   random.cpp
-  parallel.cpp
   evaluator.cpp
   sampler.cpp
   race.cpp

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "race/parallel.hpp"
+#include "base/parallel.hpp"
 
 namespace automode::race {
 
@@ -11,7 +11,7 @@ CallbackEvaluator::CallbackEvaluator(Function f, int threads)
 
 std::vector<Result> CallbackEvaluator::evaluate(const std::vector<Experiment>& batch) {
   std::vector<Result> results(batch.size());
-  parallel_for(batch.size(), threads_, [&](std::size_t i) { results[i] = f_(batch[i]); });
+  base::parallel_for(batch.size(), threads_, [&](std::size_t i) { results[i] = f_(batch[i]); });
   return results;
 }
 

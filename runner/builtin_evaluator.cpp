@@ -2,12 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <condition_variable>
 #include <cstdlib>
-#include <deque>
-#include <exception>
-#include <thread>
 
+#include "base/parallel.hpp"
 #include "grammar/codec.hpp"
 #include "race/error.hpp"
 #include "runner/evaluate.hpp"
@@ -48,82 +45,16 @@ std::vector<race::Result> BuiltinEvaluator::evaluate(const std::vector<race::Exp
     // The value target-runner prints, read back: the same double either way.
     results[i].cost = std::strtod(format_number(-score).c_str(), nullptr);
   };
-  const auto stopped = [&] { return stop_ != nullptr && stop_->load(); };
   const auto interrupted = [&](std::size_t done) {
     return race::RaceError(fmt::format("interrupted: {} of {} experiments of the step run", done,
                                        batch.size()));
   };
 
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(threads_),
-                                                    batch.size());
-  if (workers <= 1) {
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      if (stopped()) throw interrupted(i);
-      run_one(i);
-      if (on_result) on_result(i, results[i]);
-    }
-    return results;
-  }
-
-  // Workers take indices in order; this thread reports each finished one as it comes.
-  std::mutex m;
-  std::condition_variable cv;
-  std::deque<std::size_t> finished;
-  std::size_t next = 0, running = workers;
-  bool abort = false;
-  std::exception_ptr failure;
-  std::vector<std::thread> pool;
-  pool.reserve(workers);
-  for (std::size_t w = 0; w < workers; ++w) {
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t i = 0;
-        {
-          std::lock_guard lock(m);
-          if (abort || next >= batch.size() || stopped()) break;
-          i = next++;
-        }
-        try {
-          run_one(i);
-        } catch (...) {
-          std::lock_guard lock(m);
-          if (!failure) failure = std::current_exception();
-          abort = true;
-          break;
-        }
-        std::lock_guard lock(m);
-        finished.push_back(i);
-        cv.notify_all();
-      }
-      std::lock_guard lock(m);
-      --running;
-      cv.notify_all();
-    });
-  }
-  std::size_t reported = 0;
-  std::exception_ptr listener_failure;
-  for (;;) {
-    std::unique_lock lock(m);
-    cv.wait(lock, [&] { return !finished.empty() || running == 0; });
-    if (finished.empty() && running == 0) break;
-    const std::size_t i = finished.front();
-    finished.pop_front();
-    lock.unlock();
-    if (on_result && !listener_failure) {
-      try {
-        on_result(i, results[i]);
-      } catch (...) {
-        listener_failure = std::current_exception();
-        std::lock_guard relock(m);
-        abort = true;
-      }
-    }
-    ++reported;
-  }
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (listener_failure) std::rethrow_exception(listener_failure);
-  if (reported < batch.size()) throw interrupted(reported);
+  base::ParallelOptions options;
+  options.stop = stop_;
+  if (on_result) options.on_done = [&](std::size_t i) { on_result(i, results[i]); };
+  const std::size_t done = base::parallel_for(batch.size(), threads_, run_one, options);
+  if (done < batch.size()) throw interrupted(done);
   return results;
 }
 

@@ -20,7 +20,7 @@
 #include "evostick/evolution.hpp"
 #include "evostick/genome.hpp"
 #include "evostick/irace_parameters.hpp"
-#include "evostick/parallel.hpp"
+#include "base/parallel.hpp"
 #include "evostick/perceptron.hpp"
 #include "runner/numbers.hpp"
 #include "sim/mission.hpp"
@@ -447,7 +447,7 @@ TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {
   for (evostick::Genome& g : genomes) g = evostick::random_genome(rng);
   std::vector<double> scores(genomes.size() * 10);
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  evostick::parallel_for(scores.size(), threads, [&](std::size_t t) {
+  base::parallel_for(scores.size(), threads, [&](std::size_t t) {
     scores[t] = sim::run(m, model, evostick::perceptron_factory(genomes[t / 10]),
                          static_cast<std::uint32_t>(t % 10 + 1))
                     .score;
