@@ -21,8 +21,9 @@ for (p in panels) {
   series <- lapply(data, function(d) {
     if (column == "on_spot") d$on_spot_pos + d$on_spot_neg else d[[column]]
   })
-  range_y <- range(unlist(series), na.rm = TRUE, finite = TRUE)
-  if (!all(is.finite(range_y))) range_y <- c(0, 1)
+  values <- unlist(series)
+  values <- values[is.finite(values)]
+  range_y <- if (length(values) > 0) range(values) else c(0, 1)  # a PFSM without stop states
   plot(NULL, xlim = c(0, max(data[[1]]$step)), ylim = range_y, xlab = "control step",
        ylab = "", main = p[[2]])
   for (k in seq_along(data)) lines(data[[k]]$step, series[[k]], col = colours[k], lwd = 1.5)

@@ -104,7 +104,8 @@ Model load_model(const std::string& path) {
     TomlReader t = r.table("planar");
     m.planar_substeps = positive_int(t, "substeps");
     m.planar_iterations = positive_int(t, "iterations");
-    m.planar_tolerance = t.positive("tolerance");
+    m.planar_robot_friction = t.non_negative("robot_friction");
+    m.planar_wall_friction = t.non_negative("wall_friction");
     t.finish();
   }
   {

@@ -71,12 +71,14 @@ struct Model {
   double control_step = 0.0;  // s per tick
   PhysicsEngine physics = PhysicsEngine::kPlanar;
   int planar_substeps = 0;
-  int planar_iterations = 0;         // overlap-resolution passes per substep (at most)
-  double planar_tolerance = 0.0;  // m: overlaps below this end the passes early
+  int planar_iterations = 0;          // sequential-impulse passes per substep
+  double planar_robot_friction = 0.0;  // Coulomb friction of robot-robot contacts
+  double planar_wall_friction = 0.0;   // and of robot-wall contacts
   int bullet_substeps = 0;
   double bullet_margin = 0.0;  // m, collision margin of Bullet shapes
   // Friction and restitution of robot-robot contacts in Bullet; empty: Bullet's product of
-  // the two bodies' values (friction², restitution²). The planar engine has neither.
+  // the two bodies' values (friction², restitution²). The planar engine has its own
+  // friction (planar_*_friction) and no restitution.
   std::optional<double> bullet_robot_friction;
   std::optional<double> bullet_robot_restitution;
   // m/s: contacts approaching slower than this do not bounce (Bullet's solver setting).
@@ -90,8 +92,8 @@ struct Model {
   double restitution = 0.0;
   double wheel_separation = 0.0;
   double max_wheel_speed = 0.0;  // v̄, m/s
-  double max_force = 0.0;         // N, Bullet drive
-  double max_torque = 0.0;        // N m, Bullet drive
+  double max_force = 0.0;         // N, cap of the drive force (both engines)
+  double max_torque = 0.0;        // N m, cap of the drive torque (both engines)
   double wheel_noise = 0.0;      // sd of the multiplicative wheel noise
   // s, first-order lag of the wheels (0: none): per physics substep of dt seconds,
   // v <- v + (v_cmd - v) dt / motor_lag. Non-zero values are >= the substep.

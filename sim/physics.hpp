@@ -22,7 +22,8 @@ class Physics {
   virtual void step(std::span<const Wheels> wheels, std::span<Pose> poses) = 0;
 };
 
-// Our disc-robot kinematics with position-based overlap resolution (the default).
+// Rigid discs as the reference's dynamics2d moves them: capped drive impulses, contacts
+// with friction, sequential impulses (the default; docs/model.md, "Physics").
 std::unique_ptr<Physics> make_planar_physics(const Mission& mission, const Model& model,
                                              int robots);
 // A Bullet rigid-body world.

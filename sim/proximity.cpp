@@ -38,8 +38,10 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
       const double h2 = r2 - across * across;
       if (h2 <= 0.0) continue;
       const double h = std::sqrt(h2);
-      if (along + h <= ring) continue;  // wholly behind the ray's start
-      best[k] = std::min(best[k], std::max(along - h - ring, 0.0));
+      // A ray sees a body only where it enters it (docs/model.md, "Proximity"): not a robot
+      // it starts inside of, nor one wholly behind its start.
+      if (along - h < ring) continue;
+      best[k] = std::min(best[k], along - h - ring);
     }
   }
   for (int wi : walls_) {
@@ -54,14 +56,19 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
         const Vec2& rd = model_.prox_ray_dirs[k];
         const double dn = rd.x() * nx + rd.y() * ny;
         if (dn <= 0.0) continue;
-        best[k] = std::min(best[k], std::max(gap / dn - ring, 0.0));
+        const double t = gap / dn - ring;
+        if (t < 0.0) continue;  // the ray starts inside the wall: it does not see it
+        best[k] = std::min(best[k], t);
       }
       continue;
     }
     for (std::size_t k = 0; k < 8; ++k) {
       const Vec2& rd = model_.prox_ray_dirs[k];
       const Vec2 dir(c * rd.x() - s * rd.y(), s * rd.x() + c * rd.y());
-      const auto t = ray_capsule(p + ring * dir, dir, arena_.walls()[w]);
+      const Wall& wall = arena_.walls()[w];
+      const Vec2 start = p + ring * dir;
+      if (segment_distance(start, wall.a, wall.b) < wall.half_thickness) continue;  // inside
+      const auto t = ray_capsule(start, dir, wall);
       if (t && *t < best[k]) best[k] = *t;
     }
   }

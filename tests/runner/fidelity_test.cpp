@@ -121,7 +121,46 @@ TEST_P(Fidelity, MeanOverSeeds1To50WithinTolerance) {
 INSTANTIATE_TEST_SUITE_P(PeerRuns, Fidelity, ::testing::ValuesIn(peer_runs()),
                          [](const auto& info) { return info.param.id; });
 
-TEST(FidelityPeerRuns, FileHasTheSevenReferencePfsms) { EXPECT_EQ(peer_runs().size(), 7u); }
+TEST(FidelityPeerRuns, FileHasTheReferencePfsmsWithDistinctIds) {
+  const auto rows = peer_runs();
+  EXPECT_GE(rows.size(), 20u);  // the seven of the reference's report and the widened set
+  std::map<std::string, int> ids;
+  for (const PeerRun& r : rows) EXPECT_EQ(++ids[r.id], 1) << r.id;
+}
+
+// The same rule over seeds 1..400 on both sides (tests/data/peer-runs-400.tsv): a pass on 50
+// seeds alone can be luck.
+struct PeerRun400 {
+  std::string id, mission;
+  double mean = 0, sd = 0;
+  int n = 0;
+  std::string pfsm;
+};
+
+std::vector<PeerRun400> peer_runs_400() {
+  std::vector<PeerRun400> rows;
+  for (const auto& f : read_tsv("tests/data/peer-runs-400.tsv"))
+    rows.push_back({f.at(0), f.at(1), std::stod(f.at(2)), std::stod(f.at(3)), std::stoi(f.at(4)),
+                    f.at(5)});
+  return rows;
+}
+
+class Fidelity400 : public ::testing::TestWithParam<PeerRun400> {};
+
+TEST_P(Fidelity400, MeanOverSeeds1To400WithinTolerance) {
+  const PeerRun400& ref = GetParam();
+  const auto v = scores(ref.pfsm, ref.mission, 1, ref.n);
+  const double m = mean(v), s = sd(v), n = ref.n;
+  const double tolerance =
+      3.0 * std::sqrt(ref.sd * ref.sd / n + s * s / n) + 0.05 * std::abs(ref.mean);
+  std::printf("[ fidelity ] %s over seeds 1..%d: ours %.4f ± %.4f, reference %.4f ± %.4f, "
+              "|diff| %.4f, tolerance %.4f\n",
+              ref.id.c_str(), ref.n, m, s, ref.mean, ref.sd, std::abs(m - ref.mean), tolerance);
+  EXPECT_LE(std::abs(m - ref.mean), tolerance) << ref.id;
+}
+
+INSTANTIATE_TEST_SUITE_P(PeerRuns, Fidelity400, ::testing::ValuesIn(peer_runs_400()),
+                         [](const auto& info) { return info.param.id; });
 
 TEST(FidelityBehaviour, AttractionStopAggregatesBetterThanExploration) {
   const auto rows = peer_runs();

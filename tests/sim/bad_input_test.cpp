@@ -113,7 +113,7 @@ const Case kCases[] = {
      "proximity.ray_angles_deg", "array of 8 numbers"},
     {"LossAboveOne", Load::kModel, kModel, "loss = 0.85", "loss = 1.5", "range_and_bearing.loss",
      "must be in [0, 1]"},
-    {"ZeroSubsteps", Load::kModel, kModel, "substeps = 1 ", "substeps = 0 ", "planar.substeps",
+    {"ZeroSubsteps", Load::kModel, kModel, "substeps = 10 ", "substeps = 0 ", "planar.substeps",
      "[1, 1000]"},
     {"RingInsideTheBody", Load::kModel, kModel, "ring_radius = 0.036", "ring_radius = 0.03",
      "proximity.ring_radius", "body.radius"},

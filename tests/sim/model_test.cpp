@@ -35,8 +35,12 @@ TEST(Model, ReferenceBodyAndTiming) {
   EXPECT_EQ(m.bullet_substeps, 10);
   // Bullet's default margin (0.04 m) would exceed the e-puck radius.
   EXPECT_LT(m.bullet_margin, 0.1 * m.radius);
-  EXPECT_GE(m.planar_substeps, 1);
-  EXPECT_LE(m.planar_substeps, 2);
+  // The planar engine steps and solves as the reference's dynamics2d: 10 substeps of
+  // 0.01 s, 10 solver passes, friction 0.7 x 0.7 between robots and 0.7 x 0.1 with walls.
+  EXPECT_EQ(m.planar_substeps, 10);
+  EXPECT_EQ(m.planar_iterations, 10);
+  EXPECT_DOUBLE_EQ(m.planar_robot_friction, 0.49);
+  EXPECT_DOUBLE_EQ(m.planar_wall_friction, 0.07);
   // No tunnelling: one substep moves less than the radius.
   EXPECT_LT(m.max_wheel_speed * m.control_step / m.planar_substeps, m.radius);
 }

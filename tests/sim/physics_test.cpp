@@ -17,7 +17,10 @@ namespace {
 
 using testing::Scene;
 
-constexpr double kMaxOverlap = 0.002;  // m, robot-robot and robot-wall
+// m, robot-robot and robot-wall. Neither engine corrects positions fully: the planar one,
+// as the reference's dynamics2d, only stops approach, so a contact keeps the overlap of
+// the substep it began in (the reference's runs leave up to 2.1 mm, docs/fidelity.md).
+constexpr double kMaxOverlap = 0.003;
 
 class Motion : public ::testing::TestWithParam<PhysicsEngine> {
  protected:
@@ -61,9 +64,10 @@ TEST_P(Motion, OppositeWheelsRotateOnTheSpot) {
       total += turned(before, s->poses()[0]);
       before = s->poses()[0];
     }
-    // (v_r - v_l) / 0.053 rad/s for 1 s.
+    // (v_r - v_l) / 0.053 rad/s for 1 s (the planar engine: for 99 of its 100 substeps,
+    // since a substep moves with the velocity the last one solved).
     const double expected = 2 * v / 0.053;
-    EXPECT_NEAR(total, expected, 0.01 * std::abs(expected)) << "v " << v;
+    EXPECT_NEAR(total, expected, 0.015 * std::abs(expected)) << "v " << v;
     EXPECT_NEAR(s->poses()[0].x, 0.1, 1e-3) << "v " << v;
     EXPECT_NEAR(s->poses()[0].y, 0.2, 1e-3) << "v " << v;
   }
@@ -102,7 +106,9 @@ TEST_P(Motion, CommandedSpeedActsOneTickLater) {
     EXPECT_GT(moved, 0.008);  // the drive force accelerates over a few substeps
     EXPECT_LE(moved, 0.012 + 1e-9);
   } else {
-    EXPECT_NEAR(moved, 0.012, 1e-12);
+    // 1.5 N on 0.4 kg: 0.0375 m/s more per 0.01-s substep, each substep moving with the
+    // velocity the last one reached: 0 + 0.0375 + 0.075 + 0.1125 + 6 x 0.12, times 0.01 s.
+    EXPECT_NEAR(moved, 0.00945, 1e-12);
   }
 }
 
@@ -214,8 +220,10 @@ INSTANTIATE_TEST_SUITE_P(Engines, Motion,
                          engine_name);
 
 TEST(PlanarMotion, DrivingRobotPushesAStoppedOne) {
-  // Equal masses: half of each overlap each. (Not on Bullet, where the stopped robot's
-  // drive holds it with the same capped force the pusher has.)
+  // As dynamics2d: the contact is inelastic between equal masses, so both go on at half the
+  // pusher's speed, the pusher's drive pushing with its capped force and the stopped
+  // robot's holding back with the same cap. (Not on Bullet, whose solver lets the stopped
+  // robot's drive hold it.)
   const Model m = testing::reference_model();
   Scene s(testing::mission("aggregation"), m, {{-0.2, 0.0, 0.0}, {0.0, 0.0, 0.0}});
   for (int t = 0; t < 50; ++t) {
@@ -232,13 +240,6 @@ TEST(PlanarMotion, DrivingRobotPushesAStoppedOne) {
   EXPECT_NEAR(s->poses()[1].x - s->poses()[0].x, 2 * m.radius, kMaxOverlap);
 }
 
-// The wheel speeds a planar tick from heading 0 acted with, recovered from the motion.
-Wheels recovered(const Model& m, const Pose& p) {
-  const double v = p.x / m.control_step;
-  const double w = p.theta / m.control_step;
-  return {v - 0.5 * w * m.wheel_separation, v + 0.5 * w * m.wheel_separation};
-}
-
 TEST(WheelNoise, MultiplicativeNormalFivePercentPerWheel) {
   const Model m = testing::reference_model();
   Noise noise = testing::quiet();
@@ -249,10 +250,8 @@ TEST(WheelNoise, MultiplicativeNormalFivePercentPerWheel) {
   std::vector<double> left, right;
   double sum_lr = 0.0;
   for (int t = 0; t < n; ++t) {
-    s->set_poses({{0.0, 0.0, 0.0}});
     s->command(0, {v, v});
-    s->physics_step();
-    const Wheels w = recovered(m, s->poses()[0]);
+    const Wheels w = s->wheels(0);
     left.push_back(w.left / v - 1);
     right.push_back(w.right / v - 1);
     sum_lr += left.back() * right.back();
@@ -278,16 +277,14 @@ TEST(WheelNoise, OffMeansExactSpeeds) {
   // Switched off in the world...
   Scene quiet(testing::mission("aggregation"), m, {{0.0, 0.0, 0.0}});
   quiet->command(0, {0.1, 0.05});
-  quiet->physics_step();
-  EXPECT_NEAR(recovered(m, quiet->poses()[0]).left, 0.1, 1e-12);
-  EXPECT_NEAR(recovered(m, quiet->poses()[0]).right, 0.05, 1e-12);
+  EXPECT_EQ(quiet->wheels(0).left, 0.1);
+  EXPECT_EQ(quiet->wheels(0).right, 0.05);
   // ... or in the model.
   m.wheel_noise = 0.0;
   Scene noiseless(testing::mission("aggregation"), m, {{0.0, 0.0, 0.0}}, Noise{});
   noiseless->command(0, {0.1, 0.05});
-  noiseless->physics_step();
-  EXPECT_NEAR(recovered(m, noiseless->poses()[0]).left, 0.1, 1e-12);
-  EXPECT_NEAR(recovered(m, noiseless->poses()[0]).right, 0.05, 1e-12);
+  EXPECT_EQ(noiseless->wheels(0).left, 0.1);
+  EXPECT_EQ(noiseless->wheels(0).right, 0.05);
 }
 
 }  // namespace

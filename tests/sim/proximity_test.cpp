@@ -124,10 +124,50 @@ TEST(Proximity, NothingWithinRangeReadsZero) {
   for (double v : alone.sense(0).proximity) EXPECT_EQ(v, 0.0);
 }
 
-TEST(Proximity, TouchingRobotReadsOne) {
+TEST(Proximity, RobotAtTheRingReadsOne) {
   const Model model = testing::reference_model();
-  Scene s(testing::mission("aggregation"), model, robot_ahead(model, 3, -0.001));
+  Scene s(testing::mission("aggregation"), model, robot_ahead(model, 3, 0.0));
   EXPECT_EQ(s.sense(0).proximity[3], 1.0);
+}
+
+// The reference's ray test reports where a ray enters a body, never a body the ray starts
+// inside: a robot overlapping the ring point of a ray is invisible to that ray. (Its
+// physics leaves touching robots overlapping by up to about 2 mm, docs/model.md.)
+TEST(Proximity, RayStartingInsideARobotDoesNotSeeIt) {
+  const Model model = testing::reference_model();
+  struct Case {
+    double gap;  // m, robot 1's surface beyond the ring along ray 3 (negative: overlapping)
+    double expected;
+  };
+  for (const Case& c : {Case{-0.0001, 0.0}, Case{-0.001, 0.0}, Case{-0.005, 0.0},
+                        Case{-0.02, 0.0}, Case{0.0, 1.0}, Case{0.0005, response(0.0005)},
+                        Case{0.01, response(0.01)}}) {
+    Scene s(testing::mission("aggregation"), model, robot_ahead(model, 3, c.gap));
+    EXPECT_NEAR(s.sense(0).proximity[3], c.expected, 1e-12) << "gap " << c.gap;
+  }
+  // Robots touching face to face: ray 0 (at 11.25 degrees) starts just outside the other
+  // robot, so it reads almost 1, although a ray straight ahead would start inside it.
+  Scene touching(testing::mission("aggregation"), model,
+                 {{0.0, 0.0, 0.0}, {2 * model.radius, 0.0, kPi}});
+  EXPECT_GT(touching.sense(0).proximity[0], 0.95);
+}
+
+TEST(Proximity, RayStartingInsideAWallDoesNotSeeIt) {
+  const Model model = testing::reference_model();
+  // The +x arena wall's inner face at x = 1.226: robot 0 faces it with ray 0 along +x.
+  const Mission mission = testing::mission("aggregation");
+  const double face = mission.arena_apothem() - mission.wall_thickness / 2;
+  for (double gap : {-0.002, -0.0005, 0.0, 0.01}) {
+    const double x = face - model.prox_ring_radius - gap;
+    Scene s(mission, model, {{x, 0.0, -model.prox_ray_angles[0]}});
+    const double expected = gap < 0.0 ? 0.0 : response(gap);
+    EXPECT_NEAR(s.sense(0).proximity[0], expected, 1e-9) << "gap " << gap;
+  }
+  // An obstacle wall the ray starts inside of.
+  Scene inside(wall_ahead(model, -0.002), model, {sensing_robot(model, 0)});
+  EXPECT_EQ(inside.sense(0).proximity[0], 0.0);
+  Scene outside(wall_ahead(model, 0.01), model, {sensing_robot(model, 0)});
+  EXPECT_NEAR(outside.sense(0).proximity[0], response(0.01), 1e-9);
 }
 
 TEST(ProximityNoise, UniformHalfWidthFiveHundredths) {
@@ -162,8 +202,8 @@ TEST(ProximityNoise, ClampedToZeroAndOne) {
   const Model model = testing::reference_model();
   Noise noise = testing::quiet();
   noise.proximity = true;
-  // Ray 0 touches robot 1 (clean reading 1); every other ray sees nothing (clean 0).
-  Scene s(testing::mission("aggregation"), model, robot_ahead(model, 0, -0.001), noise, 8);
+  // Robot 1 at ray 0's ring point (clean reading 1); every other ray sees nothing (clean 0).
+  Scene s(testing::mission("aggregation"), model, robot_ahead(model, 0, 0.0), noise, 8);
   const int n = 4000;
   int ones = 0, zeros = 0;
   for (int t = 0; t < n; ++t) {

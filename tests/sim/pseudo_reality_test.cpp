@@ -181,17 +181,19 @@ RunResult probe_run(const char* mission_name, const Model& model, std::uint32_t 
 }
 
 // Hashes of the whole traces of reference runs, recorded before the pseudo-reality features
-// existed (commit 3bb186a) and re-recorded once when the noise became counter-based and the
-// simulator was sped up (docs/model.md, "Noise"): the features cost the reference nothing.
+// existed (commit 3bb186a), re-recorded when the noise became counter-based and the
+// simulator was sped up (docs/model.md, "Noise") and when the planar engine became
+// dynamics2d's impulse solver and proximity rays stopped seeing bodies they start inside
+// (docs/fidelity.md): the features cost the reference nothing.
 // If a deliberate change of the reference simulation alters them, re-record them (and say
 // so in the commit).
 TEST(DisabledFeatures, ReferenceRunsAreThoseOfTheSimulatorBeforeTheFeatures) {
   const Model planar = testing::reference_model();
   const Model bullet = testing::with_engine(planar, PhysicsEngine::kBullet);
-  EXPECT_EQ(trace_hash(probe_run("aggregation", planar, 42)), 0x54bdf664f30208b3ull);
-  EXPECT_EQ(trace_hash(probe_run("foraging", planar, 42)), 0x0cb9fd9798f4e42dull);
-  EXPECT_EQ(trace_hash(probe_run("aggregation", bullet, 42)), 0xf8e403cd1bf935d6ull);
-  EXPECT_EQ(trace_hash(probe_run("foraging", bullet, 42)), 0x1fdcaf89a2b556b3ull);
+  EXPECT_EQ(trace_hash(probe_run("aggregation", planar, 42)), 0x6cac8eb2c3315aa0ull);
+  EXPECT_EQ(trace_hash(probe_run("foraging", planar, 42)), 0x7d3aba6bc0f11475ull);
+  EXPECT_EQ(trace_hash(probe_run("aggregation", bullet, 42)), 0x8136086fefb77b13ull);
+  EXPECT_EQ(trace_hash(probe_run("foraging", bullet, 42)), 0x837e95603f05b4adull);
 }
 
 namespace fs = std::filesystem;
@@ -370,17 +372,20 @@ TEST(MotorLag, PlanarStepResponse) {
     const double before = s->poses()[0].x;
     s->physics_step();
     r->physics_step();
+    // A substep moves with the velocity the last one reached; the lagged target rises by
+    // at most 1.2 mm/s per substep, well within the drive's cap, so the body follows it.
     for (int k = 0; k < 10; ++k) {
-      v += (0.12 - v) * (dt / tau);
       x += v * dt;
+      v += (0.12 - v) * (dt / tau);
     }
     EXPECT_NEAR(s->poses()[0].x, x, 1e-12) << "tick " << t;
     EXPECT_NEAR(s->poses()[0].y, 0.0, 1e-15);
     const double moved = s->poses()[0].x - before;
     if (t == 0) {
-      // sum_k 0.12 (1 - 0.9^k) dt, k = 1..10: 0.4138 of the lag-free 0.012 m.
-      EXPECT_NEAR(moved / 0.012, 1.0 - 0.9 * (1.0 - std::pow(0.9, 10)) / (0.1 * 10), 1e-9);
-      EXPECT_NEAR(r->poses()[0].x + 0.5, 0.012, 1e-12);  // no lag: the full speed at once
+      // sum_k 0.12 (1 - 0.9^k) dt, k = 0..9: 0.3487 of the lag-free 0.012 m.
+      EXPECT_NEAR(moved / 0.012, 1.0 - (1.0 - std::pow(0.9, 10)) / (0.1 * 10), 1e-9);
+      // No lag: the drive's capped force, 0.0375 m/s more per substep.
+      EXPECT_NEAR(r->poses()[0].x + 0.5, 0.00945, 1e-12);
     }
     if (t == 29) {
       EXPECT_NEAR(moved, 0.012, 1e-9);
@@ -390,7 +395,7 @@ TEST(MotorLag, PlanarStepResponse) {
   const double at = s->poses()[0].x;
   s->command(0, {0.0, 0.0});
   s->physics_step();
-  EXPECT_NEAR(s->poses()[0].x - at, 0.012 * 0.9 * (1.0 - std::pow(0.9, 10)), 1e-9);
+  EXPECT_NEAR(s->poses()[0].x - at, 0.012 * (1.0 - std::pow(0.9, 10)), 1e-9);
 }
 
 TEST(MotorLag, BulletFollowsTheLaggedSpeed) {
@@ -412,8 +417,9 @@ TEST(MotorLag, BulletFollowsTheLaggedSpeed) {
     ref_moves.push_back(r->poses()[0].x - xr);
   }
   // First tick: the lagged target rises by at most 1.2 mm/s per substep, within the drive's
-  // force cap, so the body follows it as the planar engine does (0.4138 of 0.012 m); the
-  // reference needs about three capped substeps to reach v̄.
+  // force cap, so the body follows it (0.4138 of 0.012 m, Bullet moving each substep with
+  // the velocity it reaches in it); the reference needs about three capped substeps to
+  // reach v̄.
   EXPECT_NEAR(lag_moves[0], 0.012 * (1.0 - 0.9 * (1.0 - std::pow(0.9, 10))), 2e-4);
   EXPECT_LT(lag_moves[0], 0.5 * ref_moves[0]);
   EXPECT_LT(lag_moves[1], ref_moves[1]);
@@ -423,9 +429,9 @@ TEST(MotorLag, BulletFollowsTheLaggedSpeed) {
 
 TEST(MotorLag, ShorterThanASubstepIsRejected) {
   TempDir dir("motor_lag");
-  // Planar: 1 substep of 0.1 s.
+  // Planar: 10 substeps of 0.01 s.
   const std::string path = dir.write(
-      "lag.toml", "inherit = \"" + reference_model_path() + "\"\n[wheels]\nmotor_lag = 0.05\n");
+      "lag.toml", "inherit = \"" + reference_model_path() + "\"\n[wheels]\nmotor_lag = 0.005\n");
   try {
     load_model(path);
     FAIL() << "no error";
