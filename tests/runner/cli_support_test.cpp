@@ -1,8 +1,10 @@
 // write_file_atomically (runner/cli_support.cpp) through the binary: `automode grammar
-// --output`, `automode run --trace`, `automode evostick grammar --output` and `race --summary`
-// write through symbolic links, straight to /dev/stdout, devices and fifos, and refuse
-// directories, with one line naming the path (issue 17, class 6: as root, the old writer
-// renamed a regular file over /dev/stdout). Devices are our own nodes in a temporary folder.
+// --output`, `automode run --trace` and `automode evostick grammar --output` write through
+// symbolic links, straight to the process's stdout, devices and fifos, and refuse directories,
+// with one line naming the path (issue 17, class 6: as root, the old writer renamed a regular
+// file over /dev/stdout). Nothing under /dev is ever given to the binary, so that a binary with
+// the old writer cannot damage the machine: stdout is reached through a link of our own to
+// /proc/self/fd/1 (which is what /dev/stdout is), devices are our own nodes (mknod).
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -47,6 +49,12 @@ class CliOutputs : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string at(const std::string& name) const { return dir_ + "/" + name; }
+  // A link of our own to this process's stdout, as /dev/stdout is.
+  std::string stdout_link() const {
+    const std::string link = at("stdout");
+    if (!fs::is_symlink(link)) fs::create_symlink("/proc/self/fd/1", link);
+    return link;
+  }
   std::string dir_, grammar_;
 };
 
@@ -69,20 +77,21 @@ TEST_F(CliOutputs, GrammarOutputGoesThroughLinksAndDevicesNeverOverThem) {
          EXPECT_TRUE(fs::is_symlink(t.at("link.txt")));
          EXPECT_EQ(read_all(t.at("target.txt")), t.grammar_);
        }},
-      {"a link to /dev/stdout: printed",
-       [](CliOutputs& t) {
-         fs::create_symlink("/dev/stdout", t.at("stdout"));
-         return t.at("stdout");
-       },
+      {"a link to stdout (as /dev/stdout): printed", [](CliOutputs& t) { return t.stdout_link(); },
        "",
        [](CliOutputs& t, const CliResult& r) {
          EXPECT_EQ(r.out, t.grammar_);
          EXPECT_TRUE(fs::is_symlink(t.at("stdout")));
        }},
-      {"/dev/stdout: printed", [](CliOutputs&) { return std::string("/dev/stdout"); }, "",
+      {"a link to a link to stdout",
+       [](CliOutputs& t) {
+         fs::create_symlink(t.stdout_link(), t.at("outer"));
+         return t.at("outer");
+       },
+       "",
        [](CliOutputs& t, const CliResult& r) {
          EXPECT_EQ(r.out, t.grammar_);
-         EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+         EXPECT_TRUE(fs::is_symlink(t.at("outer")));
        }},
       {"a character device of our own (as /dev/null): written to, still a device",
        [](CliOutputs& t) {
@@ -138,14 +147,14 @@ TEST_F(CliOutputs, GrammarOutputToAFifoReachesItsReader) {
   EXPECT_TRUE(S_ISFIFO(mode_of(at("fifo"))));
 }
 
-TEST_F(CliOutputs, TraceToDevStdoutIsPrintedBeforeTheScore) {
+TEST_F(CliOutputs, TraceToStdoutIsPrintedBeforeTheScore) {
   const CliResult r =
       run_cli({"run", "--quiet", "--mission", mission_path("aggregation"), "--seed", "1", "--trace",
-               "/dev/stdout", "--fsm-config", "--nstates", "1", "--s0", "0", "--rwm0", "50"});
+               stdout_link(), "--fsm-config", "--nstates", "1", "--s0", "0", "--rwm0", "50"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("step,robot,x,y,theta\n", 0), 0u);
   EXPECT_EQ(line_count(r.out), 1 + 2501 * 20 + 1);  // the trace, then the score
-  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+  EXPECT_TRUE(fs::is_symlink(stdout_link()));
 }
 
 TEST_F(CliOutputs, EvostickGrammarOutputFollowsTheSameRules) {
@@ -155,7 +164,7 @@ TEST_F(CliOutputs, EvostickGrammarOutputFollowsTheSameRules) {
   EXPECT_EQ(linked.status, 0) << linked.err;
   EXPECT_TRUE(fs::is_symlink(at("link.txt")));
   EXPECT_EQ(read_all(at("target.txt")), run_cli({"evostick", "grammar"}).out);
-  const CliResult printed = run_cli({"evostick", "grammar", "--output", "/dev/stdout"});
+  const CliResult printed = run_cli({"evostick", "grammar", "--output", stdout_link()});
   EXPECT_EQ(printed.out, run_cli({"evostick", "grammar"}).out);
   const CliResult dir = run_cli({"evostick", "grammar", "--output", dir_});
   EXPECT_EQ(dir.status, 1);

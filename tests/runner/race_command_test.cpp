@@ -220,15 +220,18 @@ TEST_F(RaceJournal, ResumeRefusesATamperedJournalNamingTheLine) {
   }
 }
 
-TEST_F(RaceJournal, SummaryToDevStdoutFollowsTheBestConfigurations) {
-  const CliResult r = run_cli(synthetic_race({"--summary", "/dev/stdout"}));
+// Through a link of our own to /proc/self/fd/1 (what /dev/stdout is): nothing under /dev is
+// given to the binary, so that one with the old writer could not replace /dev/stdout.
+TEST_F(RaceJournal, SummaryToStdoutFollowsTheBestConfigurations) {
+  fs::create_symlink("/proc/self/fd/1", at("stdout"));
+  const CliResult r = run_cli(synthetic_race({"--summary", at("stdout")}));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::size_t best = r.out.find("# Best configurations as commandlines");
   const std::size_t summary = r.out.find("\"stop_reason\"");
   ASSERT_NE(best, std::string::npos) << r.out;
   ASSERT_NE(summary, std::string::npos) << r.out;
   EXPECT_LT(best, summary);
-  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+  EXPECT_TRUE(fs::is_symlink(at("stdout")));
 }
 
 }  // namespace
