@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "grammar/codec.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/scenes.hpp"
 
@@ -34,25 +36,21 @@ std::vector<Row> rows() {
 }
 
 TEST(Regression, FileCoversEveryModuleOnBothMissions) {
+  // Read from the parsed PFSMs (a text search would match "x0 1 " inside "--n0x0 1 ...").
   const auto all = rows();
   ASSERT_GE(all.size(), 20u);
   for (const char* mission : {"aggregation", "foraging"}) {
-    for (int b = 0; b < 6; ++b) {
-      bool found = false;
-      for (const Row& r : all)
-        found = found || (r.mission == mission &&
-                          (" " + r.pfsm + " ").find("--s0 " + std::to_string(b) + " ") !=
-                              std::string::npos) ||
-                (r.mission == mission && r.pfsm.find("--s1 " + std::to_string(b) + " ") !=
-                                             std::string::npos);
-      EXPECT_TRUE(found) << "behaviour " << b << " on " << mission;
+    std::set<int> behaviours, conditions;
+    for (const Row& r : all) {
+      if (r.mission != mission) continue;
+      for (const fsm::State& state : grammar::parse(std::string_view(r.pfsm)).states) {
+        behaviours.insert(state.behaviour.id);
+        for (const fsm::Transition& t : state.transitions) conditions.insert(t.condition.id);
+      }
     }
-    for (int c = 0; c < 6; ++c) {
-      bool found = false;
-      for (const Row& r : all)
-        found = found || (r.mission == mission &&
-                          r.pfsm.find("x0 " + std::to_string(c) + " ") != std::string::npos);
-      EXPECT_TRUE(found) << "condition " << c << " on " << mission;
+    for (int id = 0; id < 6; ++id) {
+      EXPECT_TRUE(behaviours.count(id)) << "behaviour " << id << " on " << mission;
+      EXPECT_TRUE(conditions.count(id)) << "condition " << id << " on " << mission;
     }
   }
 }
