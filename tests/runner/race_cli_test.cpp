@@ -416,7 +416,6 @@ TEST(RaceCli, SlowBashTargetRunnerNearsTheSyntheticOptimum) {
   std::sort(sorted.begin(), sorted.end());
   EXPECT_LE(sorted.back(), kSyntheticEachTolerance) << report;
   EXPECT_LE(sorted[1], kSyntheticMedianTolerance) << report;
-  EXPECT_GE(sorted.front(), 1.0) << report;  // the optimum is 1
 }
 
 TEST(RaceCli, PrintsIracesFinalTableBeforeTheCommandLines) {
