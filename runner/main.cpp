@@ -111,6 +111,8 @@ int cmd_run(const Args& all) {
   app.footer("Example: automode run --mission irace_scenarios/missions/aggregation.toml "
              "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50");
   if (!parse_cli(app, args)) return 0;
+  if (app.count("--trace") > 0 && trace_path.empty()) throw Error("run: --trace: empty path");
+  if (app.count("--probes") > 0 && probes_path.empty()) throw Error("run: --probes: empty path");
   if (std::find(all.begin(), all.end(), "--fsm-config") == all.end())
     throw Error("run: missing --fsm-config followed by the PFSM");
   if (tokens.empty()) throw Error("run: no PFSM after --fsm-config");

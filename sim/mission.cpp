@@ -83,13 +83,81 @@ Shape shape(TomlReader& r) {
       const auto* pt = el.as_array();
       if (pt == nullptr || pt->size() != 2 || !(*pt)[0].is_number() || !(*pt)[1].is_number())
         r.fail("points", "must be an array of [x, y] points");
-      poly.vertices.emplace_back((*pt)[0].value<double>().value(), (*pt)[1].value<double>().value());
+      const double x = (*pt)[0].value<double>().value(), y = (*pt)[1].value<double>().value();
+      if (!std::isfinite(x) || !std::isfinite(y))
+        r.fail("points", "every coordinate must be a finite number");
+      poly.vertices.emplace_back(x, y);
     }
     if (poly.vertices.size() < 3) r.fail("points", "a polygon needs at least 3 points");
     return poly;
   }
   r.fail("shape", "must be \"circle\", \"half-plane\" or \"polygon\", got \"" + kind + "\"");
 }
+
+// The arena's interior: the regular polygon inside the walls' inner faces.
+struct Interior {
+  std::vector<Vec2> normals;  // outward, one per wall
+  std::vector<Vec2> vertices;
+  double face = 0.0;          // distance of every inner face from the centre
+  bool contains(const Vec2& p) const {
+    for (const Vec2& n : normals)
+      if (p.dot(n) >= face) return false;
+    return true;
+  }
+};
+
+Interior interior_of(const Mission& m) {
+  Interior in;
+  in.face = m.arena_apothem() - m.wall_thickness / 2.0;
+  const double circum = in.face / std::cos(kPi / m.arena_sides);
+  for (int k = 0; k < m.arena_sides; ++k) {
+    in.normals.push_back(unit(k * 2.0 * kPi / m.arena_sides));
+    in.vertices.push_back(circum * unit((k + 0.5) * 2.0 * kPi / m.arena_sides));
+  }
+  return in;
+}
+
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+bool overlaps(const Interior& in, const Shape& shape) {
+  if (const auto* c = std::get_if<Circle>(&shape)) {
+    // Convex polygon and disc: apart iff some face separates them, or (near a corner) the
+    // nearest vertex is farther than the radius while the centre lies outside.
+    if (in.contains(c->centre)) return true;
+    for (const Vec2& n : in.normals)
+      if (c->centre.dot(n) - in.face >= c->radius) return false;
+    for (std::size_t k = 0; k < in.vertices.size(); ++k) {
+      const Vec2& a = in.vertices[k];
+      const Vec2& b = in.vertices[(k + 1) % in.vertices.size()];
+      if (segment_distance(c->centre, a, b) < c->radius) return true;
+    }
+    return false;
+  }
+  if (const auto* h = std::get_if<HalfPlane>(&shape)) {
+    for (const Vec2& v : in.vertices)
+      if ((v - h->point).dot(h->normal) > 0.0) return true;
+    return false;
+  }
+  const auto& poly = std::get<Polygon>(shape);
+  for (const Vec2& v : poly.vertices)
+    if (in.contains(v)) return true;
+  for (const Vec2& v : in.vertices)
+    if (poly.contains(v)) return true;
+  for (std::size_t i = 0; i < poly.vertices.size(); ++i) {
+    const Vec2& a = poly.vertices[i];
+    const Vec2& b = poly.vertices[(i + 1) % poly.vertices.size()];
+    for (std::size_t k = 0; k < in.vertices.size(); ++k)
+      if (segments_cross(a, b, in.vertices[k], in.vertices[(k + 1) % in.vertices.size()]))
+        return true;
+  }
+  return false;
+}
+
+constexpr double kMaxLightIntensity = 1000.0;
 
 }  // namespace
 
@@ -128,8 +196,10 @@ Mission load_mission(const std::string& path) {
   {
     TomlReader f = r.table("floor");
     m.floor_grey = grey(f, "colour");
+    const Interior in = interior_of(m);
     for (TomlReader& p : f.tables("patches")) {
       FloorPatch patch{shape(p), grey(p, "colour")};
+      if (!overlaps(in, patch.shape)) p.fail("shape", "lies wholly outside the arena");
       p.finish();
       m.patches.push_back(std::move(patch));
     }
@@ -138,6 +208,8 @@ Mission load_mission(const std::string& path) {
   for (TomlReader& l : r.tables("lights")) {
     const auto pos = l.fixed<3>("position");
     Light light{Eigen::Vector3d(pos[0], pos[1], pos[2]), l.non_negative("intensity")};
+    if (light.intensity > kMaxLightIntensity)
+      l.fail("intensity", "must be at most 1000 (the reference's lights are 0 to 5)");
     l.finish();
     m.lights.push_back(light);
   }
@@ -150,6 +222,9 @@ Mission load_mission(const std::string& path) {
     const std::string kind = pl.string("shape");
     if (kind != "disc") pl.fail("shape", "must be \"disc\", got \"" + kind + "\"");
     m.placement_radius = pl.positive("radius");
+    if (m.placement_radius > m.arena_apothem())
+      pl.fail("radius", "must be at most the arena's apothem (" +
+                            std::to_string(m.arena_apothem()) + " m)");
     const long long tries = pl.integer("tries");
     if (tries < 1 || tries > 1000000000) pl.fail("tries", "must be an integer in [1, 1e9]");
     m.placement_tries = static_cast<int>(tries);
@@ -162,21 +237,27 @@ Mission load_mission(const std::string& path) {
     const std::string kind = o.string("kind");
     if (kind == "aggregation") {
       AggregationObjective agg;
+      const Interior in = interior_of(m);
       for (TomlReader& s : o.tables("spots")) {
         agg.spots.push_back(circle(s));
+        if (!overlaps(in, agg.spots.back())) s.fail("centre", "the spot lies wholly outside the arena");
         s.finish();
       }
       if (agg.spots.empty()) o.fail("spots", "aggregation needs at least one spot");
       m.objective = agg;
     } else if (kind == "foraging") {
       ForagingObjective fo;
+      const Interior in = interior_of(m);
       for (TomlReader& s : o.tables("sources")) {
         fo.sources.push_back(circle(s));
+        if (!overlaps(in, fo.sources.back()))
+          s.fail("centre", "the source lies wholly outside the arena");
         s.finish();
       }
       if (fo.sources.empty()) o.fail("sources", "foraging needs at least one source");
       TomlReader n = o.table("nest");
       fo.nest = half_plane(n);
+      if (!overlaps(in, fo.nest)) n.fail("point", "the nest lies wholly outside the arena");
       n.finish();
       m.objective = fo;
     } else {

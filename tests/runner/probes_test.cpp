@@ -125,6 +125,16 @@ TEST(Probes, CommandLineWritesTheFileAndRefusesSeveralRuns) {
   const auto bad = testing::run_cli(many);
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("--probes: needs a single run"), std::string::npos) << bad.err;
+  // An empty path is an error, not a run without the file (the same for --trace).
+  for (const char* option : {"--probes", "--trace"}) {
+    std::vector<std::string> empty = args;
+    empty[5] = option;
+    empty[6] = "";
+    const auto e = testing::run_cli(empty);
+    EXPECT_EQ(e.status, 1) << option;
+    EXPECT_EQ(e.err, std::string("automode: run: ") + option + ": empty path\n") << e.err;
+    EXPECT_EQ(e.out, "") << option;
+  }
   std::filesystem::remove_all(dir);
 }
 
