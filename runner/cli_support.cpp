@@ -13,14 +13,6 @@
 #include "sim/error.hpp"
 
 namespace automode::runner {
-namespace {
-
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_sigint(int) { g_stop.store(true); }
-
-}  // namespace
 
 bool parse_cli(CLI::App& app, std::vector<std::string> args) {
   std::reverse(args.begin(), args.end());
@@ -64,20 +56,5 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   const std::string problem = base::write_file_atomically(path, content);
   if (!problem.empty()) throw Error(fmt::format("{}: {}", path, problem));
 }
-
-SigintGuard::SigintGuard() {
-  g_stop.store(false);
-  struct sigaction sa {};
-  sa.sa_handler = on_sigint;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  installed_ = ::sigaction(SIGINT, &sa, &old_) == 0;
-}
-
-SigintGuard::~SigintGuard() {
-  if (installed_) ::sigaction(SIGINT, &old_, nullptr);
-}
-
-std::atomic<bool>& SigintGuard::stop_flag() { return g_stop; }
 
 }  // namespace automode::runner

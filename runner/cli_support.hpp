@@ -1,8 +1,7 @@
 #pragma once
 // What the subcommands of `automode` share: option parsing, the `--runs` summary line, the
-// target-runner's BOUND test, atomic file writes and the Ctrl-C handling of long jobs.
-#include <atomic>
-#include <csignal>
+// target-runner's BOUND test and atomic file writes (the signals that stop long jobs:
+// runner/stop_signals.hpp).
 #include <string>
 #include <vector>
 
@@ -30,21 +29,5 @@ bool is_bare_number(const std::string& s);
 // character device or a fifo is written directly; a directory or a block device is refused.
 // Throws Error "PATH: problem".
 void write_file_atomically(const std::string& path, const std::string& content);
-
-// For a long job's lifetime, the first Ctrl-C raises stop_flag() (the job ends cleanly,
-// keeping what it wrote); SA_RESETHAND lets a second Ctrl-C kill.
-class SigintGuard {
- public:
-  SigintGuard();
-  ~SigintGuard();
-  SigintGuard(const SigintGuard&) = delete;
-  SigintGuard& operator=(const SigintGuard&) = delete;
-
-  static std::atomic<bool>& stop_flag();
-
- private:
-  struct sigaction old_ {};
-  bool installed_ = false;
-};
 
 }  // namespace automode::runner

@@ -27,6 +27,7 @@
 #include "race/progress.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
+#include "runner/stop_signals.hpp"
 #include "runner/numbers.hpp"
 #include "sim/error.hpp"
 #include "sim/mission.hpp"
@@ -152,7 +153,7 @@ int cmd_design(const Args& args) {
   settings.budget = budget;
   settings.seed = seed;
   settings.threads = threads;
-  settings.stop = &SigintGuard::stop_flag();
+  settings.stop = &StopSignals::stop_flag();
   evostick::Evolution evolution(settings, [&](const evostick::Genome& g, std::uint32_t s) {
     return sim::run(mission, model, evostick::perceptron_factory(g), s).score;
   });
@@ -171,7 +172,7 @@ int cmd_design(const Args& args) {
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  SigintGuard sigint;
+  StopSignals stop_signals;  // SIGINT, SIGTERM and SIGHUP end the design cleanly
   const evostick::Outcome outcome = evolution.run([&](const evostick::GenerationReport& r) {
     evostick::write_genome(out_path, r.best_genome);
     const double t = elapsed();
@@ -212,7 +213,8 @@ int cmd_design(const Args& args) {
           "automode evostick design: interrupted before the first generation finished; "
           "no genome written\n",
           stderr);
-    return 130;
+    const int signal = StopSignals::received();
+    return StopSignals::exit_status(signal != 0 ? signal : SIGINT);
   }
   evostick::write_genome(out_path, outcome.best);
   if (log) {

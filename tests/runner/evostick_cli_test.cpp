@@ -367,14 +367,20 @@ std::vector<double> last_logged_best_genome(const std::string& log) {
   return weights;
 }
 
-// Ctrl-C during a design, whatever the simulator's speed: the budget is the largest allowed
-// (10^10 runs: 8,000,000 generations, which no machine finishes), and SIGINT is sent only once
-// the second generation's progress line is out, so at least two generations are done.
-TEST(EvostickCli, CtrlCLeavesTheBestGenomeSoFar) {
+// Ctrl-C, or what a scheduler sends (SIGTERM) or a closed terminal (SIGHUP), during a
+// design, whatever the simulator's speed: the budget is the largest allowed (10^10 runs:
+// 8,000,000 generations, which no machine finishes), and the signal is sent only once the
+// second generation's progress line is out, so at least two generations are done. The
+// exit status is 128 + the signal, as a shell reports it.
+class EvostickStop : public ::testing::TestWithParam<int> {};
+
+TEST_P(EvostickStop, LeavesTheBestGenomeSoFar) {
+  const int signal = GetParam();
+  const std::string tag = "interrupted-" + std::to_string(signal);
   const std::string mission = short_mission(1.0);
-  const std::string out = temp_path("interrupted.txt");
-  const std::string log = temp_path("interrupted.jsonl");
-  const std::string err_path = temp_path("interrupted.err");
+  const std::string out = temp_path(tag + ".txt");
+  const std::string log = temp_path(tag + ".jsonl");
+  const std::string err_path = temp_path(tag + ".err");
   std::remove(out.c_str());
   const std::int64_t budget = evostick::kMaxBudget;
   const int generations = evostick::split_budget(budget).generations;
@@ -390,7 +396,7 @@ TEST(EvostickCli, CtrlCLeavesTheBestGenomeSoFar) {
   const bool ready = testing::wait_while_running(
       pid, [&] { return read_all(err_path).find(second) != std::string::npos; }, &wstatus);
   if (ready) {
-    ::kill(pid, SIGINT);
+    ::kill(pid, signal);
     ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
   }
   const std::string err = read_all(err_path);
@@ -398,7 +404,7 @@ TEST(EvostickCli, CtrlCLeavesTheBestGenomeSoFar) {
                      << wstatus << "\n"
                      << err;
   ASSERT_TRUE(WIFEXITED(wstatus)) << err;
-  EXPECT_EQ(WEXITSTATUS(wstatus), 130) << err;
+  EXPECT_EQ(WEXITSTATUS(wstatus), 128 + signal) << err;
   const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
   EXPECT_NE(last.find("interrupted after"), std::string::npos) << err;
   EXPECT_NE(last.find(out), std::string::npos) << err;
@@ -426,6 +432,13 @@ TEST(EvostickCli, CtrlCLeavesTheBestGenomeSoFar) {
   EXPECT_FALSE(std::ifstream(out + ".tmp").good());
   for (const std::string& p : {out, log, err_path, mission}) std::remove(p.c_str());
 }
+
+INSTANTIATE_TEST_SUITE_P(Signals, EvostickStop, ::testing::Values(SIGINT, SIGTERM, SIGHUP),
+                         [](const auto& info) {
+                           return std::string(info.param == SIGINT    ? "SIGINT"
+                                              : info.param == SIGTERM ? "SIGTERM"
+                                                                      : "SIGHUP");
+                         });
 
 // About 90 s on 2 cores: 7000 design runs, 1000 runs of the random baseline, 60 assessments.
 TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {
