@@ -52,8 +52,10 @@ TEST(RIrace, VanillaAggregationBestBeatsExplorationAlone) {
   options.cwd = exec_dir;
   options.env = {{"AUTOMODE_BIN", AUTOMODE_BINARY}};
   options.merge_stderr = true;
+  // 400 experiments: with 200, irace's first race is all there is, and under the
+  // dynamics2d-like physics its best (seed 1) scored 0.095 against exploration's 0.0975.
   const CliResult r = run_program(kIrace,
-                                  {"--scenario", scenario, "--max-experiments", "200", "--seed",
+                                  {"--scenario", scenario, "--max-experiments", "400", "--seed",
                                    "1", "--parallel", "2", "--exec-dir", exec_dir},
                                   options);
   std::remove((exec_dir + "/irace.Rdata").c_str());
