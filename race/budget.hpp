@@ -1,5 +1,5 @@
 #pragma once
-// The budget arithmetic of irace 3.5 (reference I§4.1), as pure functions: number of
+// The budget arithmetic of irace 3.5 (docs/race.md, "Budget"), as pure functions: number of
 // iterations, minimum survivors, the minimum-budget check, the budget and the number of
 // configurations of each iteration, the stop conditions before a race, and F-Race's B/6.
 // Budgets and counts are numbers of experiments (one configuration run on one

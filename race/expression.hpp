@@ -20,8 +20,9 @@
 // TRUE FALSE T F NA Inf NaN NULL. Names are resolved at evaluation through a callback (a
 // parameter's value, NA when the parameter is inactive).
 //
-// Errors (RaceError): syntax errors name the expression and the 1-based character position;
-// evaluation errors (unknown function, "a" + 1, unknown name) name the expression.
+// Errors (RaceError): syntax errors name the expression and the 1-based character position; a
+// call of a function not in the list above is one of them, found by parse(), not when evaluated.
+// Evaluation errors ("a" + 1, !"a", an unknown name when the resolver throws) name the expression.
 #include <functional>
 #include <memory>
 #include <string>

@@ -1,14 +1,16 @@
 #pragma once
-// irace's iterated race (reference I§4.1-4.2) and Vanilla's F-Race (I§5) over a parameter
-// space, a list of instances and an Evaluator. The arithmetic follows race/budget.hpp; the
-// randomness (instance order, seeds, sampling) comes from one Random seeded by `seed`, and
-// never from the evaluator's threads, so a seed gives the same race with any parallelism.
+// irace's iterated race (docs/race.md, "Budget" and "Instances and seeds") and Vanilla's F-Race
+// (docs/race.md, "F-Race") over a parameter space, a list of instances and an Evaluator. The
+// arithmetic follows race/budget.hpp; the randomness (instance order, seeds, sampling) comes from
+// one Random seeded by `seed`, and never from the evaluator's threads, so a seed gives the same
+// race with any parallelism.
 //
-// Choices where the reference (I§4) is silent: a non-elitist iteration races its elites
-// again from scratch (N_new = N_j - E); an i,log model maps ln(mean) without the +0.5 shift
-// of linear integers; soft restart compares raw values (positions within the domain for
-// dependent parameters); F-Race forces one non-elitist iteration with N_min = 1 and no cap,
-// whatever the scenario says; a race never starts a step that would exceed its budget, even
+// Choices where irace's documentation is silent (docs/race.md, "Where we differ from irace"): a
+// non-elitist iteration races its elites again from scratch (N_new = N_j - E); an i,log model maps
+// ln(mean) without the +0.5 shift of linear integers; soft restart compares differences relative to
+// the domain's width (positions within the domain for dependent parameters), on the values
+// themselves, not their logarithms; F-Race forces one non-elitist iteration with N_min = 1 and no
+// cap, whatever the scenario says; a race never starts a step that would exceed its budget, even
 // before the first test.
 #include <chrono>
 #include <cstdint>

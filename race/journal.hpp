@@ -1,7 +1,7 @@
 #pragma once
 // The race journal: an append-only JSON-lines file of every finished experiment, so that an
-// interrupted race (killed, SIGINT, a crashed runner) resumes losing nothing (pain point
-// I§6.4). One JSON object per line, written with a single write() and flushed at once
+// interrupted race (killed, SIGINT, a crashed runner) resumes losing nothing (a long irace run that
+// dies loses its work). One JSON object per line, written with a single write() and flushed at once
 // (docs/journals.md has the full format):
 //
 //   {"type":"header","version":1,"parameter_file":"/abs/parameters.txt",

@@ -1,6 +1,6 @@
 #pragma once
-// irace 3.5 parameter files (reference I§1), the configurations they describe, forbidden
-// files and configurations files.
+// irace 3.5 parameter files (docs/race.md, "Parameter files"), the configurations they
+// describe, forbidden files and configurations files.
 //
 // A parameter line is `name "switch" type (domain) [| condition]`, '#' starting a comment
 // anywhere (even inside quotes, as in irace). Types: c (categorical), o (ordinal), i, r,

@@ -1,5 +1,6 @@
 #pragma once
-// The `process` evaluator: runs an irace target-runner (reference I§3) once per experiment.
+// The `process` evaluator: runs an irace target-runner (docs/target-runners.md) once per
+// experiment.
 //
 // The call is irace's, argument for argument: `targetRunner ID IID SEED INSTANCE [BOUND]
 // <command line>`. irace builds one string and hands it to /bin/sh unquoted, so the shell
@@ -8,12 +9,12 @@
 // globbing or variable expansion happens. BOUND (boundMax) is present only when boundMax > 0.
 // The runner runs in execDir, with stdin from /dev/null, in its own process group.
 //
-// Unlike irace (pain point I§6.1), only stdout is parsed: one number = cost, two = cost and
-// time (seconds), anything else is an error; numbers use R's syntax (Inf, -Inf, 1e3, 0x1A),
-// and blanks are R's [[:space:]] (space, \t, \n, \r, \v, \f), so Windows line endings pass as
-// they do in R irace. stderr is kept (its tail) and shown only when the call fails. A failure
-// is a non-zero exit status, a signal, a timeout or unparsable output; the call is retried
-// targetRunnerRetries times (each retry is logged), then evaluate() throws a RaceError with
+// Unlike irace (where one warning on stderr kills the run), only stdout is parsed: one number =
+// cost, two = cost and time (seconds), anything else is an error; numbers use R's syntax (Inf,
+// -Inf, 1e3, 0x1A), and blanks are R's [[:space:]] (space, \t, \n, \r, \v, \f), so Windows line
+// endings pass as they do in R irace. stderr is kept (its tail) and shown only when the call fails.
+// A failure is a non-zero exit status, a signal, a timeout or unparsable output; the call is
+// retried targetRunnerRetries times (each retry is logged), then evaluate() throws a RaceError with
 // the exact argv, cwd, exit status or signal and the last lines of stderr and stdout, control
 // characters escaped (\r, \t, \x01). docs/target-runners.md tells the whole story.
 #include <atomic>

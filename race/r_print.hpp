@@ -1,9 +1,9 @@
 #pragma once
-// irace's final table of configurations, printed as R prints it (reference I§4.6): irace 3.5
-// calls configurations.print(), i.e. print(<data frame>, digits = 15), which formats every
-// numeric column with R's formatReal (one common fixed or scientific format per column) and
-// prints a character matrix of at most `width` (R's getOption("width"), 80) characters per
-// line, wrapping the columns into blocks that each repeat the row names.
+// irace's final table of configurations, printed as R prints it (docs/race.md, "End of the
+// tuning"): irace 3.5 calls configurations.print(), i.e. print(<data frame>, digits = 15), which
+// formats every numeric column with R's formatReal (one common fixed or scientific format per
+// column) and prints a character matrix of at most `width` (R's getOption("width"), 80) characters
+// per line, wrapping the columns into blocks that each repeat the row names.
 //
 //          x       y algo  z
 //   36 0.9396 -3.0158    a NA

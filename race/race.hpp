@@ -1,7 +1,8 @@
 #pragma once
-// One race (reference I§4.5): the configurations are run instance by instance (pairs of an
-// instance and a seed), and statistically worse ones are discarded, until N_min remain, the
-// budget would be exceeded, elitistLimit tests pass without elimination, or the pairs run out.
+// One race (docs/race.md, "One race"): the configurations are run instance by instance (pairs
+// of an instance and a seed), and statistically worse ones are discarded, until N_min remain,
+// the budget would be exceeded, elitistLimit tests pass without elimination, the pairs run
+// out, or every configuration has been rejected for an infinite cost.
 #include <cstdint>
 #include <functional>
 #include <map>

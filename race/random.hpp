@@ -1,7 +1,7 @@
 #pragma once
-// The race's own random numbers: one pcg32 engine and our own distributions (SPEC §8), so a
-// seed gives the same race with every standard library, build type and thread count. Not
-// thread-safe: the race draws only from its own thread.
+// The race's own random numbers: one pcg32 engine and our own distributions
+// (docs/determinism.md), so a seed gives the same race with every standard library, build
+// type and thread count. Not thread-safe: the race draws only from its own thread.
 #include <cstdint>
 
 #include <pcg_random.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Sampling configurations (reference I§4.3-4.4): uniform sampling for the first iteration and
+// Sampling configurations (docs/race.md, "Sampling"): uniform sampling for the first iteration and
 // F-Race, and irace's model-based sampling from the elites for iterations >= 2, with the
 // per-elite models, their update before each iteration and the soft restart.
 #include <cstddef>
@@ -26,9 +26,9 @@ struct ElitesModel {
   std::vector<Scalar> last_value;                  // i / r / o: last known non-NA value
 };
 
-// Uniform sampling of I§4.3 in hierarchy order. Forbidden configurations are redrawn up to
-// 100 times, then RaceError with irace's message. Throws RaceError when a dependent domain
-// evaluates to lower > upper.
+// Uniform sampling (docs/race.md, "Sampling") in hierarchy order. Forbidden configurations are
+// redrawn up to 100 times, then RaceError with irace's message. Throws RaceError when a dependent
+// domain evaluates to lower > upper.
 Configuration sample_uniform(const ParameterSpace& space, const Forbidden& forbidden,
                              Random& rng);
 
@@ -51,12 +51,14 @@ class Model {
   // The update before sampling in iteration j (N_iter possibly extended, N_new new ones).
   void update(int iteration, int n_iterations, int n_new,
               const std::vector<const Candidate*>& elites);
-  // One configuration from the elites (ranked best first, rank weights of I§4.4); forbidden
-  // ones are redrawn from a fresh parent up to 100 times. Sets candidate.parent.
+  // One configuration from the elites (ranked best first, rank weights of docs/race.md,
+  // "Sampling"); forbidden ones are redrawn from a fresh parent up to 100 times. Sets
+  // candidate.parent.
   Candidate sample(const std::vector<const Candidate*>& elites, const Forbidden& forbidden,
                    Random& rng) const;
-  // The soft restart of I§4.4: if any two of elites + fresh are similar, reinitialise in part
-  // the models involved and return true (the caller then resamples the fresh ones once).
+  // The soft restart (docs/race.md, "Sampling"): if any two of elites + fresh are similar,
+  // reinitialise in part the models involved and return true (the caller then resamples the fresh
+  // ones once).
   bool soft_restart(const std::vector<const Candidate*>& elites,
                     const std::vector<Candidate>& fresh, int n_new, double threshold);
 

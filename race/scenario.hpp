@@ -1,5 +1,5 @@
 #pragma once
-// irace 3.5 scenario files (reference I§2) and command-line overrides.
+// irace 3.5 scenario files (docs/race.md, "Scenario files") and command-line overrides.
 //
 // A scenario file is R code that irace source()s; we accept the subset used in practice:
 // one assignment per line (`name = value` or `name <- value`, also several separated by ';'),
@@ -124,10 +124,11 @@ void apply_overrides(Scenario& scenario, const std::vector<std::string>& args);
 // The irace command-line flags we accept (long forms), for help texts.
 std::vector<std::string> scenario_flags();
 
-// Instances as irace 3.5 builds them (I§1): with `file`, one instance per line ('#' comments
-// and leading whitespace removed, empty lines dropped), each prefixed by `dir` + "/" when
-// `dir` is not empty; without a file, every regular file under `dir`, recursively, sorted by
-// full path (byte order). RaceError when the file or directory is missing or gives nothing.
+// Instances as irace 3.5 builds them (docs/race.md, "Scenario files"): with `file`, one instance
+// per line ('#' comments and leading whitespace removed, empty lines dropped), each prefixed by
+// `dir` + "/" when `dir` is not empty; without a file, every regular file under `dir`, recursively,
+// sorted by full path (byte order). RaceError when the file or directory is missing or gives
+// nothing.
 std::vector<std::string> load_instances(const std::string& dir, const std::string& file);
 std::vector<std::string> train_instances(const Scenario& scenario);
 // Empty when neither testInstancesDir nor testInstancesFile is set.

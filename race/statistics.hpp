@@ -1,5 +1,5 @@
 #pragma once
-// The statistical tests of one race (irace 3.5, reference I§4.5), on result matrices of
+// The statistical tests of one race (irace 3.5, docs/race.md, "Elimination"), on matrices of
 // costs: rows are instances (race steps), columns are configurations, lower is better.
 // Every function reproduces the R function irace calls (friedman.test's statistic with
 // irace's Conover post-hoc, wilcox.test(x, y, paired = TRUE, conf.int = TRUE),
@@ -68,9 +68,9 @@ struct FriedmanResult {
   bool tested_significant = false;
 };
 
-// Friedman F-test of I§4.5 on a complete matrix with at least 1 row and 2 columns, at level
-// alpha = 1 - confidence (irace: 0.05). With a single row the post-hoc has 0 degrees of
-// freedom and keeps every column.
+// Friedman F-test (docs/race.md, "Elimination") on a complete matrix with at least 1 row and 2
+// columns, at level alpha = 1 - confidence (irace: 0.05). With a single row the post-hoc has 0
+// degrees of freedom and keeps every column.
 FriedmanResult friedman_test(const CostMatrix& costs, double alpha);
 
 // ---------------------------------------------------------------------------------------------
@@ -149,8 +149,8 @@ struct TTestRaceResult {
   std::vector<std::size_t> survivors;
 };
 
-// The t-test variants of I§4.5 (irace's aux.ttest) on a complete matrix with at least 2 rows
-// and 2 columns: "t-test" (kNone), "t-test-holm", "t-test-bonferroni".
+// The t-test variants (docs/race.md, "Elimination"; irace's aux.ttest) on a complete matrix
+// with at least 2 rows and 2 columns: "t-test" (kNone), "t-test-holm", "t-test-bonferroni".
 TTestRaceResult t_test_race(const CostMatrix& costs, double alpha, PAdjust adjust);
 
 // ---------------------------------------------------------------------------------------------
