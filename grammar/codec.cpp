@@ -16,7 +16,7 @@ namespace automode::grammar {
 
 namespace {
 
-// Limits of the PFSM string (SPEC §3).
+// Limits of the PFSM string (docs/grammar.md, "Tokens").
 constexpr int kMaxStates = 4;
 constexpr int kMaxTransitions = 4;
 

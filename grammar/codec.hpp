@@ -1,6 +1,6 @@
 #pragma once
 // The AutoMoDe PFSM string (the paper's Eq. 4, ARGoS3-AutoMoDe's --fsm-config format) to
-// fsm::Spec and back, with strict validation (SPEC §3).
+// fsm::Spec and back, with strict validation (docs/grammar.md).
 #include <span>
 #include <string>
 #include <string_view>
@@ -12,7 +12,7 @@ namespace automode::grammar {
 
 // Parses whitespace-separated tokens (an optional leading "--fsm-config" is skipped).
 // Throws automode::Error with a one-line message naming the offending token on any
-// violation of SPEC §3. Targets in the result are absolute state indices.
+// violation of docs/grammar.md, "Validation". Targets in the result are absolute state indices.
 // Integer values (--nstates, --sI, --nI, --nIxJ, --cIxJ, and parameters the registry types
 // as integers: tau, xi) must be plain decimal integers as irace prints them ("7"; "7.0",
 // "7.5", "1e1" and "+7" are rejected). Real values take any decimal or exponent form

@@ -13,7 +13,7 @@ namespace automode::grammar {
 
 namespace {
 
-// The PFSM string allows at most 4 states and 4 transitions per state (SPEC §3), so a
+// The PFSM string allows at most 4 states and 4 transitions per state (docs/grammar.md), so a
 // larger space would produce configurations that grammar::parse rejects.
 constexpr int kMaxStates = 4;
 constexpr int kMaxTransitions = 4;
@@ -121,7 +121,7 @@ std::string irace_parameters(int max_states, int max_transitions) {
     for (int j = 0; j < max_transitions; ++j) {
       const std::string c = fmt::format("C{}x{}", i, j);
       const std::string has = fmt::format("as.numeric({}) > {}", k, j);
-      // The target is an index into the other states (SPEC §3): a dependent domain.
+      // The target is an index into the other states (docs/grammar.md): a dependent domain.
       lines.push_back({fmt::format("N{}x{}", i, j), quoted(fmt::format("--n{}x{} ", i, j)), "i",
                        "(0,\"NumStates-2\")", has});
       lines.push_back({c, quoted(fmt::format("--c{}x{} ", i, j)), "c", id_domain(conditions), has});
