@@ -1,6 +1,6 @@
 #pragma once
-// evostick::Evolution: EvoStick's evolutionary algorithm (SPEC §7, the paper's Sect. 5.1 and
-// Table 2). Population 100, initial weights U(-5, 5); per generation every individual is
+// evostick::Evolution: EvoStick's evolutionary algorithm (docs/evostick.md; the paper's Sect. 5.1
+// and Table 2). Population 100, initial weights U(-5, 5); per generation every individual is
 // evaluated on the same 10 seeds and its fitness is the mean score (maximised); the top 20
 // (ties broken by the lower population index) are kept unchanged and 80 offspring each copy
 // a uniformly chosen elite and add N(0, 1) to every weight, clamped to [-5, 5]. After the last

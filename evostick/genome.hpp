@@ -1,5 +1,5 @@
 #pragma once
-// EvoStick's genome: the 50 weights of the perceptron (SPEC §7), and its file format: one
+// EvoStick's genome: the 50 weights of the perceptron (docs/evostick.md), and its file format: one
 // line of 50 numbers, weight w[o·25 + i] for output o (0 left wheel, 1 right wheel) and
 // input i (i = 24 is the bias), each in [-5, 5].
 #include <array>

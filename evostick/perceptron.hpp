@@ -1,5 +1,5 @@
 #pragma once
-// evostick::Perceptron: EvoStick's control software (SPEC §7, R§8.2-R§8.3), a perceptron with
+// evostick::Perceptron: EvoStick's control software (docs/evostick.md), a perceptron with
 // 24 inputs plus a bias and two logistic outputs that drive the wheels. It reads the robot
 // data layer (sim::RobotData) like the PFSM modules do, so both methods see the same robot.
 #include <array>
