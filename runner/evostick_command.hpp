@@ -1,5 +1,5 @@
 #pragma once
-// `automode evostick`: EvoStick, the neuro-evolution baseline (SPEC §7): `design` evolves a
+// `automode evostick`: EvoStick, the neuro-evolution baseline (docs/evostick.md): `design` evolves a
 // perceptron genome for a mission, `run` simulates one, `target-runner` is irace's protocol
 // for a genome given as --w0 ... --w49, `grammar` prints their irace parameter file and
 // `random-genome` draws a genome uniformly.
@@ -8,9 +8,9 @@
 
 namespace automode::runner {
 
-// Runs the subcommand with the arguments after "evostick"; returns the exit status (130 when
-// a design is interrupted by Ctrl-C). Throws automode::Error with a one-line message on bad
-// input.
+// Runs the subcommand with the arguments after "evostick"; returns the exit status (128 + the
+// signal when a design is stopped by SIGINT, SIGTERM or SIGHUP: 130, 143, 129). Throws
+// automode::Error with a one-line message on bad input.
 int cmd_evostick(const std::vector<std::string>& args);
 
 }  // namespace automode::runner
