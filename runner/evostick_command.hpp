@@ -1,7 +1,7 @@
 #pragma once
-// `automode evostick`: EvoStick, the neuro-evolution baseline (docs/evostick.md): `design` evolves a
-// perceptron genome for a mission, `run` simulates one, `target-runner` is irace's protocol
-// for a genome given as --w0 ... --w49, `grammar` prints their irace parameter file and
+// `automode evostick`: EvoStick, the neuro-evolution baseline (docs/evostick.md): `design`
+// evolves a perceptron genome for a mission, `run` simulates one, `target-runner` is irace's
+// protocol for a genome given as --w0 ... --w49, `grammar` prints their irace parameter file and
 // `random-genome` draws a genome uniformly.
 #include <string>
 #include <vector>
