@@ -21,7 +21,7 @@ struct UniformRange {
   bool is(double v) const { return lo == v && hi == v; }
 };
 
-// A distortion map of a magnitude x normalised by its ceiling (SPEC §10): convex
+// A distortion map of a magnitude x normalised by its ceiling (docs/pseudo-reality.md): convex
 // y = (1 - a) x + a x^2 or its inverse on [0, 1], concave. Per map, per robot and run:
 // a = alpha * u^power, with u = 1 (kFixed), the robot's shared factor r ~ U(0, 1) (kRobot)
 // or the map's own U(0, 1) draw (kOwn); the shape may be drawn by a fair coin (kEither).
@@ -35,9 +35,9 @@ struct DistortionSpec {
   bool on() const { return shape != Shape::kNone && alpha > 0.0; }
 };
 
-// The per-robot fixed perturbations of pseudo-reality models (SPEC §10), each drawn once
-// per run per robot (sim/perturbation.hpp says in which order). The defaults are the
-// identity: a robot of the reference model draws nothing.
+// The per-robot fixed perturbations of pseudo-reality models (docs/pseudo-reality.md), each
+// drawn once per run per robot (sim/perturbation.hpp says in which order). The defaults are
+// the identity: a robot of the reference model draws nothing.
 struct PerturbationSpec {
   UniformRange wheel_gain_left{1.0, 1.0};   // multiplies the left wheel's speed
   UniformRange wheel_gain_right{1.0, 1.0};
@@ -55,10 +55,10 @@ struct PerturbationSpec {
   DistortionSpec rab_range_distortion;       // one map per robot, ceiling 100 cm
 };
 
-// The empirical range noise of the e-puck's range-and-bearing board (R§5.5, off by default):
-// for a surface distance s cm, mu and sigma are interpolated linearly in `table` (rows
-// s, mu, sigma; extrapolated beyond its ends, as ARGoS's Interpolate), the received power is
-// exp(mu + sigma N(0, 1)) and the reported range max(exp(a + b power), 0) cm.
+// The empirical range noise of the e-puck's range-and-bearing board (docs/pseudo-reality.md,
+// off by default): for a surface distance s cm, mu and sigma are interpolated linearly in
+// `table` (rows s, mu, sigma; extrapolated beyond its ends, as ARGoS's Interpolate), the
+// received power is exp(mu + sigma N(0, 1)) and the reported range max(exp(a + b power), 0) cm.
 struct RangeNoiseModel {
   bool enabled = false;
   std::vector<std::array<double, 3>> table;

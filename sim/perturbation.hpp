@@ -1,6 +1,6 @@
 #pragma once
-// Per-robot fixed perturbations of pseudo-reality models (SPEC §10): the values one robot
-// draws once per run from its own perturbation stream (Rng::for_stream(seed,
+// Per-robot fixed perturbations of pseudo-reality models (docs/pseudo-reality.md): the values
+// one robot draws once per run from its own perturbation stream (Rng::for_stream(seed,
 // StreamKind::kPerturbation, robot)), and the distortion maps they use. The specification
 // of what to draw is Model::perturbation (sim/models/reference.toml, [perturbation]).
 #include <array>

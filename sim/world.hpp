@@ -68,7 +68,8 @@ class World {
  public:
   // Places the robots (uniform in the mission's disc, redrawn on overlap) and draws each
   // robot's fixed perturbations (Model::perturbation, nothing for the reference model);
-  // throws Error if a robot cannot be placed. `mission` and `model` must outlive the world.
+  // throws Error if a robot cannot be placed or if the duration at the model's control step
+  // makes no step or more than 10^8. `mission` and `model` must outlive the world.
   World(const Mission& mission, const Model& model, std::uint32_t seed, Noise noise = {});
   ~World();
   World(const World&) = delete;
@@ -78,7 +79,9 @@ class World {
   int steps_total() const { return steps_total_; }
   int steps_done() const { return step_; }
   const std::vector<Pose>& poses() const { return poses_; }
-  // Moves robot i (tests, scripted scenes); takes effect in the physics engine at once.
+  // Replaces the poses of all robots, one per robot in id order (tests, scripted scenes); takes
+  // effect in the physics engine at once. Throws std::invalid_argument (a programming error,
+  // not automode::Error) when the count differs from robot_count().
   void set_poses(const std::vector<Pose>& poses);
 
   // Gives every robot its controller (and resets it).
