@@ -15,7 +15,8 @@ option(AUTOMODE_TSAN "Build with -fsanitize=thread (the tests that use threads)"
 option(AUTOMODE_BENCH "Build the benchmarks in bench/" ON)
 option(AUTOMODE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
-# Determinism (SPEC §8): no fused multiply-add contraction, no -march=native, no fast-math.
+# Determinism (docs/determinism.md): no fused multiply-add contraction, no -march=native,
+# no fast-math. multiply-add contraction, no -march=native, no fast-math.
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wpedantic)
 if(AUTOMODE_WERROR)
   add_compile_options(-Werror)

@@ -23,7 +23,8 @@ emit <- function(kind, name, m, params, expected) {
 }
 
 # ------------------------------------------------------------------ Friedman + Conover
-# The formula of I§4.5 written out, checked against friedman.test and irace's aux2.friedman.
+# The formula of docs/race.md, Elimination, written out, checked against friedman.test and
+# irace's aux2.friedman.
 friedman_case <- function(name, y, alpha = 0.05) {
   n <- nrow(y); k <- ncol(y)
   r <- t(apply(y, 1L, rank))
