@@ -1,5 +1,5 @@
-// The six conditions (SPEC §2, R§4): firing frequencies over 100,000 draws against their
-// probabilities (within 4 standard errors, fixed seeds), and never firing off their floor
+// The six conditions (docs/modules.md, "Conditions"): firing frequencies over 100,000 draws against
+// their probabilities (within 4 standard errors, fixed seeds), and never firing off their floor
 // colour. Floors read the voted ground value g, driven here by 5 steps of ground readings.
 #include "fsm/conditions.hpp"
 

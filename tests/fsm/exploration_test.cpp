@@ -1,4 +1,4 @@
-// Exploration (SPEC §2, R§3.3): straight at v̄; on an obstacle in front (|P| >= 0.1, angle
+// Exploration (docs/modules.md): straight at v̄; on an obstacle in front (|P| >= 0.1, angle
 // in [-pi/2, pi/2]) the detection step still drives straight, then the robot turns on the
 // spot away from the obstacle for max(k, 1) steps, k uniform on {0, ..., tau - 1}.
 #include <gtest/gtest.h>

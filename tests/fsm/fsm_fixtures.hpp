@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the fsm/ suites: the reference model, hand-built readings, modules made
-// through the registry tables, and the expected wheel speeds of SPEC §2 computed from the
+// through the registry tables, and the expected wheel speeds of docs/modules.md computed from the
 // formulas (independently of sim::wheels_towards).
 #include <gtest/gtest.h>
 
@@ -50,13 +50,13 @@ inline sim::Vec2 sensor_dir(int i) {
   return {std::cos(a), std::sin(a)};
 }
 
-// SPEC §2's P: the sum of (prox_i at the reported angle a_i), length capped at 1.
+// docs/modules.md's P: the sum of (prox_i at the reported angle a_i), length capped at 1.
 inline sim::Vec2 proximity_vector(const sim::Readings& r) {
   sim::Vec2 p(0, 0);
   for (int i = 0; i < 8; ++i) p += r.proximity[static_cast<std::size_t>(i)] * sensor_dir(i);
   return p.norm() > 1.0 ? sim::Vec2(p / p.norm()) : p;
 }
-// SPEC §2's L: the unit vector along the sum of (light_i, a_i) if a reading exceeds 0.2.
+// docs/modules.md's L: the unit vector along the sum of (light_i, a_i) if a reading exceeds 0.2.
 inline sim::Vec2 light_vector(const sim::Readings& r) {
   sim::Vec2 l(0, 0);
   bool lit = false;
@@ -66,7 +66,7 @@ inline sim::Vec2 light_vector(const sim::Readings& r) {
   }
   return lit ? sim::Vec2(l / l.norm()) : sim::Vec2(0, 0);
 }
-// One message's term of SPEC §2's A(alpha): alpha / (1 + range_cm) at the bearing.
+// One message's term of docs/modules.md's A(alpha): alpha / (1 + range_cm) at the bearing.
 inline sim::Vec2 pull(double alpha, const sim::RabMessage& m) {
   return alpha / (1.0 + m.range) * sim::Vec2(std::cos(m.bearing()), std::sin(m.bearing()));
 }
@@ -85,7 +85,7 @@ inline std::unique_ptr<Condition> condition(int id, std::vector<double> params =
   return conditions()[static_cast<std::size_t>(id)].make(params, model());
 }
 
-// SPEC §2: a target shorter than 0.1 becomes (1, 0); theta = its angle in [0, 2 pi);
+// docs/modules.md: a target shorter than 0.1 becomes (1, 0); theta = its angle in [0, 2 pi);
 // 0 < theta < pi: right = v̄, left = v̄ cos theta; otherwise left = v̄, right = v̄ cos theta.
 inline sim::Wheels expected_wheels(double x, double y) {
   const double v = vbar();

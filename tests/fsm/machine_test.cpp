@@ -1,6 +1,7 @@
-// fsm::Machine (SPEC §2, R§2 with SPEC §0 fix 2): the entry step tests nothing, a state lasts
-// at least two steps, enabled transitions are tried in a uniformly random order, the new
-// state's behaviour acts from the step after the transition, and runs are reproducible.
+// fsm::Machine (docs/modules.md, "The PFSM"; a seeded transition order): the entry step tests
+// nothing, a state lasts at least two steps, enabled transitions are tried in a uniformly random
+// order, the new state's behaviour acts from the step after the transition, and runs are
+// reproducible.
 #include "fsm/machine.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,7 @@ namespace {
 
 using namespace automode::fsm::testing;
 
-// Behaviour and condition ids (SPEC §2).
+// Behaviour and condition ids (docs/modules.md).
 constexpr int kExploration = 0, kStop = 1, kPhototaxis = 2, kAttraction = 4;
 constexpr int kBlackFloor = 0, kWhiteFloor = 2, kNeighbourCount = 3, kFixed = 5;
 

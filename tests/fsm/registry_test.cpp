@@ -1,4 +1,4 @@
-// The module registry (SPEC §2): ids 0..5 in order, names, switch keys, types and ranges.
+// The module registry (docs/modules.md): ids 0..5 in order, names, switch keys, types and ranges.
 #include "fsm/registry.hpp"
 
 #include <gtest/gtest.h>
@@ -86,7 +86,7 @@ TEST(Registry, ConditionIdsNamesAndParameters) {
     EXPECT_EQ(c[static_cast<std::size_t>(id)].params[0].symbol, "xi");
     EXPECT_EQ(c[static_cast<std::size_t>(id)].params[1].symbol, "eta");
   }
-  // The two neighbour conditions need distinct irace names (B/W and BI/WI, R§1.4).
+  // The two neighbour conditions need distinct irace names (B/W and BI/WI, docs/grammar.md).
   EXPECT_NE(c[3].params[0].irace_name, c[4].params[0].irace_name);
   EXPECT_NE(c[3].params[1].irace_name, c[4].params[1].irace_name);
 }

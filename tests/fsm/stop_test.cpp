@@ -1,4 +1,4 @@
-// Stop (SPEC §2, R§3.4): both wheels at 0 whatever the robot perceives.
+// Stop (docs/modules.md, "Behaviours"): both wheels at 0 whatever the robot perceives.
 #include <gtest/gtest.h>
 
 #include <vector>

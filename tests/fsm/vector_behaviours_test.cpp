@@ -1,5 +1,5 @@
-// The steering behaviours on hand-built data-layer inputs (SPEC §2, R§3.2, R§3.5, R§3.6 with
-// SPEC §0 fix 3): the exact wheel speeds of phototaxis L - 5P, anti-phototaxis -L - 5P,
+// The steering behaviours on hand-built data-layer inputs (docs/modules.md, "Behaviours";
+// alpha real, used once): the exact wheel speeds of phototaxis L - 5P, anti-phototaxis -L - 5P,
 // attraction A(alpha) - 6P and repulsion -A(alpha) - 5P.
 #include <gtest/gtest.h>
 
@@ -192,7 +192,8 @@ TEST(Attraction, ObstacleWeighsSixTimes) {
 
 TEST(Attraction, AlphaIsRealValued) {
   // Range 21: alpha 2 gives |A| = 0.091 < 0.1 (straight), alpha 2.5 gives 0.114 (steers);
-  // the reference's truncation of 2.5 to 2 would go straight (SPEC §0 fix 3).
+  // the reference's truncation of 2.5 to 2 would go straight (docs/modules.md: alpha is
+  // real-valued).
   const std::vector<RabMessage> m = {{1, 21.0, 1.2}};
   EXPECT_WHEELS(run(kAttraction, {2.0}, heard(m)), (sim::Wheels{vbar(), vbar()}));
   const auto w = run(kAttraction, {2.5}, heard(m));

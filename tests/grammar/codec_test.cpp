@@ -56,7 +56,7 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-// --- Malformed strings: each violation of SPEC §3 with its exact message. ---
+// --- Malformed strings: each violation of docs/grammar.md (Validation), exact message. ---
 
 struct Malformed {
   const char* text;

@@ -1,4 +1,4 @@
-// The budget arithmetic of irace 3.5 (reference I§4.1), fed the numbers measured on the real
+// The budget arithmetic of irace 3.5 (docs/race.md, "Budget"), fed the numbers measured on the real
 // irace: the 4-parameter demo with B = 300, F-Race with B = 10000, the 133-parameter Vanilla
 // space.
 #include "race/budget.hpp"

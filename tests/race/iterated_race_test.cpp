@@ -1,5 +1,6 @@
-// race/iterated_race: the whole tuning on a noisy synthetic target (I§4), F-Race (I§5), the
-// budget, determinism across thread counts, and the minimum-budget check on vanilla.txt.
+// race/iterated_race: the whole tuning on a noisy synthetic target (docs/race.md), F-Race
+// (docs/race.md, "F-Race"), the budget, determinism across thread counts, and the minimum-budget
+// check on vanilla.txt.
 #include "race/iterated_race.hpp"
 
 #include <gtest/gtest.h>
@@ -183,9 +184,10 @@ TEST(IteratedRace, ConfigurationsFileComesFirst) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Infinite costs (I§3, irace 3.5's immediate rejection): the configuration leaves the race at
-// once, is recorded as rejected and is never sampled again; if every configuration is
-// rejected, the tuning stops without elites. NaN is an error, as in irace ("not numeric").
+// Infinite costs (docs/target-runners.md, irace 3.5's immediate rejection): the configuration
+// leaves the race at once, is recorded as rejected and is never sampled again; if every
+// configuration is rejected, the tuning stops without elites. NaN is an error, as in irace ("not
+// numeric").
 
 // Two categorical parameters, 12 configurations in all, so that a rejected one would come
 // back unless it is forbidden. "a" and "1" are the best values: without the rejection, (a, 1)

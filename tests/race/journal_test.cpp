@@ -1,6 +1,6 @@
 // The race journal: append-only JSON lines, tolerant of a cut-short last line, strict about
 // every other line (its checksum, its numbers), read only from a bounded regular file, and the
-// evaluator that answers finished experiments from it (I§6.4).
+// evaluator that answers finished experiments from it (docs/journals.md).
 #include "race/journal.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// irace 3.5 parameter files, forbidden files and configurations files (reference I§1).
+// irace 3.5 parameter files, forbidden files and configurations files (docs/race.md, "Parameter
+// files").
 #include "race/parameters.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// The process evaluator: irace's target-runner call (reference I§3), stdout-only parsing,
-// failures explained with argv, cwd, status and stderr (I§6.1-3), retries, timeout, parallel.
+// The process evaluator: irace's target-runner call, stdout-only parsing, failures explained
+// with argv, cwd, status and stderr, retries, timeout, parallel (docs/target-runners.md).
 #include "race/process_evaluator.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// race/race: one race (I§4.5) on fixed costs, and CallbackEvaluator's thread independence.
+// race/race: one race (docs/race.md, "One race") on fixed costs, and CallbackEvaluator's thread
+// independence.
 #include "race/race.hpp"
 
 #include <gtest/gtest.h>

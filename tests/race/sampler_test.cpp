@@ -1,5 +1,5 @@
-// race/sampler: uniform sampling (I§4.3) on grammar/vanilla.txt and small spaces; the models
-// and the soft restart (I§4.4).
+// race/sampler: uniform sampling on grammar/vanilla.txt and small spaces; the models and the
+// soft restart (docs/race.md, "Sampling").
 #include "race/sampler.hpp"
 
 #include <gtest/gtest.h>

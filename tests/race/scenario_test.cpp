@@ -1,4 +1,5 @@
-// irace 3.5 scenario files, command-line overrides and instance lists (reference I§1, I§2).
+// irace 3.5 scenario files, command-line overrides and instance lists (docs/race.md, "Scenario
+// files").
 #include "race/scenario.hpp"
 
 #include <gtest/gtest.h>

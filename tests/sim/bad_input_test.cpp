@@ -1,4 +1,4 @@
-// Broken mission and model files (SPEC §4, STYLE "Errors"): each is an Error whose message
+// Broken mission and model files (docs/missions.md, docs/model.md): each is an Error whose message
 // names the file, the key and the problem. Each case edits one line of a repository file
 // and writes the result to a temporary directory.
 #include <gtest/gtest.h>
@@ -145,7 +145,7 @@ const Case kCases[] = {
     {"ModelWrongType", Load::kModel, kModel, "control_step = 0.1", "control_step = [0.1]",
      "control_step", "must be a number"},
     {"ModelSyntaxError", Load::kModel, kModel, "[body]", "[body", "", "", true},
-    // Pseudo-reality keys (SPEC §10).
+    // Pseudo-reality keys (docs/pseudo-reality.md).
     {"GainRangeReversed", Load::kModel, kModel, "wheel_gain_left = [1.0, 1.0]",
      "wheel_gain_left = [1.1, 0.9]", "perturbation.wheel_gain_left", "lo <= hi"},
     {"GainOfOneNumber", Load::kModel, kModel, "proximity_gain = [1.0, 1.0]",

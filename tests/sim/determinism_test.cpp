@@ -1,5 +1,5 @@
-// Determinism (SPEC §8): a seed gives bit-identical runs, on every run and thread count;
-// different seeds give different runs; switched-off noise draws nothing.
+// Determinism (docs/determinism.md): a seed gives bit-identical runs, on every run and thread
+// count; different seeds give different runs; switched-off noise draws nothing.
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -1,4 +1,4 @@
-// Ground sensors (SPEC §1, R§5.4): three sensors at robot-frame offsets (0.03, +0.009),
+// Ground sensors (docs/model.md, "Sensors"): three sensors at robot-frame offsets (0.03, +0.009),
 // (0.03, 0), (0.03, -0.009) read the grey level under them (black 0, gray 0.498, white 1).
 #include <gtest/gtest.h>
 

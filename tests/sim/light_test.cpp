@@ -1,4 +1,4 @@
-// Light sensors (SPEC §1, R§5.3): d = distance / intensity, base = exp(-2 d) (0 beyond
+// Light sensors (docs/model.md, "Sensors"): d = distance / intensity, base = exp(-2 d) (0 beyond
 // d = 2.5), sensor i gets base (1 - 2 |phi - a_i| / pi) within 90 degrees of the light's
 // bearing phi; robots (0.076 m) and walls (0.08 m) on the segment to the light cast shadows.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The mission files (SPEC §4): arena geometry, floor, lights, robots and objectives.
+// The mission files (docs/missions.md): arena geometry, floor, lights, robots and objectives.
 #include "sim/mission.hpp"
 
 #include <gtest/gtest.h>

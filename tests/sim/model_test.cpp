@@ -1,4 +1,4 @@
-// The reference robot model file (SPEC §1): every number as the reference stack has it.
+// The reference robot model file (docs/model.md): every number as the reference stack has it.
 #include "sim/model.hpp"
 
 #include <gtest/gtest.h>
@@ -102,7 +102,8 @@ TEST(Model, ReferencePseudoRealityFeaturesAreOff) {
   EXPECT_EQ(m.rab_bearing_noise, 0.0);
   EXPECT_EQ(m.rab_position_noise, 0.0);
   EXPECT_FALSE(m.rab_range_noise.enabled);
-  // The empirical table of R§5.5, kept in the file for when it is switched on.
+  // The empirical range-noise table (docs/pseudo-reality.md), kept in the file for when it is
+  // switched on.
   ASSERT_EQ(m.rab_range_noise.table.size(), 9u);
   EXPECT_EQ(m.rab_range_noise.table[0], (std::array<double, 3>{0.0, 7.646890, 0.3570609}));
   EXPECT_EQ(m.rab_range_noise.table[8], (std::array<double, 3>{80.0, 6.828551, 0.1418425}));

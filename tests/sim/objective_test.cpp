@@ -1,5 +1,5 @@
-// Objectives (SPEC §4, R§7): aggregation scores the fuller spot's share of the robots;
-// foraging counts deliveries (a source gives one item, the nest takes it).
+// Objectives (docs/missions.md, "Objectives"): aggregation scores the fuller spot's share of the
+// robots; foraging counts deliveries (a source gives one item, the nest takes it).
 #include <gtest/gtest.h>
 
 #include <cmath>

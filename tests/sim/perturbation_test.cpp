@@ -1,5 +1,5 @@
-// Per-robot fixed perturbations (SPEC §10, sim/perturbation.hpp): the distortion maps, the
-// draws (reproducible from the seed, distinct between robots, none for a fixed or
+// Per-robot fixed perturbations (docs/pseudo-reality.md, sim/perturbation.hpp): the distortion
+// maps, the draws (reproducible from the seed, distinct between robots, none for a fixed or
 // identity value) and which switches a spec turns on.
 #include "sim/perturbation.hpp"
 

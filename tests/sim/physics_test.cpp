@@ -1,5 +1,5 @@
-// Motion and collisions (SPEC §1): differential drive, the one-tick actuation delay,
-// robot-robot and robot-wall contacts. Every test runs on both engines (planar and Bullet),
+// Motion and collisions (docs/model.md, "Physics"): differential drive, the one-tick actuation
+// delay, robot-robot and robot-wall contacts. Every test runs on both engines (planar and Bullet),
 // which must pass the same physics tests; wheel noise is tested once (it is the world's).
 #include <gtest/gtest.h>
 

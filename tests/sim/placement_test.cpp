@@ -1,5 +1,5 @@
-// Initial placement (SPEC §4): uniform in a disc of radius 1.2 m with uniform heading,
-// redrawn on overlap with a robot or a wall.
+// Initial placement (docs/missions.md, "Robots"): uniform in a disc of radius 1.2 m with uniform
+// heading, redrawn on overlap with a robot or a wall.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Proximity sensors (SPEC §1, R§5.2): 8 rays from a ring of radius 0.036 m, 5 cm long,
+// Proximity sensors (docs/model.md, "Sensors"): 8 rays from a ring of radius 0.036 m, 5 cm long,
 // value 298.701 d^2 - 36.8961 d + 1.08212 clamped to [0, 1], noise U[-0.05, 0.05].
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The pseudo-reality model features in a world (SPEC §10): each changes what it should and
-// nothing else, a feature that is off leaves a reference run bit-identical, and the five
+// The pseudo-reality model features in a world (docs/pseudo-reality.md): each changes what it
+// should and nothing else, a feature that is off leaves a reference run bit-identical, and the five
 // files of sim/models/pseudo-reality/ load with their settings.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -799,8 +799,8 @@ TEST(RangeAndBearingPerturbation, PerRobotLossOffset) {
   EXPECT_NE(s->perturbation(0).rab_loss_offset, s->perturbation(1).rab_loss_offset);
 }
 
-// Position jitter sigma (R§5.5): v + o with |o| ~ |N(0, sigma)| in the direction of
-// inclination U(0, pi), azimuth U(0, 2 pi); E|v + o|^2 = d^2 + sigma^2 exactly.
+// Position jitter sigma (docs/pseudo-reality.md): v + o with |o| ~ |N(0, sigma)| in the direction
+// of inclination U(0, pi), azimuth U(0, 2 pi); E|v + o|^2 = d^2 + sigma^2 exactly.
 TEST(RangeAndBearingPerturbation, PositionJitterStatistics) {
   const double d = 0.3, sigma = 0.05;
   const Model model = reference_with([&](Model& m) {
@@ -824,8 +824,8 @@ TEST(RangeAndBearingPerturbation, PositionJitterStatistics) {
   EXPECT_NEAR(std::sqrt(b.variance), sigma / 2.0 / d, 0.1 * sigma / 2.0 / d);
 }
 
-// The empirical range noise (R§5.5): at surface distance s, ln(power) ~ N(mu(s), sigma(s))
-// (the table interpolated), range = exp(a + b power). Recover ln(power) from each range.
+// The empirical range noise (docs/pseudo-reality.md): at surface distance s, ln(power) ~ N(mu(s),
+// sigma(s)) (the table interpolated), range = exp(a + b power). Recover ln(power) from each range.
 TEST(RangeAndBearingPerturbation, EmpiricalRangeNoiseStatistics) {
   const Model model = reference_with([](Model& m) {
     m.rab_loss = 0.0;

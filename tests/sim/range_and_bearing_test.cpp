@@ -1,6 +1,6 @@
-// Range-and-bearing (SPEC §1, R§5.5): a robot hears another within 0.7 m (centres) when no
-// third robot or obstacle lies between them; each message is lost with probability 0.85;
-// range = 100 d - 7 cm, bearing in the receiver's frame in [-pi, pi].
+// Range-and-bearing (docs/model.md, "Sensors"): a robot hears another within 0.7 m (centres) when
+// no third robot or obstacle lies between them; each message is lost with probability 0.85; range =
+// 100 d - 7 cm, bearing in the receiver's frame in [-pi, pi].
 #include <gtest/gtest.h>
 
 #include <cmath>

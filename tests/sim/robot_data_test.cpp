@@ -1,5 +1,5 @@
-// The robot data layer (SPEC §2, R§3.1, R§3.7): the ground vote, the proximity and light
-// vectors, the neighbour count, the 11-step message buffer and the vector-to-wheels rule.
+// The robot data layer (docs/modules.md, "The data layer"): the ground vote, the proximity and
+// light vectors, the neighbour count, the 11-step message buffer and the vector-to-wheels rule.
 #include "sim/robot_data.hpp"
 
 #include <gtest/gtest.h>
@@ -119,7 +119,7 @@ TEST(RobotDataGround, WindowSlidesOverTheLastFiveSteps) {
 // ---- Proximity and light vectors ---------------------------------------------------------
 
 TEST(RobotDataProximity, ReportedSensorAngles) {
-  // About 17, 50, 90, 150, 210, 270, 310, 343 degrees (the real e-puck layout, R§5.2).
+  // About 17, 50, 90, 150, 210, 270, 310, 343 degrees (the real e-puck layout, docs/model.md).
   const double deg[] = {17, 50, 90, 150, 210, 270, 310, 343};
   for (int i = 0; i < 8; ++i) {
     const double a = model().sensor_angles[static_cast<std::size_t>(i)];

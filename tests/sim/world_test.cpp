@@ -1,5 +1,5 @@
-// The tick (SPEC §1): actuate with the previous commands, physics, range-and-bearing
-// routing on the new poses, then each robot senses and steps its controller.
+// The tick (docs/model.md, "The tick"): actuate with the previous commands, physics,
+// range-and-bearing routing on the new poses, then each robot senses and steps its controller.
 #include "sim/world.hpp"
 
 #include <gtest/gtest.h>
