@@ -267,7 +267,7 @@ TEST(Codec, FormatRejectsSpecsOutsideTheRegistry) {
   EXPECT_THROW(format(spec_of({state(mod(0))})), Error);  // exploration without tau
 }
 
-// --- The reference PFSMs (shared/reference/peer-runs.md). ---
+// --- The reference PFSMs (tests/data/peer-runs.tsv, docs/fidelity.md). ---
 
 struct Reference {
   const char* name;
