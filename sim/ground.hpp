@@ -1,5 +1,5 @@
 #pragma once
-// The ground sensor (docs/model.md, "Ground"): 3 sensors at robot-frame offsets read the
+// The ground sensor (docs/model.md, "Sensors"): 3 sensors at robot-frame offsets read the
 // grey level of the floor under them (black 0, gray 0.498, white 1).
 #include <array>
 #include <vector>

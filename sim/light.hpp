@@ -1,5 +1,5 @@
 #pragma once
-// The light sensor (docs/model.md, "Light"): each light with a positive intensity that no
+// The light sensor (docs/model.md, "Sensors"): each light with a positive intensity that no
 // robot or wall shadows adds exp(-decay d) (d = distance / intensity, 0 beyond the
 // cutoff), spread over the sensors within 90 degrees of its bearing.
 #include <array>

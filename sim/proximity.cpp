@@ -38,7 +38,7 @@ void ProximitySensor::raw(const Vec2& p, double c, double s, std::span<const Nei
       const double h2 = r2 - across * across;
       if (h2 <= 0.0) continue;
       const double h = std::sqrt(h2);
-      // A ray sees a body only where it enters it (docs/model.md, "Proximity"): not a robot
+      // A ray sees a body only where it enters it (docs/model.md, "Sensors"): not a robot
       // it starts inside of, nor one wholly behind its start.
       if (along - h < ring) continue;
       best[k] = std::min(best[k], along - h - ring);

@@ -1,5 +1,5 @@
 #pragma once
-// The proximity sensor (docs/model.md, "Proximity"): 8 rays from a ring around the robot
+// The proximity sensor (docs/model.md, "Sensors"): 8 rays from a ring around the robot
 // that hit other robots and walls; a hit at distance d reads c2 d^2 + c1 d + c0 clamped to
 // [0, 1], no hit reads 0. Reading k is reported at Model::sensor_angles[k].
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// The range-and-bearing medium (docs/model.md, "Range and bearing"): a robot hears another
+// The range-and-bearing medium (docs/model.md, "Sensors"): a robot hears another
 // within Model::rab_range (centres) when no third robot or obstacle stands between them;
 // each message is lost with the model's probability; range = 100 d - offset cm, the bearing
 // a unit vector in the receiver's frame. Pseudo-reality models add loss by distance, per-robot
