@@ -168,7 +168,7 @@ JournalIteration decode_iteration(const json& r) {
 std::optional<json> parse_line(const std::string& line, std::string* problem) {
   try {
     return json::parse(line);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {  // parse_error, or out_of_range for 1e400
     if (problem) *problem = error.what();
     return std::nullopt;
   }

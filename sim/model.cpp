@@ -209,9 +209,11 @@ Model load_model(const std::string& path) {
     TomlReader t = r.table("reference_model");
     m.dao_light_threshold = t.non_negative("light_threshold");
     m.dao_ground_window = positive_int(t, "ground_window");
-    m.dao_ground_votes = static_cast<int>(t.integer("ground_votes"));
-    if (m.dao_ground_votes < 0 || m.dao_ground_votes >= 3 * m.dao_ground_window)
+    // Checked before the cast: 2^32 + 1 would otherwise become 1 and pass.
+    const long long votes = t.integer("ground_votes");
+    if (votes < 0 || votes >= 3LL * m.dao_ground_window)
       t.fail("ground_votes", "must be in [0, 3 x ground_window)");
+    m.dao_ground_votes = static_cast<int>(votes);
     m.dao_black_below = t.probability("black_below");
     m.dao_white_above = t.probability("white_above");
     m.dao_message_steps = positive_int(t, "message_steps");
