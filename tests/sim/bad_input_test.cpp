@@ -16,6 +16,7 @@
 #include "sim/model.hpp"
 #include "sim/world.hpp"
 #include "tests/support/scenes.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::sim {
 namespace {
@@ -38,6 +39,10 @@ struct Case {
   const char* problem;  // expected in the message, after the key
   bool syntax = false;  // a TOML syntax error: the message names the file and the line
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name << " (" << (*c.base == 0 ? "a missing file" : c.base) << ")";
+}
 
 constexpr const char* kAggregation = "irace_scenarios/missions/aggregation.toml";
 constexpr const char* kForaging = "irace_scenarios/missions/foraging.toml";
@@ -200,10 +205,7 @@ class BadInput : public ::testing::TestWithParam<Case> {
  protected:
   // Writes the broken file; returns its path and the 1-based line of the edit.
   std::pair<std::string, int> write_case(const Case& c) {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("automode_bad_input_" + std::to_string(::getpid()) + "_" + c.name);
-    fs::create_directories(dir_);
-    const std::string path = (dir_ / (std::string(c.name) + ".toml")).string();
+    const std::string path = dir_.file(std::string(c.name) + ".toml");
     if (std::string(c.base).empty()) return {path, 0};  // never written: a missing file
     std::string text = read_text(testing::source_path(c.base));
     const auto at = text.find(c.find);
@@ -214,11 +216,7 @@ class BadInput : public ::testing::TestWithParam<Case> {
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
     return {path, line};
   }
-  ~BadInput() override {
-    std::error_code ignored;
-    if (!dir_.empty()) fs::remove_all(dir_, ignored);
-  }
-  fs::path dir_;
+  testing::TempDir dir_{"bad-input"};
 };
 
 // The message of the Error the case throws ("" if none).

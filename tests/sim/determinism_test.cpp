@@ -35,6 +35,11 @@ struct Setup {
   double duration;  // s; Bullet runs are shortened to keep the suite fast
 };
 
+void PrintTo(const Setup& s, std::ostream* os) {
+  *os << s.mission << " on " << (s.engine == PhysicsEngine::kPlanar ? "planar" : "Bullet")
+      << " physics, " << s.duration << " s";
+}
+
 class Determinism : public ::testing::TestWithParam<Setup> {
  protected:
   Determinism()

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sim/error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::sim {
 namespace {
@@ -122,15 +123,8 @@ TEST(Model, ReferencePseudoRealityFeaturesAreOff) {
 // `inherit`: a model file that starts from another and overrides a subset of its keys.
 class Inherit : public ::testing::Test {
  protected:
-  Inherit()
-      : dir_(std::filesystem::path(::testing::TempDir()) /
-             ("automode_inherit_" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(dir_ / "sub");
-  }
-  ~Inherit() override {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
+  // A fresh folder of its own (mkdtemp), removed with the fixture.
+  Inherit() : dir_(tmp_.path()) { std::filesystem::create_directories(dir_ / "sub"); }
   std::string write(const std::string& name, const std::string& text) {
     const std::string p = (dir_ / name).string();
     std::ofstream(p, std::ios::binary) << text;
@@ -146,6 +140,7 @@ class Inherit : public ::testing::Test {
     }
     return "";
   }
+  testing::TempDir tmp_{"inherit"};  // declared before dir_, which is made from it
   std::filesystem::path dir_;
 };
 

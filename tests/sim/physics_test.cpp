@@ -13,6 +13,12 @@
 #include "tests/support/stats.hpp"
 
 namespace automode::sim {
+
+// What gtest shows for the parameter of Motion (ADL finds it next to the enum).
+static void PrintTo(PhysicsEngine engine, std::ostream* os) {
+  *os << (engine == PhysicsEngine::kPlanar ? "planar" : "Bullet");
+}
+
 namespace {
 
 using testing::Scene;

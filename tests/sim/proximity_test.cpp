@@ -51,6 +51,9 @@ struct Case {
   double gap;       // m, obstacle surface to ring
   double expected;  // the value
 };
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "ray " << c.ray << ", gap " << c.gap << " m, expected " << c.expected;
+}
 std::vector<Case> all_cases() {
   std::vector<Case> out;
   for (int ray = 0; ray < 8; ++ray) {

@@ -20,6 +20,7 @@
 #include "sim/world.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/stats.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::sim {
 namespace {
@@ -198,26 +199,18 @@ TEST(DisabledFeatures, ReferenceRunsAreThoseOfTheSimulatorBeforeTheFeatures) {
 
 namespace fs = std::filesystem;
 
-// A temporary folder removed at the end of the test.
+// A fresh folder (mkdtemp, tests/support/temp_dir.hpp) removed at the end of the test.
 class TempDir {
  public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::path(::testing::TempDir()) /
-              ("automode_" + name + "_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
+  explicit TempDir(const std::string& name) : dir_(name) {}
   std::string write(const std::string& file, const std::string& text) const {
-    const std::string p = (path_ / file).string();
+    const std::string p = dir_.file(file);
     std::ofstream(p, std::ios::binary) << text;
     return p;
   }
 
  private:
-  fs::path path_;
+  testing::TempDir dir_;
 };
 
 // Every feature written out with an off value that differs in form from the reference's
