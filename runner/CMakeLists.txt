@@ -9,3 +9,16 @@ target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar auto
                       nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
 target_compile_definitions(automode PRIVATE AUTOMODE_VERSION="${PROJECT_VERSION}"
                            AUTOMODE_SOURCE_DIR="${AUTOMODE_SOURCE_DIR}")
+
+# `automode --version` names the commit it was built from (runner/version.hpp). The stamp runs
+# on every build, so a new commit needs no reconfigure; it rewrites version_commit.cpp only
+# when the commit or the dirty state of the built folders changes (docs/paper-protocol.md).
+set(AUTOMODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version_commit.cpp)
+add_custom_target(automode_version_stamp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${AUTOMODE_SOURCE_DIR} -DOUTPUT=${AUTOMODE_VERSION_CPP}
+          "-DFOLDERS=base;sim;fsm;grammar;race;evostick;runner;CMakeLists.txt"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/version_stamp.cmake
+  BYPRODUCTS ${AUTOMODE_VERSION_CPP}
+  COMMENT "" VERBATIM)
+target_sources(automode PRIVATE ${AUTOMODE_VERSION_CPP})
+add_dependencies(automode automode_version_stamp)

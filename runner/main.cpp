@@ -22,6 +22,7 @@
 #include "runner/evostick_command.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_command.hpp"
+#include "runner/version.hpp"
 #include "sim/error.hpp"
 
 #ifndef AUTOMODE_VERSION
@@ -290,7 +291,8 @@ int dispatch(const Args& args) {
     return 0;
   }
   if (cmd == "--version") {
-    std::fputs("automode " AUTOMODE_VERSION "\n", stdout);
+    std::fputs(fmt::format("automode " AUTOMODE_VERSION " (commit {})\n", build_commit()).c_str(),
+               stdout);
     return 0;
   }
   if (cmd == "run") return cmd_run(rest);
