@@ -233,6 +233,7 @@ struct Expression::Node {
   Value literal;
   std::vector<std::shared_ptr<const Node>> args;
   std::vector<std::string> arg_names;  // for calls: "" for positional arguments
+  int depth = 1;                       // levels of the tree from this node down
 };
 
 namespace {
@@ -407,22 +408,42 @@ class Parser {
   Token take() { return tokens_[next_++]; }
   bool at_op(std::string_view op) const { return peek().kind == Tok::kOp && peek().text == op; }
 
-  static NodePtr make_binary(const std::string& op, NodePtr a, NodePtr b) {
+  // Parser, evaluator and destructor recurse over the tree: deeper nesting than this (a
+  // fuzzed "((((...", "- - - ...", "1+1+...+1") overflowed the stack. No irace condition or
+  // domain comes near it (docs/fuzzing.md).
+  static constexpr int kMaxDepth = 256;
+  void check_depth(int depth) const {
+    if (depth > kMaxDepth) {
+      fail(peek(), fmt::format("nested deeper than {} levels of operators, parentheses and calls",
+                               kMaxDepth));
+    }
+  }
+  struct Descent {
+    explicit Descent(Parser& p) : parser(p) { parser.check_depth(++parser.nesting_); }
+    ~Descent() { --parser.nesting_; }
+    Parser& parser;
+  };
+  NodePtr make_binary(const std::string& op, NodePtr a, NodePtr b) const {
     auto n = std::make_shared<Node>();
     n->kind = Node::Kind::kBinary;
     n->op = op;
+    n->depth = 1 + std::max(a->depth, b->depth);
+    check_depth(n->depth);
     n->args = {std::move(a), std::move(b)};
     return n;
   }
-  static NodePtr make_unary(const std::string& op, NodePtr a) {
+  NodePtr make_unary(const std::string& op, NodePtr a) const {
     auto n = std::make_shared<Node>();
     n->kind = Node::Kind::kUnary;
     n->op = op;
+    n->depth = 1 + a->depth;
+    check_depth(n->depth);
     n->args = {std::move(a)};
     return n;
   }
 
   NodePtr parse_or() {
+    const Descent descent(*this);
     NodePtr left = parse_and();
     while (at_op("|") || at_op("||")) {
       const std::string op = take().text;
@@ -439,6 +460,7 @@ class Parser {
     return left;
   }
   NodePtr parse_not() {
+    const Descent descent(*this);
     if (at_op("!")) {
       take();
       return make_unary("!", parse_not());
@@ -486,6 +508,7 @@ class Parser {
     return left;
   }
   NodePtr parse_unary() {
+    const Descent descent(*this);
     if (at_op("-") || at_op("+")) {
       const std::string op = take().text;
       return make_unary(op, parse_unary());
@@ -569,6 +592,8 @@ class Parser {
       }
       n->arg_names.push_back(arg_name);
       n->args.push_back(parse_or());
+      n->depth = std::max(n->depth, 1 + n->args.back()->depth);
+      check_depth(n->depth);
       if (peek().kind == Tok::kComma) {
         take();
         continue;
@@ -586,6 +611,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::size_t next_ = 0;
   std::vector<std::string>* variables_ = nullptr;
+  int nesting_ = 0;  // parse_or / parse_unary calls in progress
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "race/error.hpp"
+#include "race/expression.hpp"
 #include "race/journal.hpp"
 
 namespace automode::race {
@@ -64,6 +65,55 @@ INSTANTIATE_TEST_SUITE_P(
         OverflowCase{R"({"type":"experiment","time":1E999})", "1E999"},
         OverflowCase{R"({"type":"iteration","elites":[1,2e308]})", "2e308"},
         OverflowCase{R"({"type":"iteration","elite_means":[0.5, 18e307]})", "18e307"}));
+
+// expression_fuzz: the parser, the evaluator and the tree's destructor recurse, so a deeply
+// nested expression overflowed the stack (ASan: stack-overflow in Parser::parse_primary and
+// Evaluator::eval). Nesting is now capped at 256 levels with a syntax error.
+struct DepthCase {
+  std::string text;
+  int position;        // where the syntax error points; 0: accepted
+  const char* value;   // the value when accepted (every variable is 1)
+};
+
+void PrintTo(const DepthCase& c, std::ostream* os) { *os << c.text.substr(0, 12) << "..."; }
+
+std::string repeat(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+class ExpressionDepth : public ::testing::TestWithParam<DepthCase> {};
+
+TEST_P(ExpressionDepth, IsCappedWithASyntaxError) {
+  const DepthCase& c = GetParam();
+  std::string result;
+  try {
+    const Expression e = Expression::parse(c.text);
+    result = e.evaluate([](const std::string&) { return Value::number(1); }).to_string();
+  } catch (const RaceError& e) {
+    result = e.what();
+  }
+  if (c.position == 0) {
+    EXPECT_EQ(result, c.value);
+  } else {
+    EXPECT_EQ(result, "syntax error in expression '" + c.text + "' at position " +
+                          std::to_string(c.position) +
+                          ": nested deeper than 256 levels of operators, parentheses and calls");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    FuzzRegressions, ExpressionDepth,
+    ::testing::Values(DepthCase{repeat("(", 300) + "1" + repeat(")", 300), 86, ""},
+                      DepthCase{repeat("-", 300) + "1", 255, ""},
+                      DepthCase{repeat("!", 300) + "T", 256, ""},
+                      DepthCase{"1" + repeat("+1", 300), 514, ""},
+                      DepthCase{repeat("c(", 200) + "1" + repeat(")", 200), 171, ""},
+                      DepthCase{"2" + repeat("^2", 300), 509, ""},
+                      DepthCase{repeat("(", 80) + "x" + repeat(")", 80), 0, "1"},
+                      DepthCase{"x" + repeat("+1", 250), 0, "251"},
+                      DepthCase{repeat("-", 250) + "x", 0, "1"}));
 
 }  // namespace
 }  // namespace automode::race
