@@ -1,4 +1,4 @@
-# Utilities every library may share (docs: base/files.hpp); depends on nothing of ours.
-add_library(automode_base files.cpp parallel.cpp)
-target_link_libraries(automode_base PUBLIC Threads::Threads)
+# Utilities every library may share (docs: base/files.hpp, base/numbers.hpp); depends on nothing of ours.
+add_library(automode_base files.cpp numbers.cpp parallel.cpp)
+target_link_libraries(automode_base PUBLIC fmt::fmt Threads::Threads)
 target_include_directories(automode_base PUBLIC ${AUTOMODE_SOURCE_DIR})
