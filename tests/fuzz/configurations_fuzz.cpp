@@ -1,8 +1,8 @@
 // irace configurations files through race::parse_configurations, against the Vanilla space
 // (grammar/vanilla.txt) and a forbidden rule. Every row that reads must be a configuration of
 // the space (each active parameter set, each inactive one NA, numbers within their domains),
-// and writing the rows again gives a file that reads back to the same rows. race::RaceError is
-// the expected rejection. docs/fuzzing.md lists every target.
+// and writing the rows again gives a file that reads back to rows printing the same command
+// lines. race::RaceError is the expected rejection. docs/fuzzing.md lists every target.
 #include <string>
 
 #include "race/error.hpp"
@@ -51,7 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                     again.forbidden == file.forbidden,
                 "configurations", "rows written again read back differently");
   for (std::size_t i = 0; i < file.configurations.size(); ++i) {
-    fuzz::require(race::same_configuration(again.configurations[i], file.configurations[i]),
+    fuzz::require(fuzz::same_command_values(space, again.configurations[i], file.configurations[i]),
                   "configurations", "row " + std::to_string(i + 1) + " reads back different");
   }
   return 0;

@@ -2,7 +2,8 @@
 // as `automode race` reads them. A space that parses must: order every parameter once in its
 // hierarchy, after the parameters it depends on; sample a configuration (conditions and
 // dependent domains evaluated) or refuse with RaceError; print that configuration as a command
-// line; and write it to a configurations file that reads back to the same configuration.
+// line; and write it to a configurations file that reads back to a configuration printing the same
+// command line.
 // race::RaceError is the expected rejection.
 #include <algorithm>
 #include <string>
@@ -54,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                    std::string(e.what()) + "\n" + *text);
   }
   fuzz::require(file.configurations.size() == 1 &&
-                    race::same_configuration(file.configurations[0], config),
+                    fuzz::same_command_values(space, file.configurations[0], config),
                 "parameters", "a sampled configuration reads back different:\n" + *text);
   return 0;
 }

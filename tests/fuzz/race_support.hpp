@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the race/ targets (docs/fuzzing.md): a configurations file written from
 // configurations of a space, so a target can check that what the race samples reads back.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,18 @@ inline std::optional<std::string> configurations_text(const race::ParameterSpace
     text += '\n';
   }
   return text;
+}
+
+// True when a and b print the same on a command line: what the target-runner sees. Values
+// with more than 15 significant digits (reals with large bounds, integers beyond 10^15) are
+// printed rounded, as irace prints them, so comparing the doubles would flag irace's rule.
+inline bool same_command_values(const race::ParameterSpace& space, const race::Configuration& a,
+                                const race::Configuration& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    if (space.format_value(a, p) != space.format_value(b, p)) return false;
+  }
+  return true;
 }
 
 }  // namespace automode::fuzz
