@@ -10,6 +10,7 @@
 #include <limits>
 #include <utility>
 
+#include "base/numbers.hpp"
 #include "race/error.hpp"
 
 namespace automode::race {
@@ -192,17 +193,10 @@ bool r_parse_number(std::string_view text, double& out) {
   std::size_t e = text.size();
   while (b < e && std::isspace(static_cast<unsigned char>(text[b]))) ++b;
   while (e > b && std::isspace(static_cast<unsigned char>(text[e - 1]))) --e;
-  if (b == e) return false;
-  const std::string s(text.substr(b, e - b));
-  if (s == "NA") return false;
-  // R accepts Inf, inf, infinity, NaN (case-sensitive NaN), decimal and hex numbers.
-  const char* begin = s.c_str();
-  char* end = nullptr;
-  const double d = std::strtod(begin, &end);
-  if (end != begin + s.size()) return false;
-  // strtod also takes "nan(...)" and "-nan": R only "NaN".
-  if (std::isnan(d) && s != "NaN") return false;
-  out = d;
+  // R's grammar (docs/numbers.md), as as.numeric() reads it.
+  const auto d = base::parse_r_as_numeric(text.substr(b, e - b));
+  if (!d) return false;
+  out = *d;
   return true;
 }
 

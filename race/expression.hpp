@@ -81,8 +81,9 @@ std::string r_as_character(double x);
 // R's format(x, digits = 15, scientific = FALSE): as above but never scientific notation
 // (1e-4 -> "0.0001", 1e6 -> "1000000"). This is how irace prints numbers on command lines.
 std::string r_format_fixed(double x);
-// R's as.numeric("...") for one string: surrounding whitespace allowed, decimal, hex,
-// Inf/NaN/NA; anything else is NA (returns false).
+// R's as.numeric("...") for one string: surrounding whitespace allowed, then R's grammar
+// (base::parse_r_as_numeric, docs/numbers.md): decimal, hex, Inf/NaN (also inf, infinity,
+// nan); NA and anything else is NA (returns false).
 bool r_parse_number(std::string_view text, double& out);
 // R's round(x, digits) (R >= 4.0 algorithm: the closer of the two candidates, ties to even).
 double r_round(double x, int digits);

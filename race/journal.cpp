@@ -17,6 +17,7 @@
 
 #include "base/files.hpp"
 #include "race/error.hpp"
+#include "race/parameters.hpp"
 
 namespace automode::race {
 namespace {
@@ -186,14 +187,6 @@ void write_all(int fd, const std::string& data, const std::string& path) {
   }
 }
 
-std::string read_file(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RaceError(fmt::format("{}: cannot open the {}", path, what));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A journal file: regular, at most kMaxJournalBytes.
 std::string read_journal_file(const std::string& path) {
   base::FileText file = base::read_regular_file(path, kMaxJournalBytes);
@@ -286,7 +279,7 @@ JournalHeader journal_header(const Scenario& scenario, const std::string& mode) 
   const auto path = std::filesystem::absolute(scenario.parameter_file, ec);
   h.parameter_file =
       (ec ? std::filesystem::path(scenario.parameter_file) : path).lexically_normal().string();
-  h.parameter_hash = content_hash(read_file(h.parameter_file, "parameter file"));
+  h.parameter_hash = content_hash(read_text_file(h.parameter_file, "parameter file"));
   h.seed = scenario.seed;
   h.max_experiments = scenario.max_experiments;
   h.max_time = scenario.max_time;

@@ -10,16 +10,34 @@
 #include <set>
 #include <sstream>
 
+#include "base/files.hpp"
+#include "base/numbers.hpp"
 #include "race/error.hpp"
 
 namespace automode::race {
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RaceError(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string read_text_file(const std::string& path, std::string_view what,
+                           std::size_t max_bytes) {
+  // Only a regular file of bounded size (docs/inputs.md): a device or a fifo would be read
+  // until memory runs out.
+  base::FileText file = base::read_regular_file(path, max_bytes);
+  using Problem = base::FileText::Problem;
+  switch (file.problem) {
+    case Problem::kNone:
+      return std::move(file.text);
+    case Problem::kMissing:
+      throw RaceError(fmt::format("{}: cannot open the {} (no such file)", path, what));
+    case Problem::kDirectory:
+      throw RaceError(fmt::format("{}: is a directory, not a {}", path, what));
+    case Problem::kNotRegular:
+      throw RaceError(fmt::format("{}: not a regular file ({}), not a {}", path, file.detail, what));
+    case Problem::kTooLarge:
+      throw RaceError(fmt::format("{}: larger than {} MiB, the most a {} may be", path,
+                                  max_bytes >> 20, what));
+    case Problem::kUnreadable:
+      break;
+  }
+  throw RaceError(fmt::format("{}: cannot read the {} ({})", path, what, file.detail));
 }
 
 namespace {
@@ -403,7 +421,7 @@ ParameterSpace parse_parameters(std::string_view text, const std::string& source
 }
 
 ParameterSpace read_parameters(const std::string& path, int digits) {
-  return parse_parameters(read_text_file(path), path, digits);
+  return parse_parameters(read_text_file(path, "parameter file"), path, digits);
 }
 
 std::optional<std::size_t> ParameterSpace::find(std::string_view name) const {
@@ -547,7 +565,7 @@ Forbidden parse_forbidden(std::string_view text, const std::string& source,
 }
 
 Forbidden read_forbidden(const std::string& path, const ParameterSpace& space) {
-  return parse_forbidden(read_text_file(path), path, space);
+  return parse_forbidden(read_text_file(path, "forbidden file"), path, space);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -701,7 +719,8 @@ ConfigurationsFile parse_configurations(std::string_view text, const std::string
 
 ConfigurationsFile read_configurations(const std::string& path, const ParameterSpace& space,
                                        const Forbidden& forbidden) {
-  return parse_configurations(read_text_file(path), path, space, forbidden);
+  return parse_configurations(read_text_file(path, "configurations file"), path, space,
+                              forbidden);
 }
 
 }  // namespace automode::race

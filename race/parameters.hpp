@@ -157,7 +157,15 @@ ConfigurationsFile parse_configurations(std::string_view text, const std::string
                                         const ParameterSpace& space,
                                         const Forbidden& forbidden = {});
 
-// Reads a whole text file; RaceError "PATH: cannot open file" when it cannot.
-std::string read_text_file(const std::string& path);
+// The most a text file irace reads may hold (docs/inputs.md): parameter, scenario, forbidden
+// and configurations files 4 MiB, instance lists (trainInstancesFile) 16 MiB.
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{4} << 20;
+inline constexpr std::size_t kMaxInstancesFileBytes = std::size_t{16} << 20;
+// Reads a whole text file, a regular file of at most `max_bytes`; `what` names it in errors
+// ("parameter file"). RaceError "PATH: cannot open the WHAT (no such file)", "PATH: is a
+// directory, not a WHAT", "PATH: not a regular file (a fifo), not a WHAT", "PATH: larger than
+// 4 MiB, the most a WHAT may be".
+std::string read_text_file(const std::string& path, std::string_view what,
+                           std::size_t max_bytes = kMaxTextFileBytes);
 
 }  // namespace automode::race

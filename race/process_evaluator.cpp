@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -24,6 +23,7 @@
 #include <limits>
 #include <memory>
 
+#include "base/numbers.hpp"
 #include "race/error.hpp"
 #include "race/progress.hpp"
 
@@ -50,41 +50,7 @@ std::vector<std::string> split_on(std::string_view text, bool (*blank)(char)) {
   return words;
 }
 
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
-
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_hex_digit(char c) {
-  return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
-}
-
-// Checks `s` is digits [. digits] (at least one digit) followed by an optional exponent whose
-// marker is one of `exponent_markers`; `digit` tells mantissa digits.
-bool valid_mantissa_exponent(std::string_view s, bool (*digit)(char),
-                             std::string_view exponent_markers) {
-  std::size_t i = 0, digits = 0;
-  while (i < s.size() && digit(s[i])) ++i, ++digits;
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    while (i < s.size() && digit(s[i])) ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i == s.size()) return true;
-  if (exponent_markers.find(s[i]) == std::string_view::npos) return false;
-  ++i;
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  std::size_t exponent_digits = 0;
-  while (i < s.size() && is_digit(s[i])) ++i, ++exponent_digits;
-  return exponent_digits > 0 && i == s.size();
-}
 
 // The last `n` lines of `text`, each indented and with its control characters escaped (a
 // Windows line ending shows as \r), or "(empty)".
@@ -298,30 +264,10 @@ std::string shell_quote(const std::vector<std::string>& argv) {
 }
 
 std::optional<double> parse_r_number(std::string_view token) {
-  if (token.empty()) return std::nullopt;
-  bool negative = false;
-  if (token.front() == '+' || token.front() == '-') {
-    negative = token.front() == '-';
-    token.remove_prefix(1);
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  if (iequals(token, "inf") || iequals(token, "infinity")) return negative ? -inf : inf;
-
-  const bool hex = token.size() > 2 && token[0] == '0' && (token[1] == 'x' || token[1] == 'X');
-  std::string_view body = hex ? token.substr(2) : token;
-  if (!valid_mantissa_exponent(body, hex ? is_hex_digit : is_digit, hex ? "pP" : "eE")) {
-    return std::nullopt;
-  }
-  double value = 0.0;
-  const auto format = hex ? std::chars_format::hex : std::chars_format::general;
-  const auto [end, ec] = std::from_chars(body.data(), body.data() + body.size(), value, format);
-  if (ec == std::errc::result_out_of_range) {
-    // R gives Inf for 1e999 and 0 for 1e-999, as strtod does (the text is validated above).
-    value = std::strtod(std::string(token).c_str(), nullptr);
-  } else if (ec != std::errc() || end != body.data() + body.size()) {
-    return std::nullopt;
-  }
-  return negative ? -value : value;
+  // R's grammar as as.numeric() reads it (docs/numbers.md); irace takes NaN for NA.
+  const auto value = base::parse_r_as_numeric(token);
+  if (!value || std::isnan(*value)) return std::nullopt;
+  return value;
 }
 
 Result parse_runner_output(std::string_view output, bool require_time, double min_measurable_time) {

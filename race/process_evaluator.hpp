@@ -124,8 +124,9 @@ class ProcessEvaluator final : public StreamingEvaluator {
   bool cap_reported_ = false;
 };
 
-// R's as.numeric() for one token: decimal (1, -2.5, .5, 1e3), hexadecimal (0x1A, 0x1p3),
-// Inf / -Inf / infinity (any case). nullopt for NA, NaN and anything else.
+// R's as.numeric() for one token, R's grammar of docs/numbers.md: decimal (1, -2.5, .5, 1.,
+// 01, 1e3), hexadecimal (0x1A, 0x1p3), Inf / -Inf / infinity (any case). nullopt for NA, NaN
+// (irace takes it for NA) and anything else.
 std::optional<double> parse_r_number(std::string_view token);
 
 // Parses a runner's stdout: one number (cost) or two (cost, time), separated by any of R's

@@ -10,6 +10,7 @@
 #include <functional>
 #include <variant>
 
+#include "base/numbers.hpp"
 #include "race/error.hpp"
 #include "race/expression.hpp"
 #include "race/parameters.hpp"
@@ -135,12 +136,30 @@ std::string resolve_path(const std::string& path, const fs::path& base) {
   return s;
 }
 
-// Stores an R value into the option; `fail` throws with the place.
+// How a message shows a value: a number literal as the user wrote it (`written`: "1e18", not
+// R's "1e+18"), another whole number as an integer, a string in quotes (docs/numbers.md).
+std::string shown_value(const Value& v, std::string_view written) {
+  if (v.size() == 1 && !v[0].na && v.type() == ValueType::kString) {
+    return base::quoted(v[0].string);
+  }
+  if (v.size() == 1 && !v[0].na && v.type() == ValueType::kNumber) {
+    std::string_view w = written;
+    while (!w.empty() && std::isspace(static_cast<unsigned char>(w.front()))) w.remove_prefix(1);
+    while (!w.empty() && std::isspace(static_cast<unsigned char>(w.back()))) w.remove_suffix(1);
+    if (!w.empty() && base::parse_r_number(w)) return std::string(w);
+    const double d = v[0].number;
+    if (d == std::floor(d) && std::fabs(d) < 9.2e18) {
+      return fmt::format("{}", static_cast<std::int64_t>(d));
+    }
+  }
+  return v.to_string();
+}
+
+// Stores an R value into the option; `fail` throws with the place; `written` is the value's
+// text as the user wrote it (for messages).
 void store(Scenario& s, const Option& o, const Value& v, const fs::path& base,
-           const std::function<void(const std::string&)>& fail) {
-  const std::string shown = v.type() == ValueType::kString && v.size() == 1 && !v[0].na
-                                ? "\"" + v[0].string + "\""
-                                : v.to_string();
+           const std::function<void(const std::string&)>& fail, std::string_view written) {
+  const std::string shown = shown_value(v, written);
   if (v.size() != 1) fail(fmt::format("{} needs a single value, not {}", o.name, shown));
   const Scalar& x = v[0];
   auto number = [&]() -> double {
@@ -149,13 +168,20 @@ void store(Scenario& s, const Option& o, const Value& v, const fs::path& base,
     }
     return x.number;
   };
-  auto whole = [&]() -> std::int64_t {
+  // A whole number in [lo, hi]; one message for the range, as base/numbers.hpp words it.
+  auto whole_in = [&](double lo, double hi) -> std::int64_t {
     const double d = number();
-    if (d != std::floor(d) || std::fabs(d) > 9.0e15) {
+    if (std::isfinite(d) && d != std::floor(d)) {
       fail(fmt::format("{} must be an integer, not {}", o.name, shown));
+    }
+    if (!(d >= lo && d <= hi)) {
+      fail(fmt::format("{} {} out of range [{}, {}]", o.name, shown, static_cast<std::int64_t>(lo),
+                       static_cast<std::int64_t>(hi)));
     }
     return static_cast<std::int64_t>(d);
   };
+  // Doubles hold every integer up to 2^53 exactly: counts beyond are refused.
+  auto whole = [&]() { return whole_in(-9.0e15, 9.0e15); };
   auto text = [&]() -> std::string {
     if (v.type() != ValueType::kString || x.na) {
       fail(fmt::format("{} must be a string in quotes, not {}", o.name, shown));
@@ -169,14 +195,10 @@ void store(Scenario& s, const Option& o, const Value& v, const fs::path& base,
     case Kind::kString:
       s.*std::get<std::string Scenario::*>(o.member) = text();
       break;
-    case Kind::kInt: {
-      const std::int64_t i = whole();
-      if (i < -2147483647 || i > 2147483647) {
-        fail(fmt::format("{} is out of range: {}", o.name, shown));
-      }
-      s.*std::get<int Scenario::*>(o.member) = static_cast<int>(i);
+    case Kind::kInt:
+      s.*std::get<int Scenario::*>(o.member) =
+          static_cast<int>(whole_in(-2147483647.0, 2147483647.0));
       break;
-    }
     case Kind::kInt64:
       s.*std::get<std::int64_t Scenario::*>(o.member) = whole();
       break;
@@ -194,7 +216,7 @@ void store(Scenario& s, const Option& o, const Value& v, const fs::path& base,
       if (x.na) {
         s.seed.reset();
       } else {
-        s.seed = whole();
+        s.seed = whole_in(0.0, 2147483647.0);  // irace's seeds: named here, with the source
       }
       break;
     case Kind::kThreshold:
@@ -313,7 +335,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
       }
       const Option* o = find_by_name(name);
       if (!o) fail(fmt::format("unknown scenario option '{}'", name));
-      store(s, *o, value, base, fail);
+      store(s, *o, value, base, fail, rest);
     }
     if (end == text.size()) break;
     start = end + 1;
@@ -334,13 +356,19 @@ std::optional<double> extra_seconds(const Scenario& scenario, const std::string&
 }
 
 Scenario read_scenario(const std::string& path) {
-  return parse_scenario(read_text_file(path), path);
+  return parse_scenario(read_text_file(path, "scenario file"), path);
 }
 
 void apply_override(Scenario& scenario, const std::string& flag, const std::string& value) {
   const Option* o = find_by_flag(flag);
+  // The value as typed, quoted and escaped when it is empty or holds blanks or control
+  // characters, so the message stays one line.
+  const bool plain = !value.empty() && std::none_of(value.begin(), value.end(), [](char c) {
+    return static_cast<unsigned char>(c) <= ' ' || c == 0x7f || c == '"';
+  });
   auto fail = [&](const std::string& what) {
-    throw RaceError(fmt::format("command line {} {}: {}", flag, value, what));
+    throw RaceError(
+        fmt::format("command line {} {}: {}", flag, plain ? value : base::quoted(value), what));
   };
   if (!o) {
     throw RaceError(fmt::format("unknown option {} (irace scenario options: {})", flag,
@@ -367,7 +395,7 @@ void apply_override(Scenario& scenario, const std::string& flag, const std::stri
       }
     }
   }
-  store(scenario, *o, v, fs::current_path(), fail);
+  store(scenario, *o, v, fs::current_path(), fail, value);
 }
 
 void apply_overrides(Scenario& scenario, const std::vector<std::string>& args) {
@@ -476,7 +504,7 @@ void Scenario::validate() {
 std::vector<std::string> load_instances(const std::string& dir, const std::string& file) {
   std::vector<std::string> out;
   if (!file.empty()) {
-    const std::string text = read_text_file(file);
+    const std::string text = read_text_file(file, "list of instances", kMaxInstancesFileBytes);
     std::size_t start = 0;
     while (start <= text.size()) {
       std::size_t end = text.find('\n', start);

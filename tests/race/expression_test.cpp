@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <string>
@@ -177,7 +178,8 @@ TEST(Expression, RFormatting) {
   EXPECT_TRUE(r_parse_number(" 1e3 ", x));
   EXPECT_EQ(x, 1000);
   EXPECT_FALSE(r_parse_number("1e", x));
-  EXPECT_FALSE(r_parse_number("nan", x));
+  EXPECT_TRUE(r_parse_number("nan", x));  // R's as.numeric("nan") is NaN (docs/numbers.md)
+  EXPECT_TRUE(std::isnan(x));
   EXPECT_FALSE(r_parse_number("", x));
 }
 
