@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <iterator>
 #include <optional>
 #include <set>
 #include <system_error>
 
+#include "base/numbers.hpp"
 #include "fsm/registry.hpp"
 #include "sim/error.hpp"
 
@@ -61,12 +63,12 @@ bool is_param_key(std::string_view stem, const Table& table) {
 std::optional<int> take_index(std::string_view& text) {
   std::size_t n = 0;
   while (n < text.size() && text[n] >= '0' && text[n] <= '9') ++n;
-  if (n == 0 || (n > 1 && text[0] == '0')) return std::nullopt;
-  int value = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + n, value);
-  if (ec != std::errc{}) return std::nullopt;
+  const auto index = base::parse_integer(text.substr(0, n), base::Grammar::kOurs, 0,
+                                         std::numeric_limits<int>::max(), "",
+                                         /*negative_allowed=*/false);
+  if (!index) return std::nullopt;
   text.remove_prefix(n);
-  return value;
+  return static_cast<int>(index.value);
 }
 
 // Recognises a key token; nullopt if it is not one of the grammar's keys.
@@ -115,38 +117,23 @@ std::optional<Entry> classify(std::string_view token) {
   return e;
 }
 
-// Integers: irace prints them as plain decimals ("7"); "7.0" and "7.5" are rejected.
-// `note` is appended to an out-of-range message.
+// Numbers follow our grammar (docs/numbers.md), with base/numbers.hpp's messages. Integers
+// as irace prints them ("7"; "7.0", "1e1", "+7", "07" and "-0" are rejected). `note` is
+// appended to an out-of-range message.
 int parse_integer(std::string_view key, std::string_view text, double lo, double hi,
                   std::string_view note = {}) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  const bool overflow = ec == std::errc::result_out_of_range && ptr == end;
-  if (!overflow && (ec != std::errc{} || ptr != end)) {
-    fail(fmt::format("{}: value \"{}\" is not an integer", key, text));
-  }
-  if (overflow || value < lo || value > hi) {
-    fail(fmt::format("{}: {} out of range [{}, {}]{}", key, text, lo, hi, note));
-  }
-  return value;
+  const auto r = base::parse_integer(text, base::Grammar::kOurs, static_cast<std::int64_t>(lo),
+                                     static_cast<std::int64_t>(hi), key);
+  if (!r) fail(base::is_our_integer(text, true) ? r.error + std::string(note) : r.error);
+  return static_cast<int>(r.value);
 }
 
+// Reals: "0.5", "3", "1e-04"; ".5", "1.", "0x10", "inf" and "nan" are rejected. -0 reads as 0,
+// so equal strings give equal specs.
 double parse_real(std::string_view key, std::string_view text, double lo, double hi) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  const bool overflow = ec == std::errc::result_out_of_range && ptr == end;
-  if (!overflow && (ec != std::errc{} || ptr != end)) {
-    fail(fmt::format("{}: value \"{}\" is not a number", key, text));
-  }
-  if (!overflow && !std::isfinite(value)) {
-    fail(fmt::format("{}: value \"{}\" is not a finite number", key, text));
-  }
-  if (overflow || value < lo || value > hi) {
-    fail(fmt::format("{}: {} out of range [{}, {}]", key, text, lo, hi));
-  }
-  return value + 0.0;  // -0 becomes 0, so equal strings give equal specs
+  const auto r = base::parse_real(text, base::Grammar::kOurs, lo, hi, key);
+  if (!r) fail(r.error);
+  return r.value;
 }
 
 double parse_param(const Entry& e, const fsm::ParamInfo& info) {

@@ -13,10 +13,11 @@ namespace automode::grammar {
 // Parses whitespace-separated tokens (an optional leading "--fsm-config" is skipped).
 // Throws automode::Error with a one-line message naming the offending token on any
 // violation of docs/grammar.md, "Validation". Targets in the result are absolute state indices.
-// Integer values (--nstates, --sI, --nI, --nIxJ, --cIxJ, and parameters the registry types
-// as integers: tau, xi) must be plain decimal integers as irace prints them ("7"; "7.0",
-// "7.5", "1e1" and "+7" are rejected). Real values take any decimal or exponent form
-// std::from_chars reads ("0.5", ".5", "5e-1"; no leading '+', no nan or inf).
+// Numbers follow our grammar (docs/numbers.md). Integer values (--nstates, --sI, --nI,
+// --nIxJ, --cIxJ, and parameters the registry types as integers: tau, xi) must be plain
+// decimal integers as irace prints them ("7"; "7.0", "7.5", "1e1", "+7", "07" and "-0" are
+// rejected). Real values are decimals with an optional exponent ("0.5", "5e-1", "1e-04";
+// ".5", "1.", "0x10", "+1", "inf" and "nan" are rejected).
 fsm::Spec parse(std::span<const std::string> tokens);
 fsm::Spec parse(std::string_view text);
 

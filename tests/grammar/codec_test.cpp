@@ -89,33 +89,33 @@ const Malformed kMalformed[] = {
     {"--nstates 1 --s0 1 --w0 5", "--w0: unknown token"},
     {"--nstates 1 --s0 1 --S0 1", "--S0: unknown token"},
     // Numbers: integers, ids, ranges.
-    {"--nstates x", "--nstates: value \"x\" is not an integer"},
-    {"--nstates 2.0", "--nstates: value \"2.0\" is not an integer"},
+    {"--nstates x", "--nstates: \"x\" is not an integer"},
+    {"--nstates 2.0", "--nstates: \"2.0\" is not an integer"},
     {"--nstates 0", "--nstates: 0 out of range [1, 4]"},
     {"--nstates 5", "--nstates: 5 out of range [1, 4]"},
     {"--nstates 99999999999", "--nstates: 99999999999 out of range [1, 4]"},
     {"--nstates 1 --s0 6", "--s0: 6 out of range [0, 5]"},
     {"--nstates 1 --s0 -1", "--s0: -1 out of range [0, 5]"},
-    {"--nstates 1 --s0 1.5", "--s0: value \"1.5\" is not an integer"},
-    {"--nstates 1 --s0 0 --rwm0 abc", "--rwm0: value \"abc\" is not an integer"},
-    {"--nstates 1 --s0 0 --rwm0 7.5", "--rwm0: value \"7.5\" is not an integer"},
-    {"--nstates 1 --s0 0 --rwm0 7.0", "--rwm0: value \"7.0\" is not an integer"},
-    {"--nstates 1 --s0 0 --rwm0 1e1", "--rwm0: value \"1e1\" is not an integer"},
-    {"--nstates 1 --s0 0 --rwm0 +5", "--rwm0: value \"+5\" is not an integer"},
+    {"--nstates 1 --s0 1.5", "--s0: \"1.5\" is not an integer"},
+    {"--nstates 1 --s0 0 --rwm0 abc", "--rwm0: \"abc\" is not an integer"},
+    {"--nstates 1 --s0 0 --rwm0 7.5", "--rwm0: \"7.5\" is not an integer"},
+    {"--nstates 1 --s0 0 --rwm0 7.0", "--rwm0: \"7.0\" is not an integer"},
+    {"--nstates 1 --s0 0 --rwm0 1e1", "--rwm0: \"1e1\" is not an integer"},
+    {"--nstates 1 --s0 0 --rwm0 +5", "--rwm0: \"+5\" is not an integer"},
     {"--nstates 1 --s0 0 --rwm0 0", "--rwm0: 0 out of range [1, 100]"},
     {"--nstates 1 --s0 0 --rwm0 101", "--rwm0: 101 out of range [1, 100]"},
     {"--nstates 1 --s0 0 --rwm0 -99999999999", "--rwm0: -99999999999 out of range [1, 100]"},
     {"--nstates 1 --s0 4 --att0 5.5", "--att0: 5.5 out of range [1, 5]"},
     {"--nstates 1 --s0 4 --att0 0.999", "--att0: 0.999 out of range [1, 5]"},
-    {"--nstates 1 --s0 4 --att0 nan", "--att0: value \"nan\" is not a finite number"},
-    {"--nstates 1 --s0 4 --att0 inf", "--att0: value \"inf\" is not a finite number"},
-    {"--nstates 1 --s0 4 --att0 -inf", "--att0: value \"-inf\" is not a finite number"},
-    {"--nstates 1 --s0 5 --rep0 3x", "--rep0: value \"3x\" is not a number"},
-    {"--nstates 1 --s0 5 --rep0 0x2", "--rep0: value \"0x2\" is not a number"},
-    {"--nstates 1 --s0 5 --rep0 3,5", "--rep0: value \"3,5\" is not a number"},
-    {"--nstates 1 --s0 5 --rep0 abc", "--rep0: value \"abc\" is not a number"},
-    {"--nstates 1 --s0 5 --rep0 +2", "--rep0: value \"+2\" is not a number"},
-    {"--nstates 1 --s0 0 --rwm0 inf", "--rwm0: value \"inf\" is not an integer"},
+    {"--nstates 1 --s0 4 --att0 nan", "--att0: \"nan\" is not a number"},
+    {"--nstates 1 --s0 4 --att0 inf", "--att0: \"inf\" is not a number"},
+    {"--nstates 1 --s0 4 --att0 -inf", "--att0: \"-inf\" is not a number"},
+    {"--nstates 1 --s0 5 --rep0 3x", "--rep0: \"3x\" is not a number"},
+    {"--nstates 1 --s0 5 --rep0 0x2", "--rep0: \"0x2\" is not a number"},
+    {"--nstates 1 --s0 5 --rep0 3,5", "--rep0: \"3,5\" is not a number"},
+    {"--nstates 1 --s0 5 --rep0 abc", "--rep0: \"abc\" is not a number"},
+    {"--nstates 1 --s0 5 --rep0 +2", "--rep0: \"+2\" is not a number"},
+    {"--nstates 1 --s0 0 --rwm0 inf", "--rwm0: \"inf\" is not an integer"},
     {"--nstates 1 --s0 5 --rep0 1e999", "--rep0: 1e999 out of range [1, 5]"},
     // Missing states and behaviour parameters.
     {"--nstates 1", "missing --s0"},
@@ -139,7 +139,7 @@ const Malformed kMalformed[] = {
     // Transition counts, targets, conditions and their parameters.
     {TWO_STOPS " --n0 5", "--n0: 5 out of range [0, 4]"},
     {TWO_STOPS " --n0 -1", "--n0: -1 out of range [0, 4]"},
-    {TWO_STOPS " --n0 x", "--n0: value \"x\" is not an integer"},
+    {TWO_STOPS " --n0 x", "--n0: \"x\" is not an integer"},
     {"--nstates 1 --s0 1 --n0 1", "--n0: state 0 cannot have transitions (--nstates 1)"},
     {TWO_STOPS " --n0 1", "missing --n0x0"},
     {TWO_STOPS " --n0 2 --n0x0 0 --c0x0 5 --p0x0 1", "missing --n0x1"},
@@ -154,7 +154,7 @@ const Malformed kMalformed[] = {
     {ONE_TRANSITION " --c0x0 5", "missing --p0x0 (transition 0x0 is fixed-probability)"},
     {ONE_TRANSITION " --c0x0 6 --p0x0 1", "--c0x0: 6 out of range [0, 5]"},
     {ONE_TRANSITION " --c0x0 -1 --p0x0 1", "--c0x0: -1 out of range [0, 5]"},
-    {ONE_TRANSITION " --c0x0 x --p0x0 1", "--c0x0: value \"x\" is not an integer"},
+    {ONE_TRANSITION " --c0x0 x --p0x0 1", "--c0x0: \"x\" is not an integer"},
     {TWO_STOPS " --n1 1 --n1x0 1 --c1x0 5 --p1x0 1", "--n1x0: 1 out of range [0, 0] (--nstates 2)"},
     {TWO_STOPS " --n1 1 --n1x0 2 --c1x0 5 --p1x0 1", "--n1x0: 2 out of range [0, 0] (--nstates 2)"},
     {"--nstates 4 --s0 1 --s1 1 --s2 1 --s3 1 --n0 1 --n0x0 -1 --c0x0 5 --p0x0 1",
@@ -163,8 +163,8 @@ const Malformed kMalformed[] = {
      "--n3x0: 3 out of range [0, 2] (--nstates 4)"},
     {ONE_TRANSITION " --c0x0 0 --p0x0 1.5", "--p0x0: 1.5 out of range [0, 1]"},
     {ONE_TRANSITION " --c0x0 5 --p0x0 -0.1", "--p0x0: -0.1 out of range [0, 1]"},
-    {ONE_TRANSITION " --c0x0 5 --p0x0 .", "--p0x0: value \".\" is not a number"},
-    {ONE_TRANSITION " --c0x0 3 --p0x0 2.5 --w0x0 1", "--p0x0: value \"2.5\" is not an integer"},
+    {ONE_TRANSITION " --c0x0 5 --p0x0 .", "--p0x0: \".\" is not a number"},
+    {ONE_TRANSITION " --c0x0 3 --p0x0 2.5 --w0x0 1", "--p0x0: \"2.5\" is not an integer"},
     {ONE_TRANSITION " --c0x0 3 --p0x0 11 --w0x0 1", "--p0x0: 11 out of range [0, 10]"},
     {ONE_TRANSITION " --c0x0 4 --p0x0 1 --w0x0 20.5", "--w0x0: 20.5 out of range [0, 20]"},
     {ONE_TRANSITION " --c0x0 4 --p0x0 1 --w0x0 -1e-9", "--w0x0: -1e-9 out of range [0, 20]"},
@@ -198,7 +198,7 @@ TEST(Codec, EmptyValueTokenIsNotANumber) {
     parse(std::span<const std::string>(tokens));
     FAIL() << "parsed";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--att0: value \"\" is not a number");
+    EXPECT_STREQ(e.what(), "--att0: \"\" is not a number");
   }
 }
 
@@ -212,7 +212,8 @@ TEST(Codec, SkipsLeadingFsmConfig) {
 }
 
 TEST(Codec, RealsAcceptDecimalAndExponentForms) {
-  for (const char* text : {"2.5", "2.50", "25e-1", "0.25E1", "2.5e+0", ".25e1", "2.", "5", "1"}) {
+  // ".25e1" and "2." are not numbers of our grammar (docs/numbers.md).
+  for (const char* text : {"2.5", "2.50", "25e-1", "0.25E1", "2.5e+0", "5", "1"}) {
     const Spec spec = parse(std::string("--nstates 1 --s0 4 --att0 ") + text);
     EXPECT_EQ(spec.states[0].behaviour.params[0], std::stod(text)) << text;
   }
