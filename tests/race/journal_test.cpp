@@ -19,21 +19,15 @@
 #include <vector>
 
 #include "race/error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::race {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::temp_directory_path() /
-      (std::string("automode-journal-") + info->name() + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// The running test's own fresh folder (tests/support/temp_dir.hpp), removed when it ends.
+fs::path temp_dir() { return testing::test_dir().path(); }
 
 std::string read(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -441,9 +435,7 @@ std::string unsealed(const std::string& line) {
 // A journal of five lines: the header, three experiments (line 4 with cost 2.5, the last
 // finished one of iteration 1), the record of iteration 1.
 std::vector<std::string> sealed_journal() {
-  const fs::path path =
-      fs::temp_directory_path() / ("automode-journal-sealed-" + std::to_string(::getpid()));
-  fs::remove(path);
+  const fs::path path = temp_dir() / "sealed.jsonl";
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
     writer.write(header());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "race/error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::race {
 namespace {
@@ -21,11 +22,7 @@ const std::string kSource = AUTOMODE_SOURCE_DIR;
 
 // Writes `text` to a fresh file in a per-test temporary directory and returns its path.
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / (std::string("automode-race-") +
-                                                    info->test_suite_name() + "-" + info->name());
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
+  const fs::path path = fs::path(testing::test_dir().path()) / name;
   std::ofstream(path) << text;
   return path.string();
 }

@@ -3,6 +3,7 @@
 #include "race/process_evaluator.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,10 +11,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -21,22 +24,15 @@
 #include <vector>
 
 #include "race/error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::race {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::temp_directory_path() /
-      (std::string("automode-process-") + info->name() + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// The running test's own fresh folder (tests/support/temp_dir.hpp), removed when it ends.
+fs::path temp_dir() { return testing::test_dir().path(); }
 
 std::string read(const fs::path& path) {
   std::ifstream in(path);
@@ -86,6 +82,45 @@ std::string error_of(ProcessEvaluator& evaluator, const std::vector<Experiment>&
   return "no error";
 }
 
+// Kills the process whose pid is in `pid_file` (nothing if there is none).
+void kill_pid_in(const fs::path& pid_file) {
+  std::ifstream in(pid_file);
+  pid_t pid = 0;
+  if (in >> pid && pid > 0) ::kill(pid, SIGKILL);
+}
+
+// For a call that the code under test must end (kill, or not wait for): unless release() comes
+// first, kills after 60 s the process whose pid the runner wrote to `pid_file`, and fired()
+// then says so. Such a test fails instead of hanging, and no timing margin decides it: the
+// call runs until killed, however fast or slow the machine.
+class HangGuard {
+ public:
+  explicit HangGuard(fs::path pid_file) : pid_file_(std::move(pid_file)), thread_([this] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (released_.wait_for(lock, std::chrono::seconds(60), [this] { return done_; })) return;
+    fired_ = true;
+    kill_pid_in(pid_file_);
+  }) {}
+  ~HangGuard() { release(); }
+  void release() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    released_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  bool fired() const { return fired_; }
+
+ private:
+  fs::path pid_file_;
+  std::mutex mutex_;
+  std::condition_variable released_;
+  bool done_ = false;
+  std::atomic<bool> fired_{false};
+  std::thread thread_;  // last: it starts once the members above exist
+};
+
 // No child of this process is left, not even a zombie.
 void expect_no_children() {
   int status = 0;
@@ -123,11 +158,26 @@ TEST(RunnerOutput, OneOrTwoNumbers) {
   const Result two = parse_runner_output("3\n0.001\n");
   EXPECT_EQ(two.cost, 3.0);
   EXPECT_EQ(two.time, 0.01);  // raised to minMeasurableTime
-  EXPECT_THROW(parse_runner_output(""), RaceError);
-  EXPECT_THROW(parse_runner_output("1 2 3"), RaceError);
-  EXPECT_THROW(parse_runner_output("NaN"), RaceError);
-  EXPECT_THROW(parse_runner_output("1 -1"), RaceError);
-  EXPECT_THROW(parse_runner_output("1", /*require_time=*/true), RaceError);
+  // Each refusal says what is wrong, not only that something is.
+  const struct {
+    const char* output;
+    bool require_time;
+    const char* message;
+  } bad[] = {
+      {"", false, "output should be one or two numbers (cost [time]), got nothing on stdout: "},
+      {"1 2 3", false, "output should be one or two numbers (cost [time]), got 3 numbers"},
+      {"NaN", false, "output should be one or two numbers (cost [time]), but 'NaN' is not a number"},
+      {"1 -1", false, "the time printed by the target runner is negative: -1"},
+      {"1", true, "output should be two numbers (cost time) because maxTime > 0, got only one number"},
+  };
+  for (const auto& c : bad) {
+    try {
+      parse_runner_output(c.output, c.require_time);
+      ADD_FAILURE() << "accepted \"" << c.output << "\"";
+    } catch (const RaceError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(c.message, 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(SplitWords, LikeAnUnquotedShellString) {
@@ -226,14 +276,18 @@ TEST(ProcessEvaluator, ThreeNumbersFail) {
 
 TEST(ProcessEvaluator, HangIsKilledAtTheTimeout) {
   const fs::path dir = temp_dir();
-  const std::string runner = script(dir / "runner", "echo call >> calls\nsleep 30\necho 1");
+  // Each attempt runs until it is killed: by the timeout, or (a failure of the test) by the
+  // guard. (Each must still write its line within the 0.3 s, which bash does in milliseconds.)
+  const std::string runner =
+      script(dir / "runner", "echo call >> calls\necho $$ > pid\nexec sleep 1000");
   auto options = options_for(runner, dir);
   options.retries = 1;
   options.timeout_seconds = 0.3;
   ProcessEvaluator evaluator(options);
-  const auto start = Clock::now();
+  HangGuard guard(dir / "pid");
   const std::string error = error_of(evaluator, {experiment(2, 1, 1, "i", "")});
-  EXPECT_LT(Clock::now() - start, std::chrono::seconds(5));
+  guard.release();
+  EXPECT_FALSE(guard.fired()) << "the timeout did not kill the call";
   EXPECT_EQ(lines_in(dir / "calls"), 2);
   EXPECT_NE(error.find("after 2 attempts: timed out after 0.3 s"), std::string::npos) << error;
   expect_no_children();
@@ -260,18 +314,29 @@ TEST(ProcessEvaluator, SignalIsNamed) {
 
 TEST(ProcessEvaluator, BackgroundGrandchildDoesNotBlock) {
   const fs::path dir = temp_dir();
-  // The grandchild keeps stdout open; the result is known when the runner exits.
-  const std::string runner = script(dir / "runner", "echo 2\nsleep 3 &");
+  // The grandchild keeps stdout open until it is killed; the result is known when the runner
+  // exits. (Were it not, evaluate() would wait until the guard kills the grandchild.)
+  const std::string runner =
+      script(dir / "runner", "echo 2\n(exec sleep 1000) &\necho $! > pid");
   ProcessEvaluator evaluator(options_for(runner, dir));
-  const auto start = Clock::now();
+  HangGuard guard(dir / "pid");
   EXPECT_EQ(evaluator.evaluate({experiment(1, 1, 1, "i", "")})[0].cost, 2.0);
-  EXPECT_LT(Clock::now() - start, std::chrono::milliseconds(2500));
+  guard.release();
+  EXPECT_FALSE(guard.fired()) << "evaluate() waited for the grandchild's stdout";
+  kill_pid_in(dir / "pid");  // nothing outlives the test
 }
 
 TEST(ProcessEvaluator, ParallelResultsInBatchOrder) {
   const fs::path dir = temp_dir();
-  // Later configurations finish first.
-  const std::string runner = script(dir / "runner", "sleep 0.$(( 5 - $1 ))\necho $1 $2");
+  // In the parallel run a later configuration finishes first, whatever the machine's speed:
+  // configuration 1 waits until the evaluator has reported batch index 1 (configuration 2)
+  // done, which the completion callback below marks with a file.
+  const std::string runner = script(
+      dir / "runner",
+      "if [ $1 = 1 ] && [ -e parallel ]; then\n"
+      "  while [ ! -e reported.1 ]; do sleep 0.01; done\n"
+      "fi\n"
+      "echo $1 $2");
   std::vector<Experiment> batch;
   for (int id = 1; id <= 4; ++id) batch.push_back(experiment(id, id, 1, "i", ""));
   std::vector<Result> sequential;
@@ -283,8 +348,11 @@ TEST(ProcessEvaluator, ParallelResultsInBatchOrder) {
   options.parallel = 2;
   ProcessEvaluator evaluator(options);
   std::vector<std::size_t> completion;
-  const auto parallel = evaluator.evaluate(
-      batch, [&](std::size_t index, const Result&) { completion.push_back(index); });
+  std::ofstream(dir / "parallel") << "\n";
+  const auto parallel = evaluator.evaluate(batch, [&](std::size_t index, const Result&) {
+    completion.push_back(index);
+    std::ofstream(dir / ("reported." + std::to_string(index))) << "\n";
+  });
   ASSERT_EQ(parallel.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(parallel[i].cost, static_cast<double>(i + 1));
@@ -298,39 +366,58 @@ TEST(ProcessEvaluator, ParallelResultsInBatchOrder) {
 
 TEST(ProcessEvaluator, FailureKillsTheOtherRunningChildren) {
   const fs::path dir = temp_dir();
-  const std::string runner = script(dir / "runner", "if [ $1 = 1 ]; then sleep 30; fi\nexit 3");
+  // Configuration 1 runs until it is killed: by the evaluator when configuration 2 fails, or
+  // (a failure of the test) by the guard.
+  const std::string runner =
+      script(dir / "runner", "if [ $1 = 1 ]; then echo $$ > pid; exec sleep 1000; fi\nexit 3");
   auto options = options_for(runner, dir);
   options.parallel = 2;
   ProcessEvaluator evaluator(options);
-  const auto start = Clock::now();
+  HangGuard guard(dir / "pid");
   const std::string error =
       error_of(evaluator, {experiment(1, 1, 1, "i", ""), experiment(2, 1, 1, "i", "")});
-  EXPECT_LT(Clock::now() - start, std::chrono::seconds(5));
+  guard.release();
+  EXPECT_FALSE(guard.fired()) << "the failure left configuration 1 running";
   EXPECT_NE(error.find("configuration 2"), std::string::npos) << error;
   expect_no_children();
 }
 
 TEST(ProcessEvaluator, StopFlagInterrupts) {
   const fs::path dir = temp_dir();
-  const std::string runner = script(dir / "runner", "sleep 30\necho 1");
+  // The flag is raised once the call has certainly started (its pid file appears), not after
+  // a delay; the call then runs until it is killed: by the evaluator on the flag, or (a
+  // failure of the test) by the guard.
+  const std::string runner = script(dir / "runner", "echo $$ > pid.tmp\nmv pid.tmp pid\nexec sleep 1000");
   ProcessEvaluator evaluator(options_for(runner, dir));
-  std::atomic<bool> stop{false};
+  std::atomic<bool> stop{false}, ended{false};
   evaluator.set_stop_flag(&stop);
   std::thread raiser([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    while (!fs::exists(dir / "pid") && !ended)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     stop = true;
   });
-  const auto start = Clock::now();
+  HangGuard guard(dir / "pid");
   const std::string error = error_of(evaluator, {experiment(1, 1, 1, "i", "")});
+  ended = true;
   raiser.join();
-  EXPECT_LT(Clock::now() - start, std::chrono::seconds(5));
+  guard.release();
+  EXPECT_FALSE(guard.fired()) << "the stop flag left the call running";
   EXPECT_NE(error.find("interrupted"), std::string::npos) << error;
   expect_no_children();
 }
 
 TEST(ProcessEvaluator, RejectsMissingOrNonExecutableRunner) {
   const fs::path dir = temp_dir();
-  EXPECT_THROW(ProcessEvaluator(options_for((dir / "missing").string(), dir)), RaceError);
+  const auto error_making = [](const ProcessEvaluatorOptions& options) -> std::string {
+    try {
+      ProcessEvaluator evaluator(options);
+    } catch (const RaceError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error_making(options_for((dir / "missing").string(), dir)),
+            "targetRunner '" + (dir / "missing").string() + "' is not a file");
   std::ofstream(dir / "plain") << "echo 1\n";
   fs::permissions(dir / "plain", fs::perms::owner_read | fs::perms::owner_write);
   try {
@@ -340,7 +427,8 @@ TEST(ProcessEvaluator, RejectsMissingOrNonExecutableRunner) {
     EXPECT_NE(std::string(e.what()).find("not executable"), std::string::npos) << e.what();
   }
   const std::string runner = script(dir / "runner", "echo 1");
-  EXPECT_THROW(ProcessEvaluator(options_for(runner, dir / "nodir")), RaceError);
+  EXPECT_EQ(error_making(options_for(runner, dir / "nodir")),
+            "execDir '" + (dir / "nodir").string() + "' is not a directory");
 }
 
 TEST(ProcessEvaluator, OptionsFromScenario) {

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <limits>
+#include <ostream>
+#include <sstream>
+#include <string>
 
 namespace automode::race {
 namespace {
@@ -53,6 +56,26 @@ struct Case {
   double mean, sd, lo, hi;
 };
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "N(" << c.mean << ", " << c.sd << ") on [" << c.lo << ", " << c.hi << "]";
+}
+
+// A number as gtest name characters: -2.5 is Minus2p5, infinity Inf.
+std::string name_part(double x) {
+  std::ostringstream text;
+  text << x;
+  std::string out;
+  for (char ch : text.str()) out += ch == '-' ? "Minus" : ch == '.' ? "p" : std::string(1, ch);
+  return out == "inf" ? "Inf" : out;
+}
+
+// Mean0Sd1From2To3: readable and stable (no index).
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  const Case& c = info.param;
+  return "Mean" + name_part(c.mean) + "Sd" + name_part(c.sd) + "From" + name_part(c.lo) + "To" +
+         name_part(c.hi);
+}
+
 class TruncatedNormal : public ::testing::TestWithParam<Case> {};
 
 TEST_P(TruncatedNormal, StaysInsideAndMatchesTheMoments) {
@@ -84,7 +107,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{0, 1, -1, 1}, Case{0, 1, -10, 10}, Case{0, 1, 2, 3},
                       Case{0, 1, 5, std::numeric_limits<double>::infinity()},
                       Case{0, 1, -0.1, 0.1}, Case{3, 0.5, 0, 1}, Case{0.5, 0.2, 0, 1},
-                      Case{-2, 1, 0, 1}, Case{0, 1, -3, -2.5}));
+                      Case{-2, 1, 0, 1}, Case{0, 1, -3, -2.5}),
+    case_name);
 
 TEST(TruncatedNormalEdge, ZeroSdReturnsTheClampedMean) {
   Random r(1);

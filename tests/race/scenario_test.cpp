@@ -11,20 +11,15 @@
 #include <vector>
 
 #include "race/error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::race {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::temp_directory_path() / (std::string("automode-scenario-") + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// The running test's own fresh folder (tests/support/temp_dir.hpp), removed when it ends.
+fs::path temp_dir() { return testing::test_dir().path(); }
 
 std::string write(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());

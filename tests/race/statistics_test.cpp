@@ -101,6 +101,11 @@ void expect_all_close(const std::vector<double>& actual, const std::vector<doubl
 
 std::string case_name(const testing::TestParamInfo<Case>& info) { return info.param.name; }
 
+// What gtest shows for a parameter (instead of the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.kind << " " << c.name << " (" << c.data.rows() << "x" << c.data.cols() << ")";
+}
+
 // ---------------------------------------------------------------------------------------------
 
 class FriedmanVsR : public testing::TestWithParam<Case> {};
