@@ -9,13 +9,13 @@
 #include <string>
 
 #include "sim/error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace automode::evostick {
 namespace {
 
-std::string temp_path(const std::string& name) {
-  return "/tmp/automode-genome-test-" + std::to_string(getpid()) + "-" + name;
-}
+// `name` in the running test's own fresh folder (tests/support/temp_dir.hpp).
+std::string temp_path(const std::string& name) { return testing::test_dir().file(name); }
 
 std::string message_of(const std::string& text) {
   try {
