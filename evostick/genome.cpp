@@ -4,11 +4,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "base/files.hpp"
+#include "base/numbers.hpp"
 #include "sim/error.hpp"
 
 namespace automode::evostick {
@@ -30,28 +29,11 @@ std::string format_genome(const Genome& genome) {
   return line;
 }
 
-namespace {
-
-// Decimal or exponent form with an optional sign, nothing else around it; finite.
-bool read_number(std::string_view text, double& value) {
-  if (!text.empty() && text.front() == '+') {
-    text.remove_prefix(1);
-    if (!text.empty() && text.front() == '-') return false;
-  }
-  if (text.empty()) return false;
-  const auto [ptr, ec] =
-      std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
-  return ec == std::errc() && ptr == text.data() + text.size() && std::isfinite(value);
-}
-
-}  // namespace
-
+// A real of our grammar (docs/numbers.md) in [-5, 5].
 double parse_weight(std::string_view text, std::string_view what) {
-  double v = 0.0;
-  if (!read_number(text, v)) throw Error(fmt::format("{}: \"{}\" is not a number", what, text));
-  if (!(v >= -kWeightBound && v <= kWeightBound))
-    throw Error(fmt::format("{}: {} is outside [-5, 5]", what, text));
-  return v;
+  const auto r = base::parse_real(text, base::Grammar::kOurs, -kWeightBound, kWeightBound, what);
+  if (!r) throw Error(r.error);
+  return r.value;
 }
 
 Genome parse_genome(std::string_view text, std::string_view source) {
@@ -80,12 +62,25 @@ Genome parse_genome(std::string_view text, std::string_view source) {
 }
 
 Genome read_genome(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot read genome file", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(fmt::format("{}: cannot read genome file", path));
-  return parse_genome(text.str(), path);
+  // Only a regular file of bounded size (docs/inputs.md): /dev/zero would never end.
+  base::FileText file = base::read_regular_file(path, kMaxGenomeBytes);
+  using Problem = base::FileText::Problem;
+  switch (file.problem) {
+    case Problem::kNone:
+      return parse_genome(file.text, path);
+    case Problem::kMissing:
+      throw Error(fmt::format("{}: cannot read genome file (no such file)", path));
+    case Problem::kDirectory:
+      throw Error(fmt::format("{}: is a directory, not a genome file", path));
+    case Problem::kNotRegular:
+      throw Error(fmt::format("{}: not a regular file ({}), not a genome file", path, file.detail));
+    case Problem::kTooLarge:
+      throw Error(fmt::format("{}: larger than {} MiB, the most a genome file may be", path,
+                              kMaxGenomeBytes >> 20));
+    case Problem::kUnreadable:
+      break;
+  }
+  throw Error(fmt::format("{}: cannot read genome file ({})", path, file.detail));
 }
 
 void write_genome(const std::string& path, const Genome& genome) {

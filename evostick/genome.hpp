@@ -27,8 +27,11 @@ std::string format_genome(const Genome& genome);
 // automode::Error, prefixed by `source`, when there are not exactly 50, when one is not a
 // number, or when one lies outside [-5, 5] (naming its position and text).
 Genome parse_genome(std::string_view text, std::string_view source);
-// Reads a genome file; throws automode::Error naming the file when it cannot be read or is
-// not a genome (as parse_genome).
+// The most a genome file may hold (docs/inputs.md); 50 weights take about a kilobyte.
+inline constexpr std::size_t kMaxGenomeBytes = std::size_t{4} << 20;
+// Reads a genome file (a regular file of at most kMaxGenomeBytes); throws automode::Error
+// naming the file when it cannot be read, is a directory, a device or a fifo, is too large or
+// is not a genome (as parse_genome).
 Genome read_genome(const std::string& path);
 // Writes the genome file as base::write_file_atomically does (a temporary file and a rename, so
 // `path` always holds a whole genome or nothing; through symbolic links; straight to a device,
@@ -37,8 +40,8 @@ void write_genome(const std::string& path, const Genome& genome);
 
 // 50 weights uniform in [-5, 5), drawn in index order (50 draws of `rng`).
 Genome random_genome(sim::Rng& rng);
-// Reads one weight value; throws automode::Error "<what>: ..." for a non-number or a value
-// outside [-5, 5].
+// Reads one weight value, a real of our grammar (docs/numbers.md); throws automode::Error
+// "<what>: ..." for a non-number or a value outside [-5, 5].
 double parse_weight(std::string_view text, std::string_view what);
 
 }  // namespace automode::evostick

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <array>
-#include <charconv>
 
+#include "base/numbers.hpp"
 #include "sim/error.hpp"
 
 namespace automode::evostick {
@@ -31,14 +31,11 @@ namespace {
 // kWeights or more when K is too large.
 long weight_index(const std::string& token) {
   if (token.size() < 4 || token.compare(0, 3, "--w") != 0) return -1;
-  const char* first = token.data() + 3;
-  const char* last = token.data() + token.size();
-  if (*first == '+' || *first == '-' || (*first == '0' && last - first > 1)) return -1;
-  long k = 0;
-  const auto [ptr, ec] = std::from_chars(first, last, k);
-  if (ec == std::errc::result_out_of_range) return static_cast<long>(kWeights);
-  if (ec != std::errc() || ptr != last) return -1;
-  return k;
+  const std::string_view digits = std::string_view(token).substr(3);
+  if (!base::is_our_integer(digits, /*negative_allowed=*/false)) return -1;
+  const auto k = base::parse_integer(digits, base::Grammar::kOurs, 0, kWeights - 1, token,
+                                     /*negative_allowed=*/false);
+  return k ? static_cast<long>(k.value) : static_cast<long>(kWeights);
 }
 
 }  // namespace

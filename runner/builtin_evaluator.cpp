@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include "base/numbers.hpp"
 #include "base/parallel.hpp"
 #include "grammar/codec.hpp"
 #include "race/error.hpp"
@@ -42,8 +43,9 @@ std::vector<race::Result> BuiltinEvaluator::evaluate(const std::vector<race::Exp
                               error.what(), e.command_line));
     }
     const double score = runner::evaluate(spec, *missions[i], model_, e.seed).score;
-    // The value target-runner prints, read back: the same double either way.
-    results[i].cost = std::strtod(format_number(-score).c_str(), nullptr);
+    // The value target-runner prints, read back as the process evaluator reads it (R's
+    // grammar, docs/numbers.md): the same double either way.
+    results[i].cost = base::parse_r_as_numeric(format_number(-score)).value_or(-score);
   };
   const auto interrupted = [&](std::size_t done) {
     return race::RaceError(fmt::format("interrupted: {} of {} experiments of the step run", done,

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "base/files.hpp"
+#include "base/numbers.hpp"
 #include "runner/numbers.hpp"
 #include "sim/error.hpp"
 
@@ -45,12 +46,8 @@ std::string summary_line(std::vector<double> v) {
                      format_number(v.back()));
 }
 
-bool is_bare_number(const std::string& s) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && s.rfind("--", 0) != 0;
-}
+// irace prints the bound with as.character(): R's grammar (docs/numbers.md), "1e+05" included.
+bool is_bare_number(const std::string& s) { return base::parse_r_number(s).has_value(); }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string problem = base::write_file_atomically(path, content);

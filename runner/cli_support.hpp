@@ -20,7 +20,8 @@ std::string summary_line(std::vector<double> scores);
 // Mean of `scores` (the benchmark's figure).
 double mean_of(const std::vector<double>& scores);
 
-// True when `s` is one whole number token (irace's BOUND), not an option like "--s0".
+// True when `s` is one number of R's grammar (irace's BOUND, docs/numbers.md), not an option
+// like "--s0".
 bool is_bare_number(const std::string& s);
 
 // Writes `content` to `path` as base::write_file_atomically does (docs/outputs.md): a regular

@@ -14,12 +14,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
 #include <thread>
 
 #include "base/files.hpp"
+#include "base/numbers.hpp"
 #include "evostick/evolution.hpp"
 #include "evostick/genome.hpp"
 #include "evostick/irace_parameters.hpp"
@@ -39,6 +41,11 @@ namespace {
 using Args = std::vector<std::string>;
 using race::duration_text;
 
+// The line each --help prints about the numbers it reads.
+#define AUTOMODE_OUR_NUMBERS                                                         \
+  "Numbers follow automode's strict decimal grammar (no +1, 01, .5, 1., 0x10, Inf): " \
+  "docs/numbers.md\n"
+
 constexpr const char* kUsage =
     "Usage: automode evostick <command> [options]\n"
     "\n"
@@ -56,16 +63,18 @@ constexpr const char* kUsage =
     "A genome file is one line of 50 numbers, weight w[o*25 + i] for output o (0 left,\n"
     "1 right) and input i (0-7 proximity, 8-15 light, 16-18 ground, 19 neighbours, 20-23\n"
     "attraction projections, 24 bias).\n"
-    "Run 'automode evostick <command> --help' for the options of a command.\n";
+    "Run 'automode evostick <command> --help' for the options of a command.\n"
+    AUTOMODE_OUR_NUMBERS;
 
 // --- design
 
+// A number of runs: an integer of our grammar (docs/numbers.md).
 std::int64_t parse_budget(const std::string& text) {
-  std::int64_t v = 0;
-  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (!digits || ec != std::errc() || ptr != text.data() + text.size())
-    throw Error(fmt::format("--budget: \"{}\" is not a number of runs (an integer)", text));
+  const auto parsed = base::parse_integer(text, base::Grammar::kOurs, 0,
+                                          std::numeric_limits<std::int64_t>::max(), "--budget",
+                                          /*negative_allowed=*/false);
+  if (!parsed) throw Error(parsed.error);
+  const std::int64_t v = parsed.value;
   try {
     evostick::split_budget(v);
   } catch (const Error& e) {
@@ -133,7 +142,7 @@ int cmd_design(const Args& args) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.footer(
       "Example: automode evostick design --mission irace_scenarios/missions/"
-      "aggregation.toml --budget 10000 --seed 1 --out genome.txt");
+      "aggregation.toml --budget 10000 --seed 1 --out genome.txt\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   const std::uint32_t seed = parse_seed(seed_text, "--seed");
   const std::int64_t budget = parse_budget(budget_text);
@@ -259,7 +268,7 @@ int cmd_run(const Args& args) {
   app.add_flag("--quiet", quiet, "print bare numbers");
   app.footer(
       "Example: automode evostick run --mission irace_scenarios/missions/aggregation.toml "
-      "--genome genome.txt --seed 2147483648 --runs 30");
+      "--genome genome.txt --seed 2147483648 --runs 30\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   const std::uint32_t seed = parse_seed(seed_text, "--seed");
   const int runs = parse_count(runs_text, "--runs", 1000000);
@@ -292,7 +301,8 @@ int cmd_target_runner(const Args& args) {
         "of the 50 weights on the mission file INSTANCE with SEED and prints the negated score\n"
         "(irace minimises) as the only output. BOUND is irace's boundMax, present when the\n"
         "fifth argument is a bare number; it is ignored. On error: one line on stderr, exit\n"
-        "status 1.\n",
+        "status 1.\n"
+        "Numbers: SEED and the weights our strict decimal grammar, BOUND R's: docs/numbers.md\n",
         stdout);
     return 0;
   }
@@ -346,6 +356,7 @@ int cmd_random_genome(const Args& args) {
   std::string seed_text, out_path;
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
   app.add_option("--out", out_path, "genome file to write (default: stdout)");
+  app.footer(AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   sim::Rng rng(parse_seed(seed_text, "--seed"), evostick::kEvolutionStream);
   const evostick::Genome genome = evostick::random_genome(rng);

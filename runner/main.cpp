@@ -34,6 +34,11 @@ namespace {
 
 using Args = std::vector<std::string>;
 
+// The line each --help prints about the numbers it reads.
+#define AUTOMODE_OUR_NUMBERS                                                         \
+  "Numbers follow automode's strict decimal grammar (no +1, 01, .5, 1., 0x10, Inf): " \
+  "docs/numbers.md\n"
+
 constexpr const char* kUsage =
     "automode " AUTOMODE_VERSION
     ": automatic modular design of robot-swarm control software (AutoMoDe-Vanilla)\n"
@@ -49,7 +54,8 @@ constexpr const char* kUsage =
     "  race           tune an irace scenario: iterated race or F-Race (--scenario FILE)\n"
     "  evostick       EvoStick, the neuro-evolution baseline: design, run, target-runner, ...\n"
     "\n"
-    "Run 'automode <command> --help' for the options of a command.\n";
+    "Run 'automode <command> --help' for the options of a command.\n"
+    "Numbers: automode's flags and PFSMs strict decimal, what irace reads R's: docs/numbers.md\n";
 
 // Splits `args` at the first "--fsm-config": options before, PFSM tokens after.
 std::pair<Args, Args> split_fsm(const Args& args) {
@@ -110,7 +116,7 @@ int cmd_run(const Args& all) {
                  "(every sensor every step); both give the same run")
       ->check(CLI::IsMember({"on-demand", "eager"}));
   app.footer("Example: automode run --mission irace_scenarios/missions/aggregation.toml "
-             "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50");
+             "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   if (app.count("--trace") > 0 && trace_path.empty()) throw Error("run: --trace: empty path");
   if (app.count("--probes") > 0 && probes_path.empty()) throw Error("run: --probes: empty path");
@@ -158,7 +164,8 @@ int cmd_target_runner(const Args& args) {
         "irace's target-runner protocol: simulates the PFSM on the mission file INSTANCE with\n"
         "SEED and prints the negated score (irace minimises) as the only output. BOUND is\n"
         "irace's boundMax, present when the fifth argument is a bare number; it is ignored.\n"
-        "On error: one line on stderr, exit status 1.\n",
+        "On error: one line on stderr, exit status 1.\n"
+        "Numbers: SEED and the PFSM our strict decimal grammar, BOUND R's: docs/numbers.md\n",
         stdout);
     return 0;
   }
@@ -183,7 +190,8 @@ int cmd_target_runner(const Args& args) {
 int cmd_dot(const Args& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::fputs("Usage: automode dot [--fsm-config] PFSM-TOKENS...\n"
-               "Prints the PFSM as Graphviz DOT (pipe it into `dot -Tsvg`).\n",
+               "Prints the PFSM as Graphviz DOT (pipe it into `dot -Tsvg`).\n"
+               AUTOMODE_OUR_NUMBERS,
                stdout);
     return 0;
   }
@@ -198,13 +206,14 @@ int cmd_grammar(const Args& args) {
   CLI::App app("Prints the irace parameter file of the PFSM space (grammar/vanilla.txt is "
                "--states 4 --transitions 4).",
                "automode grammar");
-  int states = 4, transitions = 4;
-  std::string output;
-  app.add_option("--states", states, "maximum number of states")->check(CLI::Range(1, 4));
-  app.add_option("--transitions", transitions, "maximum outgoing transitions per state")
-      ->check(CLI::Range(1, 4));
+  std::string states_text = "4", transitions_text = "4", output;
+  app.add_option("--states", states_text, "maximum number of states, 1..4");
+  app.add_option("--transitions", transitions_text, "maximum outgoing transitions per state, 1..4");
   app.add_option("--output", output, "write to this file instead of stdout");
+  app.footer(AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
+  const int states = parse_count(states_text, "--states", 4);
+  const int transitions = parse_count(transitions_text, "--transitions", 4);
   const std::string text = grammar::irace_parameters(states, transitions);
   if (output.empty()) {
     std::fputs(text.c_str(), stdout);
@@ -218,13 +227,15 @@ int cmd_bench(const Args& args) {
   CLI::App app("Times whole 250-s runs of the reference PFSMs PA1 (aggregation) and PF1 "
                "(foraging), single thread.",
                "automode bench");
-  int runs = 20;
+  std::string runs_text = "20";
   std::string missions_dir = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions";
   std::string model_path;
-  app.add_option("--runs", runs, "runs per PFSM")->check(CLI::Range(1, 100000));
+  app.add_option("--runs", runs_text, "runs per PFSM, 1..100000");
   app.add_option("--missions", missions_dir, "folder with aggregation.toml and foraging.toml");
   app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.footer(AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
+  const int runs = parse_count(runs_text, "--runs", 100000);
   const sim::Model model = load_model_or_reference(model_path);
   struct Case {
     const char* name;

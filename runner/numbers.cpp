@@ -1,30 +1,31 @@
 #include "runner/numbers.hpp"
 
-#include <charconv>
-
 #include <fmt/format.h>
 
+#include "base/numbers.hpp"
 #include "sim/error.hpp"
 
 namespace automode::runner {
 
+// Our grammar (docs/numbers.md): a seed is an integer without a sign.
 std::uint32_t parse_seed(std::string_view text, std::string_view what) {
-  std::uint64_t v = 0;
-  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (!digits || ec != std::errc() || ptr != text.data() + text.size() || v > 4294967295ULL) {
-    throw Error(fmt::format("{}: \"{}\" is not a seed (an integer in [0, 4294967295])", what, text));
-  }
-  return static_cast<std::uint32_t>(v);
+  const auto r = base::parse_integer(text, base::Grammar::kOurs, 0, 4294967295, what,
+                                     /*negative_allowed=*/false);
+  if (!r) throw Error(r.error);
+  return static_cast<std::uint32_t>(r.value);
 }
 
 int parse_count(std::string_view text, std::string_view what, int limit) {
-  int v = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || v < 1 || v > limit) {
-    throw Error(fmt::format("{}: \"{}\" is not an integer in [1, {}]", what, text, limit));
-  }
-  return v;
+  const auto r = base::parse_integer(text, base::Grammar::kOurs, 1, limit, what,
+                                     /*negative_allowed=*/false);
+  if (!r) throw Error(r.error);
+  return static_cast<int>(r.value);
+}
+
+double parse_seconds(std::string_view text, std::string_view what) {
+  const auto r = base::parse_real(text, base::Grammar::kOurs, 0.0, 1e9, what);
+  if (!r) throw Error(r.error);
+  return r.value;
 }
 
 std::string format_number(double v) {

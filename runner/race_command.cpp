@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "base/files.hpp"
+#include "base/numbers.hpp"
 #include "race/error.hpp"
 #include "race/iterated_race.hpp"
 #include "race/journal.hpp"
@@ -75,7 +76,10 @@ constexpr const char* kHelp =
     "irace options override the scenario file, with irace's names: --max-experiments N,\n"
     "--parallel N, --seed S, --first-test N, --each-test N, --confidence X, --iterations N,\n"
     "--min-survival N, --num-configurations N, --elitist 0|1, --test-type T, --digits N, ...\n"
-    "(--opt value or --opt=value).\n";
+    "(--opt value or --opt=value).\n"
+    "\n"
+    "Numbers: the files, irace options and target-runner output follow R's grammar,\n"
+    "--timeout and --heartbeat automode's strict decimal one: docs/numbers.md\n";
 
 
 using race::duration_text;
@@ -122,13 +126,11 @@ Options parse_options(const std::vector<std::string>& args) {
       o.resume = take();
       o.resume_given = true;
     } else if (flag == "--timeout" || flag == "--heartbeat") {
-      const std::string t = take();
-      char* end = nullptr;
-      const double seconds = std::strtod(t.c_str(), &end);
-      if (t.empty() || *end != '\0' || !std::isfinite(seconds) || seconds < 0)
-        throw race::RaceError(
-            fmt::format("race: {} \"{}\" is not a number of seconds >= 0", flag, t));
-      (flag == "--timeout" ? o.timeout : o.heartbeat) = seconds;
+      // automode's own flags: our grammar (docs/numbers.md), seconds in [0, 1e9].
+      const auto seconds =
+          base::parse_real(take(), base::Grammar::kOurs, 0.0, 1e9, "race: " + flag);
+      if (!seconds) throw race::RaceError(seconds.error);
+      (flag == "--timeout" ? o.timeout : o.heartbeat) = seconds.value;
     } else if (flag == "--verbose" || flag == "-v") {
       o.verbose = true;
     } else if (flag == "--no-cap") {
@@ -169,10 +171,7 @@ std::string setup_fingerprint(const race::Scenario& s, const std::vector<std::st
       s.nb_experiments_per_iteration, s.mu, s.soft_restart, s.digits, s.sample_instances,
       s.deterministic, no_cap);
   if (!s.forbidden_file.empty()) {
-    std::ifstream in(s.forbidden_file, std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    text += "forbidden " + bytes.str();
+    text += "forbidden " + race::read_text_file(s.forbidden_file, "forbidden file");
   }
   return race::content_hash(text);
 }

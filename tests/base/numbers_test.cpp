@@ -54,9 +54,7 @@ TEST(RGrammar, EveryRowAsRReadsIt) {
   }
 }
 
-TEST(RGrammar, NegativeZeroKeepsItsSign) {
-  EXPECT_TRUE(std::signbit(*parse_r_number("-0")));
-}
+TEST(RGrammar, NegativeZeroKeepsItsSign) { EXPECT_TRUE(std::signbit(*parse_r_number("-0"))); }
 
 // Ours, for the rows of docs/numbers.md: the real it reads (nullopt: refused) and whether it
 // is an integer.
@@ -126,8 +124,8 @@ TEST(OurGrammar, IntegersWithAndWithoutSign) {
       {"0", false, "", 0},
       {"4294967295", false, "", 4294967295},
       {"4294967296", false, "--seed: 4294967296 out of range [0, 4294967295]", 0},
-      {"99999999999999999999", false,
-       "--seed: 99999999999999999999 out of range [0, 4294967295]", 0},
+      {"99999999999999999999", false, "--seed: 99999999999999999999 out of range [0, 4294967295]",
+       0},
       {"-1", false, "--seed: \"-1\" is not an integer", 0},
       {"-1", true, "--seed: -1 out of range [0, 4294967295]", 0},
       {"-0", true, "--seed: \"-0\" is not an integer", 0},
@@ -199,7 +197,8 @@ TEST(RGrammar, RealsAsRReadsThem) {
       {"x", "t: \"x\" is not a number", 0},
   };
   for (const auto& c : cases) {
-    const auto r = parse_real(c.text, Grammar::kR, 0.0, std::numeric_limits<double>::infinity(), "t");
+    const auto r =
+        parse_real(c.text, Grammar::kR, 0.0, std::numeric_limits<double>::infinity(), "t");
     EXPECT_EQ(r.error, c.error) << quoted(c.text);
     if (c.error.empty()) {
       EXPECT_EQ(r.value, c.value) << quoted(c.text);

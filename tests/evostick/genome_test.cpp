@@ -57,8 +57,8 @@ TEST(Genome, ParseReadsBackWhatFormatWrites) {
     }
     EXPECT_EQ(parse_genome(format_genome(g), "x"), g);
   }
-  // Any whitespace separates; decimal and exponent forms, signs.
-  std::string text = "+1 -2.5e0\t0.25\r\n5 -5 1e-3";
+  // Any whitespace separates; decimal and exponent forms, a minus (no '+': docs/numbers.md).
+  std::string text = "1 -2.5e0\t0.25\r\n5 -5 1e-3";
   for (int k = 6; k < 50; ++k) text += " 0";
   const Genome g = parse_genome(text, "x");
   EXPECT_EQ(g[0], 1.0);
@@ -84,8 +84,8 @@ TEST(Genome, NonNumbersAndOutOfRangeAreErrorsNamingTheWeight) {
   for (const std::string bad : {"nan", "inf", "-inf", "1,5", "0x1p1", "--1", "+-1", "1e", "+"}) {
     EXPECT_EQ(message_of(numbers(49) + bad), "g.txt: weight 49: \"" + bad + "\" is not a number");
   }
-  EXPECT_EQ(message_of(numbers(49) + "5.0001"), "g.txt: weight 49: 5.0001 is outside [-5, 5]");
-  EXPECT_EQ(message_of("-7 " + numbers(49)), "g.txt: weight 0: -7 is outside [-5, 5]");
+  EXPECT_EQ(message_of(numbers(49) + "5.0001"), "g.txt: weight 49: 5.0001 out of range [-5, 5]");
+  EXPECT_EQ(message_of("-7 " + numbers(49)), "g.txt: weight 0: -7 out of range [-5, 5]");
   EXPECT_EQ(message_of(numbers(50, "5")), "");
   EXPECT_EQ(message_of(numbers(50, "-5")), "");
 }
@@ -106,7 +106,7 @@ TEST(Genome, WriteIsAtomicAndReadChecksTheFile) {
     read_genome(path);
     FAIL() << "no error for a missing file";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot read genome file");
+    EXPECT_EQ(std::string(e.what()), path + ": cannot read genome file (no such file)");
   }
   EXPECT_THROW(write_genome("/nonexistent-dir/g.txt", g), Error);
 }
@@ -117,7 +117,7 @@ TEST(Genome, ParseWeightNamesWhatItReads) {
     parse_weight("9", "--w3");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), "--w3: 9 is outside [-5, 5]");
+    EXPECT_EQ(std::string(e.what()), "--w3: 9 out of range [-5, 5]");
   }
 }
 

@@ -106,7 +106,7 @@ TEST(EvostickIraceParameters, BadWeightOptionsNameTheWeight) {
   EXPECT_EQ(message_of(t), "--w3: given twice");
   t = all_weights();
   t[2 * 12 + 1] = "5.5";
-  EXPECT_EQ(message_of(t), "--w12: 5.5 is outside [-5, 5]");
+  EXPECT_EQ(message_of(t), "--w12: 5.5 out of range [-5, 5]");
   t[2 * 12 + 1] = "x";
   EXPECT_EQ(message_of(t), "--w12: \"x\" is not a number");
   t = all_weights();

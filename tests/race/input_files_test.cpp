@@ -1,8 +1,7 @@
 // Every file the race reads is a regular file of bounded size (docs/inputs.md): scenario,
 // parameter, forbidden, configurations and instances files, each through its public reader.
-#include <sys/stat.h>
-
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>

@@ -96,9 +96,9 @@ TEST(RNumbers, CommandLineSeedNamesTheCommandLineTable) {
 TEST(RNumbers, TargetRunnerOutputAsRReadsItTable) {
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<std::pair<std::string, double>> cases = {
-      {"0x10", 16.0}, {".5", 0.5},   {"1.", 1.0},     {"01", 1.0},        {"1e3", 1000.0},
-      {"+1", 1.0},    {"-0x10", -16}, {"0x1p3", 8.0}, {"1e-04\r\n", 1e-4}, {"Inf", inf},
-      {"infinity", inf},
+      {"0x10", 16.0},      {".5", 0.5},  {"1.", 1.0},       {"01", 1.0},
+      {"1e3", 1000.0},     {"+1", 1.0},  {"-0x10", -16},    {"0x1p3", 8.0},
+      {"1e-04\r\n", 1e-4}, {"Inf", inf}, {"infinity", inf},
   };
   for (const auto& [output, cost] : cases) {
     SCOPED_TRACE(output);

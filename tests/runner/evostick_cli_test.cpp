@@ -221,7 +221,7 @@ TEST(EvostickCli, BadInputsAreOneLineErrors) {
   expect_one_line_error(run(missing), missing + ": cannot read genome file");
   expect_one_line_error(run(short_genome), "expected 50 weights (one line of numbers), found 49");
   expect_one_line_error(run(word), "weight 0: \"abc\" is not a number");
-  expect_one_line_error(run(range), "weight 0: 5.5 is outside [-5, 5]");
+  expect_one_line_error(run(range), "weight 0: 5.5 out of range [-5, 5]");
   expect_one_line_error(
       run_cli({"evostick", "run", "--mission", mission, "--genome", good, "--seed", "-1"}),
       "--seed");
@@ -243,7 +243,7 @@ TEST(EvostickCli, BadInputsAreOneLineErrors) {
       "--budget: budget 1099 is too small");
   expect_one_line_error(
       design({"--mission", mission, "--budget", "10k", "--seed", "1", "--out", out}),
-      "--budget: \"10k\" is not a number of runs");
+      "--budget: \"10k\" is not an integer");
   expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--seed", "1"}), "--out");
   expect_one_line_error(design({"--budget", "2000", "--seed", "1", "--out", out}), "--mission");
   expect_one_line_error(design({"--mission", mission, "--budget", "2000", "--out", out}), "--seed");
@@ -269,7 +269,7 @@ TEST(EvostickCli, BadInputsAreOneLineErrors) {
   t = weights;
   t[2 * 30 + 1] = "-6";
   expect_one_line_error(run_cli(cat(head, t)),
-                        "evostick target-runner: --w30: -6 is outside [-5, 5]");
+                        "evostick target-runner: --w30: -6 out of range [-5, 5]");
   t[2 * 30 + 1] = "one";
   expect_one_line_error(run_cli(cat(head, t)), "--w30: \"one\" is not a number");
   expect_one_line_error(run_cli(cat(head, cat(weights, {"--w50", "1"}))), "--w50: no such weight");

@@ -649,7 +649,7 @@ TEST(RaceCli, TimeoutFromTheScenarioOrTheCommandLineTable) {
       {"command_line_not_a_number",
        "",
        {"--timeout", "soon"},
-       {"race: --timeout \"soon\" is not a number of seconds >= 0"}},
+       {"race: --timeout: \"soon\" is not a number"}},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
