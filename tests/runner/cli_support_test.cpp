@@ -166,9 +166,8 @@ TEST_F(CliOutputs, EvostickGrammarOutputFollowsTheSameRules) {
   EXPECT_EQ(read_all(at("target.txt")), run_cli({"evostick", "grammar"}).out);
   const CliResult printed = run_cli({"evostick", "grammar", "--output", stdout_link()});
   EXPECT_EQ(printed.out, run_cli({"evostick", "grammar"}).out);
-  const CliResult dir = run_cli({"evostick", "grammar", "--output", dir_});
-  EXPECT_EQ(dir.status, 1);
-  EXPECT_NE(dir.err.find(dir_ + ": is a directory, not a file"), std::string::npos) << dir.err;
+  EXPECT_TRUE(is_one_line_error(run_cli({"evostick", "grammar", "--output", dir_}),
+                                dir_ + ": is a directory, not a file"));
 }
 
 }  // namespace

@@ -56,7 +56,11 @@ TEST(Cli, VersionAndHelp) {
   auto top = run_cli({"--help"});
   EXPECT_EQ(top.status, 0);
   EXPECT_NE(top.out.find("target-runner"), std::string::npos);
-  EXPECT_EQ(run_cli({}).status, 1);
+  // No command: the usage on stderr (several lines, as `--help` prints it) and status 1.
+  const auto none = run_cli({});
+  EXPECT_EQ(none.status, 1);
+  EXPECT_EQ(none.out, "");
+  EXPECT_EQ(none.err, top.out);
 }
 
 TEST(Cli, RunPrintsTheScoreOfTheSeed) {
@@ -126,8 +130,8 @@ TEST(Cli, DotAndGrammar) {
 }
 
 TEST(Cli, TraceWritesEveryStep) {
-  const std::string path = "/tmp/automode-trace-test.csv";
-  std::remove(path.c_str());
+  const testing::TempDir dir("trace");
+  const std::string path = dir.file("trace.csv");
   const auto r = run_cli(cat({"run", "--quiet", "--mission", mission_path("aggregation"), "--seed",
                               "1", "--trace", path, "--fsm-config"},
                              words(kExplore)));
@@ -135,7 +139,6 @@ TEST(Cli, TraceWritesEveryStep) {
   const std::string csv = testing::read_all(path);
   EXPECT_EQ(csv.rfind("step,robot,x,y,theta\n", 0), 0u);
   EXPECT_EQ(lines(csv), 1 + 2501 * 20);
-  std::remove(path.c_str());
 }
 
 TEST(CliErrors, EachBadInputIsOneLineAndExitOne) {

@@ -37,9 +37,8 @@ using testing::mission_path;
 using testing::read_all;
 using testing::run_cli;
 
-std::string temp_path(const std::string& name) {
-  return "/tmp/automode-evostick-cli-" + std::to_string(getpid()) + "-" + name;
-}
+// `name` in the running test's own fresh folder (tests/support/temp_dir.hpp).
+std::string temp_path(const std::string& name) { return testing::test_dir().file(name); }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -24,6 +24,9 @@ struct PeerRun {
   std::string pfsm;
 };
 
+// What gtest shows for a parameter (instead of the struct's bytes).
+void PrintTo(const PeerRun& r, std::ostream* os) { *os << r.id << " on " << r.mission; }
+
 // Rows of a tab-separated file after its '#' comments and its header line.
 std::vector<std::vector<std::string>> read_tsv(const std::string& relative) {
   std::ifstream in(testing::source_path(relative));
@@ -136,6 +139,10 @@ struct PeerRun400 {
   int n = 0;
   std::string pfsm;
 };
+
+void PrintTo(const PeerRun400& r, std::ostream* os) {
+  *os << r.id << " on " << r.mission << ", seeds 1.." << r.n;
+}
 
 std::vector<PeerRun400> peer_runs_400() {
   std::vector<PeerRun400> rows;

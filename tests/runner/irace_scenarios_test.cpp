@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/race_output.hpp"
 
 namespace automode::testing {
 namespace {
@@ -42,8 +43,11 @@ std::string scenario_file(const std::string& name) {
 TEST(IraceScenarios, AutomodeRaceCompletesEveryScenarioAndTheBestRuns) {
   for (const Scenario& s : scenarios()) {
     SCOPED_TRACE(s.name);
-    std::vector<std::string> args = {"race", "--scenario", scenario_file(s.name), "--seed", "1",
-                                     "--parallel", "2"};
+    const TempDir dir(s.name);
+    std::vector<std::string> args = {"race",     "--scenario", scenario_file(s.name),
+                                     "--seed",   "1",          "--parallel",
+                                     "2",        "--journal",  dir.file("journal.jsonl"),
+                                     "--summary", dir.file("summary.json")};
     args.insert(args.end(), s.overrides.begin(), s.overrides.end());
     const CliResult r = run_cli(args);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -52,6 +56,11 @@ TEST(IraceScenarios, AutomodeRaceCompletesEveryScenarioAndTheBestRuns) {
     const std::vector<std::string> pfsm = best_pfsm(r.out);
     ASSERT_GT(pfsm.size(), 2u) << r.out;
     EXPECT_EQ(pfsm.front(), "--nstates") << r.out;
+    // The best is a candidate of this race and its first elite (vanilla: one F-Race, so also
+    // the lowest sum of ranks among the configurations run on every row).
+    expect_printed_best_is_the_races_best(r.out, read_all(dir.file("journal.jsonl")),
+                                          read_all(dir.file("summary.json")),
+                                          s.name.rfind("vanilla", 0) == 0);
 
     std::vector<std::string> run = {
         "run", "--mission",
@@ -68,14 +77,14 @@ TEST(IraceScenarios, ChocolateKeepsIracesMinimumBudgetRule) {
   // irace's defaults on the 133-parameter space: at least 1350 experiments.
   const CliResult r = run_cli({"race", "--scenario", scenario_file("chocolate-aggregation"),
                                "--max-experiments", "1349"});
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("at least 1350"), std::string::npos) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, "maxExperiments of at least 1350"));
+  EXPECT_NE(r.err.find("but it is 1349\n"), std::string::npos) << r.err;
   // With the small-run overrides, one experiment below the accepted minimum is refused.
   const CliResult small =
       run_cli({"race", "--scenario", scenario_file("chocolate-foraging"), "--max-experiments",
                "41", "--iterations", "2", "--min-survival", "2"});
-  EXPECT_EQ(small.status, 1);
-  EXPECT_NE(small.err.find("at least 42"), std::string::npos) << small.err;
+  EXPECT_TRUE(is_one_line_error(small, "maxExperiments of at least 42"));
+  EXPECT_NE(small.err.find("but it is 41\n"), std::string::npos) << small.err;
 }
 
 TEST(IraceScenarios, EveryScenarioShipsAnExecutableTargetRunner) {

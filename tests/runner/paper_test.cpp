@@ -27,12 +27,6 @@ namespace fs = std::filesystem;
 const char* const kRscript = "/usr/bin/Rscript";
 const std::string kSource = AUTOMODE_SOURCE_DIR;
 
-std::string temp_dir(const char* name) {
-  std::string path = "/tmp/automode-" + std::string(name) + "-XXXXXX";
-  if (mkdtemp(path.data()) == nullptr) return {};
-  return path;
-}
-
 // The first `n` comma-separated fields of `line` (R's write.csv quotes strings).
 std::vector<std::string> fields(const std::string& line, std::size_t n = 100) {
   std::vector<std::string> f;
@@ -77,8 +71,8 @@ std::map<std::string, std::vector<std::string>> gap_rows(const std::string& dir)
 
 TEST(PaperAnalysis, ReproducesHandComputedHodgesLehmannIntervals) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
-  const std::string out = temp_dir("analyze");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("analyze");
+  const std::string out = out_dir.path();
   const CliResult r = run_program(kSource + "/scripts/analyze-paper",
                                   {"--csv", kSource + "/tests/data/paper/small.csv", "--out", out});
   ASSERT_EQ(r.status, 0) << r.err;
@@ -122,15 +116,14 @@ TEST(PaperAnalysis, ReproducesHandComputedHodgesLehmannIntervals) {
   EXPECT_NE(report.find("perform similarly in simulation (the paper: by visual inspection): **did not hold**"),
             std::string::npos)
       << report;
-  fs::remove_all(out);
 }
 
 // With 3 designs R cannot reach a 90 % interval nor a rank-sum p below 0.05 reliably: the
 // report gives the numbers but judges no finding, and says why.
 TEST(PaperAnalysis, FewDesignsAreNotJudged) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
-  const std::string out = temp_dir("analyze-few");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("analyze-few");
+  const std::string out = out_dir.path();
   {
     const auto lines = lines_of(read_all(kSource + "/tests/data/paper/small.csv"));
     std::ofstream f(out + "/few.csv");
@@ -156,7 +149,6 @@ TEST(PaperAnalysis, FewDesignsAreNotJudged) {
   const auto rows = gap_rows(out);
   ASSERT_TRUE(rows.count("vanilla/pr1-noise"));
   EXPECT_EQ(rows.at("vanilla/pr1-noise")[4], "3");
-  fs::remove_all(out);
 }
 
 // Designs that all differ by the same amount (integer foraging scores make it common): R gives
@@ -164,8 +156,8 @@ TEST(PaperAnalysis, FewDesignsAreNotJudged) {
 // that point and the finding is judged.
 TEST(PaperAnalysis, ConstantGapIsAPointInterval) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
-  const std::string dir = temp_dir("analyze-constant");
-  ASSERT_FALSE(dir.empty());
+  const TempDir dir_dir("analyze-constant");
+  const std::string dir = dir_dir.path();
   {
     std::ofstream f(dir + "/constant.csv");
     f << "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller\n";
@@ -200,7 +192,6 @@ TEST(PaperAnalysis, ConstantGapIsAPointInterval) {
   EXPECT_NE(report.find("AutoMoDe-Vanilla loses little from simulation to pr1-noise (the paper: its CI contains 0): **held** — estimate 0, CI [0, 0]"),
             std::string::npos)
       << report;
-  fs::remove_all(dir);
 }
 
 // tests/data/paper/level90.csv: 8 designs of the 10,000 run (vanilla, aggregation, reference
@@ -208,8 +199,8 @@ TEST(PaperAnalysis, ConstantGapIsAPointInterval) {
 // stores as 0.8999999999999999: that is the 90 % the findings require, so it is judged.
 TEST(PaperAnalysis, NinetyPercentIntervalIsJudged) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
-  const std::string out = temp_dir("analyze-level90");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("analyze-level90");
+  const std::string out = out_dir.path();
   const CliResult r = run_program(kSource + "/scripts/analyze-paper",
                                   {"--csv", kSource + "/tests/data/paper/level90.csv", "--out", out});
   ASSERT_EQ(r.status, 0) << r.err;
@@ -220,13 +211,12 @@ TEST(PaperAnalysis, NinetyPercentIntervalIsJudged) {
   EXPECT_NE(report.find("AutoMoDe-Vanilla loses little from simulation to pr4-physics (the paper: its CI contains 0): **held**"),
             std::string::npos)
       << report;
-  fs::remove_all(out);
 }
 
 TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
-  const std::string dir = temp_dir("analyze-bad");
-  ASSERT_FALSE(dir.empty());
+  const TempDir dir_dir("analyze-bad");
+  const std::string dir = dir_dir.path();
   {
     std::ofstream f(dir + "/bad.csv");
     f << "method,task,arm,budget,design,model,seed,score\nvanilla,aggregation,1,1,1,reference,1,0.5\n";
@@ -252,11 +242,11 @@ TEST(PaperAnalysis, BadCsvIsOneLineAndStatusOne) {
   r = run_program(kSource + "/scripts/analyze-paper", {"--csv", dir + "/text.csv"});
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "analyze-paper: " + dir + "/text.csv: a score is not a number (row 10)\n");
-  fs::remove_all(dir);
 }
 
 TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
   const std::string script = kSource + "/scripts/reproduce-paper";
+  const TempDir refused("paper-refused");  // --out of the refused chocolate plan
   struct Case {
     std::vector<std::string> args;
     std::string message;
@@ -275,7 +265,7 @@ TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
       {{"--shard", "0/3"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '0/3'\n"},
       {{"--shard", "4/3"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '4/3'\n"},
       {{"--shard", "2"}, "reproduce-paper: --shard must be K/N with 1 <= K <= N, not '2'\n"},
-      {{"--methods", "chocolate", "--budgets", "1000", "--bin", AUTOMODE_BINARY, "--out", "/tmp/automode-choc-refused"},
+      {{"--methods", "chocolate", "--budgets", "1000", "--bin", AUTOMODE_BINARY, "--out", refused.file("out")},
        "reproduce-paper: chocolate needs a budget of at least 1350 (irace's minimum for 133 parameters), not 1000\n"},
   };
   for (const Case& c : cases) {
@@ -283,15 +273,14 @@ TEST(ReproducePaper, BadOptionsAreOneLineAndStatusOne) {
     EXPECT_EQ(r.status, 1) << ::testing::PrintToString(c.args);
     EXPECT_EQ(r.err, c.message) << ::testing::PrintToString(c.args);
   }
-  fs::remove_all("/tmp/automode-choc-refused");
 }
 
 // --list prints the plan in run order (design by design), marking finished designs; the
 // shards K/N of a plan are disjoint, keep its order and together make all of it. Nothing is
 // written.
 TEST(ReproducePaper, ListAndShardsPartitionThePlan) {
-  const std::string out = temp_dir("paper-list");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("paper-list");
+  const std::string out = out_dir.path();
   const std::string script = kSource + "/scripts/reproduce-paper";
   const std::vector<std::string> base = {"--budgets", "10000", "--designs", "3", "--out", out, "--list"};
   fs::create_directories(out + "/designs/vanilla-foraging-10000-d02");
@@ -337,14 +326,13 @@ TEST(ReproducePaper, ListAndShardsPartitionThePlan) {
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(out)) entries += e.path().filename() != "designs";
   EXPECT_EQ(entries, 0u) << "--list wrote into " << out;
-  fs::remove_all(out);
 }
 
 // A shard runs its designs only and keeps its own bookkeeping: of vanilla's 2 quick
 // aggregation designs, shard 2/2 runs design 2.
 TEST(ReproducePaper, ShardRunsOnlyItsDesigns) {
-  const std::string out = temp_dir("paper-shard");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("paper-shard");
+  const std::string out = out_dir.path();
   const CliResult r = run_program(kSource + "/scripts/reproduce-paper",
                                   {"--quick", "--designs", "2", "--methods", "vanilla", "--tasks", "aggregation",
                                    "--shard", "2/2", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "1"});
@@ -357,15 +345,14 @@ TEST(ReproducePaper, ShardRunsOnlyItsDesigns) {
   const auto lines = lines_of(read_all(out + "/results.csv"));
   ASSERT_EQ(lines.size(), 3u);
   for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(fields(lines[i])[4], "2") << lines[i];
-  fs::remove_all(out);
 }
 
 // A failing assessment fails its design: nothing of it enters the CSV or the finished
 // designs, the message names the design and the model, and a rerun retries it. The fake
 // automode races to a fixed PFSM and fails its run on pr3-biases.
 TEST(ReproducePaper, FailedAssessmentFailsTheDesign) {
-  const std::string out = temp_dir("paper-fail");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("paper-fail");
+  const std::string out = out_dir.path();
   const std::string fake = out + "/fake-automode";
   {
     std::ofstream f(fake);
@@ -389,7 +376,6 @@ TEST(ReproducePaper, FailedAssessmentFailsTheDesign) {
   EXPECT_EQ(read_all(out + "/run/results.csv"),
             "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller\n");
   EXPECT_EQ(read_all(out + "/run/designs/vanilla-aggregation-quick-d01.partial/assess-pr3-biases.log"), "automode: boom\n");
-  fs::remove_all(out);
 }
 
 // The --quick protocol end to end: 2 methods x 2 tasks x 3 designs (12), each assessed on the
@@ -397,8 +383,8 @@ TEST(ReproducePaper, FailedAssessmentFailsTheDesign) {
 // every finished design and leaves the CSV unchanged.
 TEST(ReproducePaperSlow, QuickRunEndToEnd) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
-  const std::string out = temp_dir("paper-quick");
-  ASSERT_FALSE(out.empty());
+  const TempDir out_dir("paper-quick");
+  const std::string out = out_dir.path();
   const std::string script = kSource + "/scripts/reproduce-paper";
   const std::vector<std::string> args = {"--quick", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2", "--analyze"};
   CliResult r = run_program(script, args);
@@ -441,7 +427,6 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
   EXPECT_NE(r.err.find("12 designs"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("12 already done"), std::string::npos) << r.err;
   EXPECT_EQ(read_all(out + "/results.csv"), csv);
-  fs::remove_all(out);
 }
 
 }  // namespace

@@ -109,8 +109,8 @@ TEST(Probes, StoppedSwarmDoesNotMoveAndSendsMessages) {
 }
 
 TEST(Probes, CommandLineWritesTheFileAndRefusesSeveralRuns) {
-  const std::string dir = testing::make_temp_dir("probes");
-  const std::string file = dir + "/p.csv";
+  const testing::TempDir dir("probes");
+  const std::string file = dir.file("p.csv");
   std::vector<std::string> args = {"run", "--mission", testing::mission_path("aggregation"),
                                    "--seed", "2", "--probes", file, "--fsm-config"};
   std::istringstream pfsm(kPa1);
@@ -122,9 +122,7 @@ TEST(Probes, CommandLineWritesTheFileAndRefusesSeveralRuns) {
 
   std::vector<std::string> many = args;
   many.insert(many.begin() + 5, {"--runs", "2"});
-  const auto bad = testing::run_cli(many);
-  EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.err.find("--probes: needs a single run"), std::string::npos) << bad.err;
+  EXPECT_TRUE(testing::is_one_line_error(testing::run_cli(many), "--probes: needs a single run"));
   // An empty path is an error, not a run without the file (the same for --trace).
   for (const char* option : {"--probes", "--trace"}) {
     std::vector<std::string> empty = args;
@@ -135,7 +133,6 @@ TEST(Probes, CommandLineWritesTheFileAndRefusesSeveralRuns) {
     EXPECT_EQ(e.err, std::string("automode: run: ") + option + ": empty path\n") << e.err;
     EXPECT_EQ(e.out, "") << option;
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

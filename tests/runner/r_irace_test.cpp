@@ -43,9 +43,8 @@ double mean_score(const std::vector<std::string>& pfsm) {
 
 TEST(RIrace, VanillaAggregationBestBeatsExplorationAlone) {
   AUTOMODE_REQUIRE_TOOL(kIrace, "R irace");
-  char exec_template[] = "/tmp/automode-r-irace-XXXXXX";
-  ASSERT_NE(mkdtemp(exec_template), nullptr);
-  const std::string exec_dir = exec_template;
+  const TempDir dir("r-irace");  // irace's execDir, removed with all irace leaves there
+  const std::string exec_dir = dir.path();
   const std::string scenario =
       std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/vanilla-aggregation/scenario.txt";
   RunOptions options;
@@ -58,8 +57,6 @@ TEST(RIrace, VanillaAggregationBestBeatsExplorationAlone) {
                                   {"--scenario", scenario, "--max-experiments", "400", "--seed",
                                    "1", "--parallel", "2", "--exec-dir", exec_dir},
                                   options);
-  std::remove((exec_dir + "/irace.Rdata").c_str());
-  rmdir(exec_dir.c_str());
   ASSERT_EQ(r.status, 0) << r.out;
   const std::vector<std::string> pfsm = best_pfsm(r.out);
   ASSERT_GT(pfsm.size(), 1u) << r.out;

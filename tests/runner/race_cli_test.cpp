@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/race_output.hpp"
 
 namespace automode::testing {
 namespace {
@@ -27,9 +28,11 @@ const std::string kScenario =
     std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/vanilla-aggregation/scenario.txt";
 
 TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
-  const std::string summary = "/tmp/automode-race-cli-summary.json";
-  const CliResult r = run_cli({"race", "--scenario", kScenario, "--max-experiments", "600",
-                               "--seed", "1", "--parallel", "2", "--summary", summary});
+  const std::string summary = test_dir().file("summary.json");
+  const std::string journal = test_dir().file("journal.jsonl");
+  const CliResult r =
+      run_cli({"race", "--scenario", kScenario, "--max-experiments", "600", "--seed", "1",
+               "--parallel", "2", "--summary", summary, "--journal", journal});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("# plan:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("iteration 1 step 1:"), std::string::npos);
@@ -38,7 +41,8 @@ TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
   ASSERT_GT(tokens.size(), 1u) << r.out;
   const std::string json = read_all(summary);
   EXPECT_NE(json.find("\"stop_reason\""), std::string::npos);
-  std::remove(summary.c_str());
+  // Not any PFSM: the one the race ranked first among the candidates it evaluated.
+  expect_printed_best_is_the_races_best(r.out, read_all(journal), json, true);
 
   std::vector<std::string> run = {"run", "--mission",
                                   std::string(AUTOMODE_SOURCE_DIR) +
@@ -52,13 +56,12 @@ TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
 
 TEST(RaceCli, ErrorsAreOneLine) {
   const CliResult r = run_cli({"race", "--scenario", kScenario, "--max-experiments", "10"});
-  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(is_one_line_error(r, "requires maxExperiments of at least 20")) << r.err;
   EXPECT_EQ(r.err.rfind("automode: ", 0), 0u) << r.err;
-  const CliResult missing = run_cli({"race"});
-  EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.err.find("--scenario"), std::string::npos);
-  const CliResult bad = run_cli({"race", "--scenario", kScenario, "--mode", "nope"});
-  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(r.err.find("but it is 10\n"), std::string::npos) << r.err;
+  EXPECT_TRUE(is_one_line_error(run_cli({"race"}), "automode: race: missing --scenario FILE"));
+  EXPECT_TRUE(is_one_line_error(run_cli({"race", "--scenario", kScenario, "--mode", "nope"}),
+                                "automode: race: mode \"nope\" is not irace or frace"));
 }
 
 TEST(RaceCli, Help) {
@@ -94,9 +97,8 @@ long json_integer(const std::string& json, const std::string& key) {
   return std::strtol(json.c_str() + at + pattern.size(), nullptr, 10);
 }
 
-std::string temp_path(const std::string& name) {
-  return "/tmp/automode-race-cli-" + std::to_string(getpid()) + "-" + name;
-}
+// `name` in the running test's own fresh folder (tests/support/temp_dir.hpp).
+std::string temp_path(const std::string& name) { return test_dir().file(name); }
 
 // A small F-Race of the aggregation scenario, with the builtin evaluator unless `extra` says.
 std::vector<std::string> small_race(int budget, int seed, int parallel,
@@ -290,7 +292,7 @@ TEST(RaceCli, InterruptedRunResumesFromItsJournalToTheSameElites) {
   }
   // A fresh --journal never overwrites an existing one.
   const CliResult exists = run_cli(small_race(budget, seed, 2, {"--journal", journal}));
-  EXPECT_EQ(exists.status, 1);
+  EXPECT_TRUE(is_one_line_error(exists, journal));
   EXPECT_NE(exists.err.find("--resume"), std::string::npos) << exists.err;
   std::remove(journal.c_str());
   std::remove(summary.c_str());

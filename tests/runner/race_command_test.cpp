@@ -152,6 +152,8 @@ TEST_F(RaceJournal, ResumeRefusesATamperedJournalNamingTheLine) {
   ASSERT_TRUE(is_experiment(lines[2])) << lines[2];
   using Lines = std::vector<std::string>;
   const int last = static_cast<int>(lines.size());
+  // (A string first: GCC 12's -Wrestrict misreads ":" + std::to_string(last) at -O3.)
+  const std::string last_line = std::to_string(last);
   const struct Case {
     const char* name;
     std::function<Lines(Lines)> tamper;
@@ -162,7 +164,7 @@ TEST_F(RaceJournal, ResumeRefusesATamperedJournalNamingTheLine) {
          l.back() = with_value(l.back(), "cost", "-1000");
          return l;
        },
-       ":" + std::to_string(last) + ": journal line does not match its checksum"},
+       ":" + last_line + ": journal line does not match its checksum"},
       {"changed configuration id",
        [](Lines l) {
          l[2] = with_value(l[2], "configuration_id", "99999");

@@ -16,6 +16,10 @@
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "tests/support/temp_dir.hpp"
+
 namespace automode::testing {
 
 struct CliResult {
@@ -29,6 +33,21 @@ inline std::string make_temp_dir(const std::string& stem) {
   std::string path = std::string(base != nullptr && *base != 0 ? base : "/tmp") + "/automode-" +
                      stem + "-XXXXXX";
   return mkdtemp(path.data()) != nullptr ? path : std::string();
+}
+
+// An error as every command must give one: exit status 1, nothing on stdout, and exactly one
+// line on stderr, which holds `needle` (what is wrong). EXPECT_TRUE(is_one_line_error(r, "..."));
+inline ::testing::AssertionResult is_one_line_error(const CliResult& r, const std::string& needle) {
+  std::size_t lines = 0;
+  for (char c : r.err) lines += c == '\n';
+  if (r.status != 1)
+    return ::testing::AssertionFailure() << "exit status " << r.status << ", stderr: " << r.err;
+  if (!r.out.empty()) return ::testing::AssertionFailure() << "stdout is not empty: " << r.out;
+  if (lines != 1 || r.err.back() != '\n')
+    return ::testing::AssertionFailure() << "stderr is not one line: " << r.err;
+  if (r.err.find(needle) == std::string::npos)
+    return ::testing::AssertionFailure() << "\"" << needle << "\" not in stderr: " << r.err;
+  return ::testing::AssertionSuccess();
 }
 
 inline std::string read_all(const std::string& path) {
@@ -48,10 +67,10 @@ struct RunOptions {
 // Runs `program` with `args` (no shell: arguments pass through unchanged).
 inline CliResult run_program(const std::string& program, const std::vector<std::string>& args,
                              const RunOptions& options = {}) {
-  static int counter = 0;
-  const std::string base = "/tmp/automode-cli-" + std::to_string(getpid()) + "-" +
-                           std::to_string(counter++);
-  const std::string out_path = base + ".out", err_path = base + ".err";
+  // The child's stdout and stderr go to files in a folder of this call's own.
+  const TempDir files("cli");
+  const std::string out_path = files.file("out"), err_path = files.file("err");
+  std::fflush(nullptr);  // else the child's freopen writes out what this process buffered
   const pid_t pid = fork();
   if (pid == 0) {
     if (!std::freopen(out_path.c_str(), "w", stdout)) _exit(127);
@@ -77,8 +96,6 @@ inline CliResult run_program(const std::string& program, const std::vector<std::
   r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
   r.out = read_all(out_path);
   if (!options.merge_stderr) r.err = read_all(err_path);
-  std::remove(out_path.c_str());
-  std::remove(err_path.c_str());
   return r;
 }
 
