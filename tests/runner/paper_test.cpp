@@ -374,7 +374,8 @@ TEST(ReproducePaper, FailedAssessmentFailsTheDesign) {
   EXPECT_NE(r.err.find("reproduce-paper: some designs failed"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out + "/run/designs/vanilla-aggregation-quick-d01"));
   EXPECT_EQ(read_all(out + "/run/results.csv"),
-            "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller\n");
+            "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller,run,"
+            "fingerprint\n");
   EXPECT_EQ(read_all(out + "/run/designs/vanilla-aggregation-quick-d01.partial/assess-pr3-biases.log"), "automode: boom\n");
 }
 
@@ -392,11 +393,13 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
   const std::string csv = read_all(out + "/results.csv");
   const auto lines = lines_of(csv);
   ASSERT_EQ(lines.size(), 25u) << csv;
-  EXPECT_EQ(lines[0], "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller");
+  EXPECT_EQ(lines[0], "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller,run,"
+                      "fingerprint");
   std::set<std::string> models, keys;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto f = fields(lines[i]);
-    ASSERT_EQ(f.size(), 11u) << lines[i];
+    ASSERT_EQ(f.size(), 13u) << lines[i];  // run 1 of --assess-runs 1, then the fingerprint
+    EXPECT_EQ(f[11], "1") << lines[i];
     EXPECT_TRUE(f[0] == "vanilla" || f[0] == "evostick") << lines[i];
     EXPECT_TRUE(f[1] == "aggregation" || f[1] == "foraging") << lines[i];
     EXPECT_EQ(f[2], "quick");
