@@ -323,13 +323,24 @@ TEST(Journal, ResumeChecksTheIterationRecords) {
   // Records out of order, a budget that shrinks, or means that do not match the elites.
   Journal gap = journal;
   gap.iterations[1].iteration = 3;
-  EXPECT_THROW(check_journal_iterations(gap, "j.jsonl"), RaceError);
+  const auto refusal = [](const Journal& j) -> std::string {
+    try {
+      check_journal_iterations(j, "j.jsonl");
+    } catch (const RaceError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(refusal(gap),
+            "j.jsonl: cannot resume: iteration record 2 is for iteration 3 (expected 2)");
   Journal shrinking = journal;
   shrinking.iterations[1].experiments_used = 90;
-  EXPECT_THROW(check_journal_iterations(shrinking, "j.jsonl"), RaceError);
+  EXPECT_EQ(refusal(shrinking),
+            "j.jsonl: cannot resume: iteration 2 used 90 experiments in all, fewer than the 100 "
+            "before");
   Journal means = journal;
   means.iterations[0].elite_means = {0.25};
-  EXPECT_THROW(check_journal_iterations(means, "j.jsonl"), RaceError);
+  EXPECT_EQ(refusal(means), "j.jsonl: cannot resume: iteration 1 has 2 elites but 1 means");
 }
 
 TEST(JournalEvaluator, SkipsFinishedExperiments) {

@@ -36,6 +36,17 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
+// The message of the RaceError that `call` throws ("no error" if none).
+template <typename Call>
+std::string message_of(Call call) {
+  try {
+    call();
+  } catch (const RaceError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(Scenario, DefaultsAreIrace35) {
   const Scenario s = parse_scenario("", "/s/scenario.txt");
   EXPECT_EQ(s.max_experiments, 0);
@@ -189,7 +200,8 @@ TEST(Scenario, BadFilesNameLineAndProblem) {
             "/s/scenario.txt:1: 'targetRunnerData' is an R object that only R irace can use; "
             "automode cannot read it from a scenario file");
   EXPECT_EQ(error_of("mu = c(1, 2)\n"), "/s/scenario.txt:1: mu needs a single value, not 1 2");
-  EXPECT_THROW(read_scenario("/nonexistent/scenario.txt"), RaceError);
+  EXPECT_EQ(message_of([] { read_scenario("/nonexistent/scenario.txt"); }),
+            "/nonexistent/scenario.txt: cannot open the scenario file (no such file)");
 }
 
 TEST(Scenario, CommandLineOverrides) {
@@ -280,8 +292,10 @@ TEST(Scenario, CommandLineOverrides) {
     EXPECT_EQ(std::string(e.what()),
               "command line --parallel two: parallel must be a number, not \"two\"");
   }
-  EXPECT_THROW(apply_overrides(s, {"--mu"}), RaceError);
-  EXPECT_THROW(apply_overrides(s, {"--bogus=1"}), RaceError);
+  EXPECT_EQ(message_of([&] { apply_overrides(s, {"--mu"}); }), "command line --mu: missing value");
+  EXPECT_EQ(message_of([&] { apply_overrides(s, {"--bogus=1"}); })
+                .rfind("unknown option --bogus (irace scenario options: ", 0),
+            0u);
   apply_override(s, "--seed", "NA");
   EXPECT_FALSE(s.seed);
   apply_override(s, "--elitist", "TRUE");
@@ -337,8 +351,11 @@ TEST(Instances, FromFileWithCommentsAndDirectoryPrefix) {
   EXPECT_EQ(load_instances("", file),
             (std::vector<std::string>{"aggregation.toml   ", "foraging.toml --time 120"}));
   const std::string empty = write(dir / "empty.txt", "# nothing\n\n");
-  EXPECT_THROW(load_instances("", empty), RaceError);
-  EXPECT_THROW(load_instances("", (dir / "missing.txt").string()), RaceError);
+  EXPECT_EQ(message_of([&] { load_instances("", empty); }),
+            empty + ": no instances in the instances file");
+  const std::string missing = (dir / "missing.txt").string();
+  EXPECT_EQ(message_of([&] { load_instances("", missing); }),
+            missing + ": cannot open the list of instances (no such file)");
 }
 
 TEST(Instances, FromDirectoryRecursiveSorted) {
@@ -351,9 +368,12 @@ TEST(Instances, FromDirectoryRecursiveSorted) {
   EXPECT_EQ(load_instances(d, ""),
             (std::vector<std::string>{d + "/B.txt", d + "/a/c.txt", d + "/a/z.txt", d + "/b.txt"}));
   fs::create_directories(dir / "empty");
-  EXPECT_THROW(load_instances((dir / "empty").string(), ""), RaceError);
-  EXPECT_THROW(load_instances((dir / "none").string(), ""), RaceError);
-  EXPECT_THROW(load_instances("", ""), RaceError);
+  EXPECT_EQ(message_of([&] { load_instances((dir / "empty").string(), ""); }),
+            "instances directory '" + (dir / "empty").string() + "' has no files");
+  EXPECT_EQ(message_of([&] { load_instances((dir / "none").string(), ""); }),
+            "instances directory '" + (dir / "none").string() + "' does not exist");
+  EXPECT_EQ(message_of([] { load_instances("", ""); }),
+            "no instances: set trainInstancesDir or trainInstancesFile");
 
   Scenario s;
   s.train_instances_dir = d + "/a";
