@@ -308,7 +308,13 @@ TEST(ParameterReader, MalformedFilesGiveFileLineAndProblem) {
     EXPECT_EQ(error_of(c.text), c.message) << c.text;
   }
   EXPECT_EQ(error_of("a \"-a\" i (1, 2)\n", 0), "p.txt: digits must be in 1..15, not 0");
-  EXPECT_THROW(read_parameters("/nonexistent/params.txt"), RaceError);
+  try {
+    read_parameters("/nonexistent/params.txt");
+    ADD_FAILURE() << "read a missing parameter file";
+  } catch (const RaceError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/params.txt: cannot open the parameter file (no such file)");
+  }
 }
 
 TEST(ParameterReader, QuotedValuesMayBeEmptyOrHoldCommas) {
