@@ -66,6 +66,17 @@ foreach(dir base sim fsm grammar race evostick runner)
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(AUTOMODE_TSAN)
+  # ThreadSanitizer watches the code that shares memory between threads (base's parallel_for,
+  # race's evaluators, EvoStick's generations, the runner). A simulation runs on one thread with
+  # its own state, so sim/ is compiled without it: its accesses are invisible to
+  # TSan (it cannot report a race in them) and runs are ~30x faster (docs/testing.md).
+  foreach(lib automode_sim)
+    if(TARGET ${lib})
+      target_compile_options(${lib} PRIVATE -fno-sanitize=thread)
+    endif()
+  endforeach()
+endif()
 
 enable_testing()
 add_subdirectory(tests)

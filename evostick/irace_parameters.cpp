@@ -11,7 +11,7 @@ namespace automode::evostick {
 
 std::string irace_parameters() {
   std::string text =
-      "# EvoStick genome space for irace 3.5: the 50 weights of the perceptron (SPEC section 7),\n"
+      "# EvoStick genome space for irace 3.5: the 50 weights of the perceptron (docs/evostick.md),\n"
       "# each in [-5, 5]. Weight wK = w[o*25 + i] connects input i to output o (0 left wheel,\n"
       "# 1 right wheel). Inputs i: 0-7 proximity, 8-15 light, 16-18 ground (left, centre, right),\n"
       "# 19 neighbours, 20-23 attraction projections on 45, 135, 225, 315 degrees, 24 bias.\n"

@@ -120,7 +120,7 @@ class GenerationLog {
 
 int cmd_design(const Args& args) {
   CLI::App app(
-      "Evolves an EvoStick genome for a mission (SPEC section 7): population 100, 20 elites, "
+      "Evolves an EvoStick genome for a mission (docs/evostick.md): population 100, 20 elites, "
       "80 mutated offspring per generation, every genome evaluated on the same 10 seeds per "
       "generation, then the last population post-evaluated on common fresh seeds in "
       "[2^31, 2^32). The budget is split as in the paper's Table 2 (10000: 8 generations + "
