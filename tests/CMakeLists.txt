@@ -11,8 +11,9 @@ include(GoogleTest)
 set(AUTOMODE_SLOW_TESTS
     "^(EvostickCliSlow|ReproducePaperSlow|Regression|RIrace)\\.|Fidelity|^RaceCli\\.SlowBash")
 set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow)\\.")
-set(AUTOMODE_FAST_TIMEOUT 120)
-set(AUTOMODE_SLOW_TIMEOUT 1800)
+# The sanitizer builds raise the fast timeout (scripts/test: a run is 3-10 times slower there).
+set(AUTOMODE_FAST_TIMEOUT 120 CACHE STRING "Timeout in seconds of each test labelled fast")
+set(AUTOMODE_SLOW_TIMEOUT 1800 CACHE STRING "Timeout in seconds of each test labelled slow")
 
 # One test executable per library; test files mirror the sources (sim/x.cpp <-> tests/sim/x_test.cpp).
 function(automode_test name)
