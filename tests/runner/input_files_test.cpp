@@ -18,21 +18,6 @@ namespace {
 
 using testing::run_cli;
 
-// An error as every command gives one: exit status 1, nothing on stdout, exactly one line on
-// stderr, holding `needle`.
-::testing::AssertionResult one_line_error(const testing::CliResult& r, const std::string& needle) {
-  std::size_t lines = 0;
-  for (char c : r.err) lines += c == '\n';
-  if (r.status != 1)
-    return ::testing::AssertionFailure() << "exit status " << r.status << ", stderr: " << r.err;
-  if (!r.out.empty()) return ::testing::AssertionFailure() << "stdout is not empty: " << r.out;
-  if (lines != 1 || r.err.back() != '\n')
-    return ::testing::AssertionFailure() << "stderr is not one line: " << r.err;
-  if (r.err.find(needle) == std::string::npos)
-    return ::testing::AssertionFailure() << "\"" << needle << "\" not in stderr: " << r.err;
-  return ::testing::AssertionSuccess();
-}
-
 const std::string kSynthetic = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/synthetic";
 
 struct Case {
@@ -77,7 +62,7 @@ TEST(InputFilesCli, RaceScenarioTable) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    EXPECT_TRUE(one_line_error(run_cli({"race", "--scenario", c.name}), c.error));
+    EXPECT_TRUE(testing::is_one_line_error(run_cli({"race", "--scenario", c.name}), c.error));
   }
 }
 
@@ -116,7 +101,7 @@ TEST(InputFilesCli, FilesTheScenarioNamesTable) {
   for (const FileCase& c : cases) {
     SCOPED_TRACE(c.key + " = " + c.path);
     const std::string scenario = scenario_with(dir, c.key, c.path);
-    EXPECT_TRUE(one_line_error(run_cli({"race", "--scenario", scenario}), c.error));
+    EXPECT_TRUE(testing::is_one_line_error(run_cli({"race", "--scenario", scenario}), c.error));
   }
 }
 
@@ -137,7 +122,7 @@ TEST(InputFilesCli, EvostickGenomeTable) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    EXPECT_TRUE(one_line_error(
+    EXPECT_TRUE(testing::is_one_line_error(
         run_cli({"evostick", "run", "--mission", testing::mission_path("aggregation"), "--genome",
                  c.name, "--seed", "1"}),
         c.error));

@@ -18,21 +18,6 @@ namespace {
 using testing::CliResult;
 using testing::run_cli;
 
-// An error as every command gives one: exit status 1, nothing on stdout, exactly one line on
-// stderr, holding `needle`.
-::testing::AssertionResult one_line_error(const testing::CliResult& r, const std::string& needle) {
-  std::size_t lines = 0;
-  for (char c : r.err) lines += c == '\n';
-  if (r.status != 1)
-    return ::testing::AssertionFailure() << "exit status " << r.status << ", stderr: " << r.err;
-  if (!r.out.empty()) return ::testing::AssertionFailure() << "stdout is not empty: " << r.out;
-  if (lines != 1 || r.err.back() != '\n')
-    return ::testing::AssertionFailure() << "stderr is not one line: " << r.err;
-  if (r.err.find(needle) == std::string::npos)
-    return ::testing::AssertionFailure() << "\"" << needle << "\" not in stderr: " << r.err;
-  return ::testing::AssertionSuccess();
-}
-
 const std::string kSynthetic = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/synthetic";
 const std::string kPfsm = "--nstates 1 --s0 1";  // one stop state: the shortest run
 
@@ -64,7 +49,7 @@ TEST(NumberGrammarCli, RunSeedTable) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.value);
-    EXPECT_TRUE(one_line_error(run_cli(run_args(c.value, "1")), "automode: " + c.error + "\n"));
+    EXPECT_TRUE(testing::is_one_line_error(run_cli(run_args(c.value, "1")), "automode: " + c.error + "\n"));
   }
 }
 
@@ -81,7 +66,7 @@ TEST(NumberGrammarCli, RunRunsTable) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.value);
-    EXPECT_TRUE(one_line_error(run_cli(run_args("1", c.value)), "automode: " + c.error + "\n"));
+    EXPECT_TRUE(testing::is_one_line_error(run_cli(run_args("1", c.value)), "automode: " + c.error + "\n"));
   }
   // The largest seed is accepted as written.
   const CliResult ok = run_cli(run_args("4294967295", "1"));
@@ -113,7 +98,7 @@ TEST(NumberGrammarCli, PfsmNumbersTable) {
     std::vector<std::string> args = {"dot"};
     std::istringstream words(c.value);
     for (std::string token; words >> token;) args.push_back(token);
-    EXPECT_TRUE(one_line_error(run_cli(args), "automode: " + c.error + "\n"));
+    EXPECT_TRUE(testing::is_one_line_error(run_cli(args), "automode: " + c.error + "\n"));
   }
   // What irace prints (format(x, digits = 15, scientific = FALSE)) and what R prints (1e-04).
   for (const std::string ok : {"3", "3.0", "1.0001", "4.99999", "1e0", "2.5e+0"}) {
@@ -145,7 +130,7 @@ TEST(NumberGrammarCli, RaceSeedOnTheCommandLineTable) {
     SCOPED_TRACE(c.value);
     const CliResult r =
         run_cli({"race", "--scenario", kSynthetic + "/scenario.txt", "--seed", c.value});
-    EXPECT_TRUE(one_line_error(r, "automode: " + c.error + "\n"));
+    EXPECT_TRUE(testing::is_one_line_error(r, "automode: " + c.error + "\n"));
     EXPECT_EQ(r.err.find("scenario.txt"), std::string::npos) << r.err;
   }
 }
@@ -163,7 +148,7 @@ TEST(NumberGrammarCli, RaceTimeoutFollowsOurs) {
     SCOPED_TRACE(c.value);
     const CliResult r =
         run_cli({"race", "--scenario", kSynthetic + "/scenario.txt", "--timeout", c.value});
-    EXPECT_TRUE(one_line_error(r, c.error + "\n"));
+    EXPECT_TRUE(testing::is_one_line_error(r, c.error + "\n"));
   }
 }
 
