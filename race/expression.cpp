@@ -207,14 +207,23 @@ double r_round(double x, int digits) {
   x = std::fabs(x);
   // Already exact at this many digits: nothing to round (R's DBL_DIG check).
   if (digits + (std::logb(x) + 0.5) * 0.301029995663981195 > 15) return sign * x;
-  const double pow10 = std::pow(10.0, digits);
-  const double x10 = pow10 * x;
+  // Beyond 10^308 (tiny x, up to 323 digits) the power is applied in two factors, as R does.
+  const double pow10 = std::pow(10.0, std::min(digits, 308));
+  const double extra = std::pow(10.0, std::max(digits - 308, 0));
+  const double x10 = pow10 * x * extra;
   const double i10 = std::floor(x10);
-  const double xd = i10 / pow10;
-  const double xu = std::ceil(x10) / pow10;
+  const double xd = i10 / pow10 / extra;
+  const double xu = std::ceil(x10) / pow10 / extra;
   const double du = xu - x;
   const double dd = x - xd;
   return sign * ((du < dd || (du == dd && std::fmod(i10, 2.0) == 1.0)) ? xu : xd);
+}
+
+double r_round_digits(double x, double digits) {
+  if (std::isnan(x) || std::isnan(digits)) return x + digits;
+  if (!std::isfinite(x) || digits > 323 || x == 0.0) return x;
+  if (digits < -308) return 0.0;
+  return r_round(x, static_cast<int>(std::floor(digits + 0.5)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -842,16 +851,18 @@ class Evaluator {
     }
     if (f == "round") {
       need(1, 2);
-      int digits = 0;
+      // R: any double digits (r_round_digits); NA digits make every result NA.
+      Scalar digits{false, 0.0, {}};
       if (args.size() == 2) {
         const Value d = numeric_operand(args[1], "round");
-        if (d.size() != 1 || d[0].na) fail("invalid 'digits' for round()");
-        digits = static_cast<int>(std::floor(d[0].number + 0.5));
+        if (d.size() != 1) fail("invalid 'digits' for round(): one number expected");
+        digits = d[0];
       }
       Value x = numeric_operand(args[0], f);
       std::vector<Scalar> out = x.items();
       for (Scalar& s : out) {
-        if (!s.na) s.number = r_round(s.number, digits);
+        if (digits.na) s.na = true;
+        if (!s.na) s.number = r_round_digits(s.number, digits.number);
       }
       return Value::of(ValueType::kNumber, std::move(out));
     }

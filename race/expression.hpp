@@ -87,6 +87,10 @@ std::string r_format_fixed(double x);
 bool r_parse_number(std::string_view text, double& out);
 // R's round(x, digits) (R >= 4.0 algorithm: the closer of the two candidates, ties to even).
 double r_round(double x, int digits);
+// round(x, digits) with digits as R takes them, any double (R >= 4.0's fround): NaN digits
+// give NaN (x + digits), digits above 323 leave x, digits below -308 give 0, otherwise
+// digits rounds to the nearest integer (floor(digits + 0.5)) and r_round applies.
+double r_round_digits(double x, double digits);
 
 // Resolves a variable name to its value; throw RaceError for an unknown name.
 using Resolver = std::function<Value(const std::string& name)>;
