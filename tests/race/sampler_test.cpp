@@ -8,6 +8,7 @@
 #include <map>
 
 #include "race/error.hpp"
+#include "race/parameters.hpp"
 
 namespace automode::race {
 namespace {
@@ -66,6 +67,38 @@ TEST(UniformSampling, VanillaFrequenciesRangesAndConditions) {
   // Both ends of an integer range are reachable (hi + 1 maps to hi; each about 1 %).
   EXPECT_GT(rwm_low, 5);
   EXPECT_GT(rwm_high, 5);
+}
+
+// A parameter whose condition holds but whose dependent domain names an inactive parameter:
+// irace 3.5's sampleUniform gives it NA (getDependentBound returns NA when a parameter its
+// domain depends on is NA, and sample_unif returns NA for an NA domain), while its
+// readConfigurationsFile refuses NA for a parameter whose condition holds. Both sides follow
+// irace here, so such a sample cannot be written out and read back (docs/fuzzing.md).
+TEST(UniformSampling, DependentDomainOnAnInactiveParameterIsNAAsIrace) {
+  const ParameterSpace space = parse_parameters(
+      "algo \"--algo \" c (as, mmas)\n"
+      "ants \"--ants \" i (2, 10) | algo == \"as\"\n"
+      "top  \"--top \"  i (0, \"ants - 1\") | algo == \"mmas\"\n",
+      "dependent.txt");
+  const std::size_t algo = *space.find("algo"), ants = *space.find("ants"),
+                    top = *space.find("top");
+  Random rng(11);
+  int mmas = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Configuration c = sample_uniform(space, Forbidden{}, rng);
+    if (c[algo].string != "mmas") continue;
+    ++mmas;
+    EXPECT_TRUE(space.is_active(c, top));
+    EXPECT_TRUE(c[ants].na);
+    EXPECT_TRUE(c[top].na);
+  }
+  EXPECT_GT(mmas, 50);
+  try {
+    parse_configurations("algo ants top\nmmas NA NA\n", "c.txt", space);
+    ADD_FAILURE() << "an active parameter with NA was accepted";
+  } catch (const RaceError& e) {
+    EXPECT_EQ(std::string(e.what()), "c.txt:2: parameter 'top' is active but its value is NA");
+  }
 }
 
 TEST(UniformSampling, LogScalesIntegersAndFixed) {
