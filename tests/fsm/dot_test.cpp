@@ -4,14 +4,16 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "fsm/spec.hpp"
+#include "tests/support/text.hpp"
 
 namespace automode::fsm {
 namespace {
+
+using testing::lines_of;
 
 // S0 exploration tau 37 -> S1 (black floor 0.25), S0 -> S2 (fixed 0.75);
 // S1 attraction alpha 2.5 -> S2 (neighbour count xi 3, eta 4.5); S2 stop -> S0 (inverted
@@ -30,18 +32,11 @@ Spec example() {
   return spec;
 }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
-
 // The one line that contains `key`; fails if there is not exactly one.
 std::string line_with(const std::string& dot, const std::string& key) {
   std::string found;
   int n = 0;
-  for (const std::string& l : lines(dot)) {
+  for (const std::string& l : lines_of(dot)) {
     if (l.find(key) != std::string::npos) {
       found = l;
       ++n;
@@ -59,7 +54,7 @@ std::string node_line(const std::string& dot, int i) {
   head += " [";
   std::string found;
   int n = 0;
-  for (const std::string& l : lines(dot)) {
+  for (const std::string& l : lines_of(dot)) {
     const auto first = l.find_first_not_of(' ');
     if (first != std::string::npos && l.compare(first, head.size(), head) == 0) {
       found = l;

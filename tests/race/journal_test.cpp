@@ -20,11 +20,13 @@
 
 #include "race/error.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/text.hpp"
 
 namespace automode::race {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::lines_of;
 
 // The running test's own fresh folder (tests/support/temp_dir.hpp), removed when it ends.
 fs::path temp_dir() { return testing::test_dir().path(); }
@@ -415,13 +417,6 @@ TEST(JournalEvaluator, RecordsStreamedResultsAsTheyFinish) {
 // ---------------------------------------------------------------------------------------------
 // Checksums (issue 17, class 5): every line ends with "chain", a hash of the previous line's
 // chain and this line, so an edited, removed or reordered line is refused, naming the line.
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 std::string text_of(const std::vector<std::string>& lines) {
   std::string text;

@@ -17,11 +17,11 @@
 #include <map>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/text.hpp"
 
 namespace automode::testing {
 namespace {
@@ -35,34 +35,6 @@ const std::string kAnalyze = kSource + "/scripts/analyze-paper";
 const std::string kHeader =
     "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller,run,"
     "fingerprint";
-
-// The comma-separated fields of `line` (quoted fields may hold commas; quotes are dropped).
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> v;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) v.push_back(line);
-  return v;
-}
-
-bool is_png(const std::string& path) { return read_all(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
 
 // A shell command's result (for git and cmake, which run_program needs by full path).
 CliResult sh(const std::string& command) { return run_program("/bin/sh", {"-c", command}); }
@@ -251,7 +223,7 @@ TEST(ReproducePaperAssess, AssessRunsAreKeptAndResumed) {
   EXPECT_EQ(record[2].rfind("file sim/models/reference.toml ", 0), 0u) << record[2];
   std::map<std::string, std::set<std::string>> seeds_by_method;  // "model run seed" per method
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto f = fields(lines[i]);
+    const auto f = csv_fields(lines[i]);
     ASSERT_EQ(f.size(), 13u) << lines[i];
     const int model = f[6] == "reference" ? 0 : 1;
     const int run = std::stoi(f[11]);
@@ -307,13 +279,13 @@ TEST(ReproducePaperAssess, AssessRunsAreKeptAndResumed) {
   std::set_difference(new_rows.begin(), new_rows.end(), old_rows.begin(), old_rows.end(),
                       std::back_inserter(added));
   ASSERT_EQ(added.size(), 4u);  // every old row kept, one new run per design and model
-  for (const auto& a : added) EXPECT_EQ(fields(a)[11], "4") << a;
+  for (const auto& a : added) EXPECT_EQ(csv_fields(a)[11], "4") << a;
   // Each design's rows stay grouped by model, runs in order.
   const auto design = lines_of(read_all(out + "/designs/vanilla-aggregation-quick-d01/rows.csv"));
   ASSERT_EQ(design.size(), 8u);
   for (std::size_t i = 0; i < design.size(); ++i) {
-    EXPECT_EQ(fields(design[i])[6], i < 4 ? "reference" : "pr3-biases");
-    EXPECT_EQ(fields(design[i])[11], std::to_string(i % 4 + 1));
+    EXPECT_EQ(csv_fields(design[i])[6], i < 4 ? "reference" : "pr3-biases");
+    EXPECT_EQ(csv_fields(design[i])[11], std::to_string(i % 4 + 1));
   }
 }
 
@@ -380,7 +352,7 @@ TEST(ReproducePaperSlow, AssessRunsUseConsecutiveSeeds) {
   const std::string version = lines_of(run_program(AUTOMODE_BINARY, {"--version"}).out).at(0);
   EXPECT_EQ(lines_of(read_all(out + "/fingerprint.txt")).at(1), "version " + version);
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto f = fields(lines[i]);
+    const auto f = csv_fields(lines[i]);
     ASSERT_EQ(f.size(), 13u);
     const std::string model = f[6] == "reference" ? kSource + "/sim/models/reference.toml"
                                                   : kSource + "/sim/models/pseudo-reality/" + f[6] + ".toml";
@@ -403,7 +375,7 @@ std::map<std::string, std::vector<std::string>> rows_by(const std::string& path,
   std::map<std::string, std::vector<std::string>> rows;
   const auto lines = lines_of(read_all(path));
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    auto f = fields(lines[i]);
+    auto f = csv_fields(lines[i]);
     if (!only_last.empty() && f.back() != only_last) continue;
     std::string k;
     for (std::size_t j : key) k += (k.empty() ? "" : "/") + f.at(j);
@@ -435,7 +407,7 @@ TEST(PaperAnalysisAssess, DesignMeanViewMatchesTheRScript) {
   ASSERT_EQ(expected.size(), 1u + 36 + 6 + 4);
   std::size_t checked = 0;
   for (std::size_t i = 1; i < expected.size(); ++i) {
-    const auto e = fields(expected[i]);
+    const auto e = csv_fields(expected[i]);
     const std::string what = expected[i];
     if (e[0] == "mean") {
       const auto it = means.find(e[1] + "/" + e[2] + "/" + e[3]);
@@ -462,7 +434,7 @@ TEST(PaperAnalysisAssess, DesignMeanViewMatchesTheRScript) {
     const auto lines = lines_of(read_all(kSource + "/tests/data/paper/assess-k3.csv"));
     f << "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller\n";
     for (std::size_t i = 1; i < lines.size(); ++i) {
-      const auto c = fields(lines[i]);
+      const auto c = csv_fields(lines[i]);
       if (c[11] != "1") continue;
       f << lines[i].substr(0, lines[i].rfind(",", lines[i].rfind(",") - 1)) << "\n";
     }

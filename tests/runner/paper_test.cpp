@@ -13,11 +13,11 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/text.hpp"
 
 namespace automode::testing {
 namespace {
@@ -27,43 +27,12 @@ namespace fs = std::filesystem;
 const char* const kRscript = "/usr/bin/Rscript";
 const std::string kSource = AUTOMODE_SOURCE_DIR;
 
-// The first `n` comma-separated fields of `line` (R's write.csv quotes strings).
-std::vector<std::string> fields(const std::string& line, std::size_t n = 100) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      f.push_back(cur);
-      cur.clear();
-      if (f.size() == n) return f;
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> v;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) v.push_back(line);
-  return v;
-}
-
-bool is_png(const std::string& path) {
-  return read_all(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
-}
-
 // gap.csv rows by "method/model" for one task and arm.
 std::map<std::string, std::vector<std::string>> gap_rows(const std::string& dir) {
   std::map<std::string, std::vector<std::string>> rows;
   const auto lines = lines_of(read_all(dir + "/gap.csv"));
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    auto f = fields(lines[i]);
+    auto f = csv_fields(lines[i]);
     if (f.size() >= 12) rows[f[0] + "/" + f[3]] = f;
   }
   return rows;
@@ -129,7 +98,7 @@ TEST(PaperAnalysis, FewDesignsAreNotJudged) {
     std::ofstream f(out + "/few.csv");
     f << lines[0] << "\n";
     for (std::size_t i = 1; i < lines.size(); ++i) {
-      const auto design = fields(lines[i])[4];
+      const auto design = csv_fields(lines[i])[4];
       if (design == "1" || design == "2" || design == "3") f << lines[i] << "\n";
     }
   }
@@ -344,7 +313,7 @@ TEST(ReproducePaper, ShardRunsOnlyItsDesigns) {
   EXPECT_FALSE(fs::exists(out + "/designs/vanilla-aggregation-quick-d01"));
   const auto lines = lines_of(read_all(out + "/results.csv"));
   ASSERT_EQ(lines.size(), 3u);
-  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(fields(lines[i])[4], "2") << lines[i];
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(csv_fields(lines[i])[4], "2") << lines[i];
 }
 
 // A failing assessment fails its design: nothing of it enters the CSV or the finished
@@ -397,7 +366,7 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
                       "fingerprint");
   std::set<std::string> models, keys;
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto f = fields(lines[i]);
+    const auto f = csv_fields(lines[i]);
     ASSERT_EQ(f.size(), 13u) << lines[i];  // run 1 of --assess-runs 1, then the fingerprint
     EXPECT_EQ(f[11], "1") << lines[i];
     EXPECT_TRUE(f[0] == "vanilla" || f[0] == "evostick") << lines[i];

@@ -15,11 +15,11 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
-#include <sstream>
 #include <utility>
 
 #include "tests/support/cli.hpp"
 #include "tests/support/race_output.hpp"
+#include "tests/support/text.hpp"
 
 namespace automode::testing {
 namespace {
@@ -80,13 +80,6 @@ std::size_t count_lines(const std::string& text) {
   std::size_t n = 0;
   for (char c : text) n += c == '\n';
   return n;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
 }
 
 // The integer of a top-level key of the summary (written with an indent of 2; -1 if absent).

@@ -12,11 +12,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/text.hpp"
 
 namespace automode::testing {
 namespace {
@@ -41,13 +41,6 @@ std::vector<std::string> synthetic_race(const std::vector<std::string>& extra) {
 
 int line_count(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 void write_lines(const std::string& path, const std::vector<std::string>& lines) {

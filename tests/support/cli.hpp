@@ -57,6 +57,11 @@ inline std::string read_all(const std::string& path) {
   return s.str();
 }
 
+// Whether the file at `path` starts with the PNG signature.
+inline bool is_png(const std::string& path) {
+  return read_all(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0;
+}
+
 // Where and how run_program starts the child.
 struct RunOptions {
   std::string cwd;                                        // empty: the test's cwd
