@@ -71,10 +71,18 @@ std::int64_t configurations_for_iteration(std::int64_t iteration_budget, int ite
                                           std::int64_t elites, std::int64_t old_instances,
                                           const BudgetSettings& settings,
                                           std::optional<std::int64_t> cap) {
+  return configurations_for_race(iteration_budget, iteration, iteration == 1, elites,
+                                 old_instances, settings, cap);
+}
+
+std::int64_t configurations_for_race(std::int64_t iteration_budget, int iteration,
+                                     bool first_race, std::int64_t elites,
+                                     std::int64_t old_instances, const BudgetSettings& settings,
+                                     std::optional<std::int64_t> cap) {
   require(iteration >= 1, "configurations_for_iteration: iteration must be >= 1");
   const std::int64_t te = settings.each_test;
   // irace passes no elite data to the first race and to non-elitist races.
-  const bool with_elites = settings.elitist && iteration >= 2;
+  const bool with_elites = settings.elitist && !first_race;
   if (!with_elites) elites = old_instances = 0;
   const std::int64_t new_instances = with_elites ? settings.elitist_new_instances : 0;
   const std::int64_t saved = elites * old_instances;

@@ -60,6 +60,13 @@ std::int64_t configurations_for_iteration(
     std::int64_t iteration_budget, int iteration, std::int64_t elites, std::int64_t old_instances,
     const BudgetSettings& settings,
     std::optional<std::int64_t> cap = kMaxConfigurationsPerIteration);
+// The same with irace's firstRace given: true until a race has run, so an iteration that
+// nbConfigurations made irace skip leaves the next one a first race (no elites, uniform
+// sampling) although j >= 2. configurations_for_iteration takes first_race = (j == 1).
+std::int64_t configurations_for_race(std::int64_t iteration_budget, int iteration,
+                                     bool first_race, std::int64_t elites,
+                                     std::int64_t old_instances, const BudgetSettings& settings,
+                                     std::optional<std::int64_t> cap);
 
 // The stop conditions checked before the race of iteration j, in irace's order; returns
 // irace's reason string or nothing:

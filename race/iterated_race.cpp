@@ -120,6 +120,9 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
   int n_iterations = s.n_iterations;
   const int tn = scenario.elitist_new_instances;
   std::string stop;
+  // irace's firstRace: no race has run yet. An iteration skipped for nbConfigurations (not
+  // enough budget to race that many) leaves it true, so the next iteration samples uniformly.
+  bool first_race = true;
 
   for (int j = 1;; ++j) {
     const std::int64_t remaining = s.total - used;
@@ -140,11 +143,11 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
         : scenario.nb_experiments_per_iteration > 0
             ? std::min<std::int64_t>(scenario.nb_experiments_per_iteration, remaining)
             : iteration_budget(remaining, j, n_iterations);
-    const std::int64_t n_elites = j >= 2 ? static_cast<std::int64_t>(elites.size()) : 0;
+    const std::int64_t n_elites = first_race ? 0 : static_cast<std::int64_t>(elites.size());
     const std::int64_t t_old = static_cast<std::int64_t>(store.pairs_used());
     std::int64_t n_j = s.frace ? frace_candidates(s.total, s.budget)
-                               : configurations_for_iteration(budget_j, j, n_elites, t_old,
-                                                              s.budget, s.cap);
+                               : configurations_for_race(budget_j, j, first_race, n_elites,
+                                                         t_old, s.budget, s.cap);
     if (scenario.nb_configurations > 0) {
       if (scenario.nb_configurations <= n_j) {
         n_j = scenario.nb_configurations;
@@ -159,12 +162,13 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
       stop = *reason;
       break;
     }
-    const int n_new = static_cast<int>(j == 1 ? n_j : n_j - n_elites);
+    const int n_new = static_cast<int>(first_race ? n_j : n_j - n_elites);
 
-    // New configurations: the configurations file first, then uniform (j = 1) or the model.
+    // New configurations: the configurations file first, then uniform (the first race) or the
+    // model.
     std::vector<Candidate> fresh;
     bool restarted = false;
-    if (j == 1) {
+    if (first_race) {
       for (const Configuration& c : initial) {
         if (static_cast<int>(fresh.size()) >= n_new) break;
         fresh.push_back({0, 0, c});
@@ -189,7 +193,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     }
     std::vector<std::size_t> rows;
     const std::size_t old = static_cast<std::size_t>(t_old);
-    if (s.budget.elitist && j >= 2) {
+    if (s.budget.elitist && !first_race) {
       const std::size_t first_new = std::min(pairs.size(), old + static_cast<std::size_t>(tn));
       for (std::size_t r = old; r < first_new; ++r) rows.push_back(r);
       std::vector<std::size_t> previous(old);
@@ -206,7 +210,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
 
     std::vector<const Candidate*> racers;
     std::vector<bool> is_elite;
-    if (j >= 2)
+    if (!first_race)
       for (const Candidate* e : elites) {
         racers.push_back(e);
         is_elite.push_back(s.budget.elitist);
@@ -240,6 +244,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
       on_step(p);
     };
     const RaceOutcome out = run_race(rs, rows, racers, is_elite, store, context, report);
+    first_race = false;
     used += out.experiments;
     result.rejected.insert(result.rejected.end(), out.rejected.begin(), out.rejected.end());
     // irace adds an exact-equality forbidden expression for each: never sampled again.

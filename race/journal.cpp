@@ -427,12 +427,15 @@ std::string iteration_text(const JournalIteration& it) {
 
 void check_journal_iterations(const Journal& journal, const std::string& path) {
   std::int64_t used = 0;
+  int previous = 0;
   for (std::size_t k = 0; k < journal.iterations.size(); ++k) {
     const JournalIteration& it = journal.iterations[k];
-    if (it.iteration != static_cast<int>(k) + 1)
-      throw RaceError(
-          fmt::format("{}: cannot resume: iteration record {} is for iteration {} (expected {})",
-                      path, k + 1, it.iteration, k + 1));
+    // Increasing, with gaps: irace skips an iteration that cannot race nbConfigurations.
+    if (it.iteration <= previous)
+      throw RaceError(fmt::format(
+          "{}: cannot resume: iteration record {} is for iteration {} (expected more than {})",
+          path, k + 1, it.iteration, previous));
+    previous = it.iteration;
     if (it.experiments_used < used)
       throw RaceError(fmt::format(
           "{}: cannot resume: iteration {} used {} experiments in all, fewer than the {} before",

@@ -123,6 +123,43 @@ TEST(IteratedRace, SameSeedSameElitesWithOneAndTwoThreads) {
   EXPECT_EQ(a.experiments, b.experiments);
 }
 
+// irace's trivial example (examples/target-runner-python/trivial: 2 instances, budget 500)
+// with nbConfigurations = 30. Iteration 1 can race only 27, so irace 3.5 skips it ("Not enough
+// budget for this iteration, skipping to the next one"); iteration 2 is then still the first
+// race: 30 uniformly sampled configurations and no elites. It segfaulted here: the model
+// sampled around the elites of a race that never ran. R irace with --seed 1 races iterations
+// 2 and 3 and stops with the same reason after 296 experiments (ours 297: other random draws).
+TEST(IteratedRace, IterationSkippedForNbConfigurationsLeavesTheFirstRaceToTheNext) {
+  const ParameterSpace space = parse_parameters(
+      "param1 \"--param1 \" r (1,100)   | ptype == \"a\"\n"
+      "param2 \"--param2 \" i (200,300) | ptype == \"b\"\n"
+      "ptype  \"--ptype \" c (\"a\",\"b\")\n",
+      "trivial.txt", 4);
+  Scenario scenario = synthetic_scenario(500);
+  scenario.nb_configurations = 30;
+  IteratedRaceOptions options;
+  options.seed = 1;
+  CallbackEvaluator eval(
+      [](const Experiment& e) {
+        const Configuration& c = *e.configuration;
+        return Result{c[2].string == "a" ? c[0].number / 10.0 : c[1].number / 100.0, {}};
+      },
+      1);
+  const auto r = iterated_race(scenario, space, {}, {}, instance_names(2), eval, options);
+  ASSERT_EQ(r.iterations.size(), 2u);
+  EXPECT_EQ(r.iterations[0].iteration, 2);
+  EXPECT_EQ(r.iterations[0].configurations, 30);
+  EXPECT_EQ(r.iterations[1].iteration, 3);
+  EXPECT_EQ(r.iterations[1].configurations, 30);
+  EXPECT_EQ(r.stop_reason, "Not enough budget to enforce the value of nbConfigurations");
+  // The first race's 30 are all new (ids 1..30); the second adds 30 minus its elites.
+  for (int id : r.iterations[0].elites) EXPECT_LE(id, 30);
+  EXPECT_EQ(static_cast<int>(r.configurations.size()),
+            60 - static_cast<int>(r.iterations[0].elites.size()));
+  EXPECT_FALSE(r.elite_ids.empty());
+  EXPECT_LE(r.experiments, 500);
+}
+
 TEST(IteratedRace, ReportsEachIterationWhenItEnds) {
   const ParameterSpace space = parse_parameters(kSpace, "synthetic.txt", 4);
   IteratedRaceOptions options;

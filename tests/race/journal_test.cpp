@@ -323,8 +323,6 @@ TEST(Journal, ResumeChecksTheIterationRecords) {
     }
   }
   // Records out of order, a budget that shrinks, or means that do not match the elites.
-  Journal gap = journal;
-  gap.iterations[1].iteration = 3;
   const auto refusal = [](const Journal& j) -> std::string {
     try {
       check_journal_iterations(j, "j.jsonl");
@@ -333,8 +331,15 @@ TEST(Journal, ResumeChecksTheIterationRecords) {
     }
     return "no error";
   };
-  EXPECT_EQ(refusal(gap),
-            "j.jsonl: cannot resume: iteration record 2 is for iteration 3 (expected 2)");
+  // A gap is an iteration irace skipped (nbConfigurations); going back is not.
+  Journal gap = journal;
+  gap.iterations[1].iteration = 3;
+  EXPECT_EQ(refusal(gap), "no error");
+  Journal back = journal;
+  back.iterations[1].iteration = 1;
+  EXPECT_EQ(refusal(back),
+            "j.jsonl: cannot resume: iteration record 2 is for iteration 1 (expected more than "
+            "1)");
   Journal shrinking = journal;
   shrinking.iterations[1].experiments_used = 90;
   EXPECT_EQ(refusal(shrinking),
