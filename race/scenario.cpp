@@ -419,6 +419,58 @@ std::vector<std::string> scenario_flags() {
   return flags;
 }
 
+void check_race_support(const Scenario& s) {
+  auto refuse = [](const char* name, const std::string& what) {
+    const Option* o = find_by_name(name);
+    throw RaceError(fmt::format("race: irace option {} ({}) {}", name, o ? o->flag : "?", what));
+  };
+  if (s.set_options.count("logFile") > 0 && !s.log_file.empty())
+    refuse("logFile", "is set, but automode race does not write irace's Rdata log yet: remove "
+                      "it or set it to \"\" (--journal FILE.jsonl keeps every experiment, "
+                      "--summary FILE.json the result)");
+  if (!s.recovery_file.empty())
+    refuse("recoveryFile", "is set: automode resumes from its journal instead (start the run "
+                           "with --journal FILE.jsonl, continue it with --resume FILE.jsonl)");
+  if (s.mpi)
+    refuse("mpi", "is 1, but this automode has no MPI evaluator: use --parallel N (threads, or "
+                  "target-runner processes) on one machine");
+  if (s.batchmode != "0")
+    refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
+                                    "use --parallel N on one machine",
+                                    s.batchmode));
+  if (!s.test_instances_dir.empty() || !s.test_instances_file.empty())
+    refuse(!s.test_instances_file.empty() ? "testInstancesFile" : "testInstancesDir",
+           "is set, but automode race does not test the elites on test instances yet: remove "
+           "it and assess the best configuration with its own runs (e.g. automode run --runs)");
+  if (!s.target_runner_launcher.empty())
+    refuse("targetRunnerLauncher", "is set, but automode race does not run launchers yet: "
+                                   "make targetRunner a script that calls the launcher");
+  if (!s.target_evaluator.empty())
+    refuse("targetEvaluator", "is set, but automode race does not run target evaluators yet: "
+                              "make targetRunner print the cost");
+  if (s.debug_level > 0)
+    refuse("debugLevel", fmt::format("is {}, but automode race has no debug levels: use "
+                                     "--verbose for the race table (debugLevel = 0 silences "
+                                     "this)",
+                                     s.debug_level));
+  if (s.capping)
+    refuse("capping", "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "
+                      "still reaches the target-runner as its bound)");
+  if (s.postselection > 0)
+    refuse("postselection", fmt::format("is {}, but automode race runs no post-selection race "
+                                        "yet: set it to 0",
+                                        r_as_character(s.postselection)));
+  if (s.aclib)
+    refuse("aclib", "is 1, but automode race does not read AClib output yet: make the "
+                    "target-runner print the cost alone");
+}
+
+std::vector<ScenarioFlag> scenario_flag_table() {
+  std::vector<ScenarioFlag> table;
+  for (const Option& o : kOptions) table.push_back({o.name, o.flag, o.short_flag});
+  return table;
+}
+
 void Scenario::validate() {
   auto fail = [&](const std::string& what) {
     throw RaceError(scenario_file.empty() ? what : scenario_file + ": " + what);

@@ -106,6 +106,14 @@ struct Scenario {
   void validate();
 };
 
+// The irace 3.5 options automode race reads but does not run yet (docs/race.md, "irace
+// options"): RaceError "race: irace option NAME (FLAG) ...: what to do instead" for the first one
+// set to a value that asks for what automode does not do (logFile given and not "",
+// recoveryFile, test instances, targetRunnerLauncher, targetEvaluator, mpi, batchmode,
+// debugLevel > 0, capping, postselection > 0, aclib). Options that only matter together with
+// one of these (testNbElites, boundType, ...) are accepted, as irace ignores them too.
+void check_race_support(const Scenario& scenario);
+
 // A dot-prefixed variable of the file that holds seconds (`.automode_timeout = 30`): nullopt
 // when the file does not set it, else its value, a finite number >= 0 (or a string holding
 // one); RaceError "FILE: NAME must be a number of seconds >= 0, not VALUE" otherwise.
@@ -123,6 +131,13 @@ void apply_override(Scenario& scenario, const std::string& flag, const std::stri
 void apply_overrides(Scenario& scenario, const std::vector<std::string>& args);
 // The irace command-line flags we accept (long forms), for help texts.
 std::vector<std::string> scenario_flags();
+// One irace scenario option as the command line names it: its scenario name (`maxExperiments`),
+// long flag (`--max-experiments`) and short flag (`-p`, or "" when it has none).
+struct ScenarioFlag {
+  std::string name, flag, short_flag;
+};
+// Every scenario option that has a command-line flag, in irace's order.
+std::vector<ScenarioFlag> scenario_flag_table();
 
 // Instances as irace 3.5 builds them (docs/race.md, "Scenario files"): with `file`, one instance
 // per line ('#' comments and leading whitespace removed, empty lines dropped), each prefixed by

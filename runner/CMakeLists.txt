@@ -3,8 +3,9 @@ target_link_libraries(automode_runner_lib PUBLIC automode_grammar PRIVATE automo
 # EvoStick's end-to-end tests (tests/runner/evostick_cli_test.cpp) also simulate genomes in-process.
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)
 
-add_executable(automode main.cpp cli_support.cpp race_command.cpp builtin_evaluator.cpp
-               evostick_command.cpp stop_signals.cpp)
+add_executable(automode main.cpp cli_support.cpp race_command.cpp race_options.cpp race_setup.cpp
+               race_report.cpp builtin_evaluator.cpp evostick_command.cpp stop_signals.cpp
+               version.cpp)
 target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar automode_race automode_evostick
                       automode_base
                       nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)

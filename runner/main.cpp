@@ -302,8 +302,7 @@ int dispatch(const Args& args) {
     return 0;
   }
   if (cmd == "--version") {
-    std::fputs(fmt::format("automode " AUTOMODE_VERSION " (commit {})\n", build_commit()).c_str(),
-               stdout);
+    std::fputs(version_line().c_str(), stdout);
     return 0;
   }
   if (cmd == "run") return cmd_run(rest);

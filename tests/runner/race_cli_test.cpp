@@ -44,10 +44,13 @@ TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
   // Not any PFSM: the one the race ranked first among the candidates it evaluated.
   expect_printed_best_is_the_races_best(r.out, read_all(journal), json, true);
 
-  std::vector<std::string> run = {"run", "--mission",
-                                  std::string(AUTOMODE_SOURCE_DIR) +
-                                      "/irace_scenarios/missions/aggregation.toml",
-                                  "--seed", "3", "--fsm-config"};
+  std::vector<std::string> run = {
+      "run",
+      "--mission",
+      std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml",
+      "--seed",
+      "3",
+      "--fsm-config"};
   run.insert(run.end(), tokens.begin(), tokens.end());
   const CliResult score = run_cli(run);
   ASSERT_EQ(score.status, 0) << score.err;
@@ -64,10 +67,121 @@ TEST(RaceCli, ErrorsAreOneLine) {
                                 "automode: race: mode \"nope\" is not irace or frace"));
 }
 
+// irace options automode race does not run are refused by name; those that only matter
+// together with them are accepted (docs/race.md, "irace options"). An accepted one reaches
+// the next check: the bad --mode.
+TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
+      {{"--log-file", "out.Rdata"}, "race: irace option logFile (--log-file) is set"},
+      {{"-l", "out.Rdata"}, "race: irace option logFile (--log-file) is set"},
+      {{"--recovery-file", "x.Rdata"},
+       "irace option recoveryFile (--recovery-file) is set: "
+       "automode resumes from its journal instead"},
+      {{"--test-instances-dir", "tests"}, "irace option testInstancesDir"},
+      {{"--test-instances-file", "t.txt"}, "irace option testInstancesFile"},
+      {{"--target-runner-launcher", "/bin/sh"}, "irace option targetRunnerLauncher"},
+      {{"--target-evaluator", "./eval"}, "irace option targetEvaluator"},
+      {{"--mpi", "1"}, "irace option mpi (--mpi) is 1, but this automode has no MPI"},
+      {{"--batchmode", "slurm", "--target-evaluator", "./eval"},
+       "irace option batchmode (--batchmode) is \"slurm\""},
+      {{"--debug-level", "2"}, "irace option debugLevel (--debug-level) is 2"},
+      {{"--capping", "1", "--elitist", "1", "--bound-max", "10"},
+       "irace option capping (--capping) is 1"},
+      {{"--postselection", "0.1"}, "irace option postselection (--postselection) is 0.1"},
+      {{"--aclib", "1"}, "irace option aclib (--aclib) is 1"},
+  };
+  for (const auto& [args, error] : refused) {
+    std::vector<std::string> all = {"race", "--scenario", kScenario};
+    all.insert(all.end(), args.begin(), args.end());
+    EXPECT_TRUE(is_one_line_error(run_cli(all), error)) << args[0];
+  }
+  const std::vector<std::vector<std::string>> accepted = {
+      {"--log-file", ""},           {"--test-num-elites", "3"},     {"--load-balancing", "0"},
+      {"--bound-type", "instance"}, {"--debug-level", "0"},         {"--quiet", "1"},
+      {"--bound-max", "10"},        {"--budget-estimation", "0.5"},
+  };
+  for (const auto& args : accepted) {
+    std::vector<std::string> all = {"race", "--scenario", kScenario};
+    all.insert(all.end(), args.begin(), args.end());
+    all.insert(all.end(), {"--mode", "nope"});
+    EXPECT_TRUE(is_one_line_error(run_cli(all), "race: mode \"nope\" is not irace or frace"))
+        << args[0];
+  }
+}
+
+// irace's quiet: only the final sections (stdout); nothing on stderr.
+TEST(RaceCli, QuietPrintsOnlyTheResult) {
+  const CliResult r = run_cli(
+      {"race", "--scenario", kScenario, "--max-experiments", "60", "--seed", "3", "--quiet", "1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out.rfind("# Best configurations (first number", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("# Best configurations as commandlines"), std::string::npos);
+}
+
+// As irace: without --scenario, ./scenario.txt of the current folder.
+TEST(RaceCli, ScenarioDefaultsToTheCurrentFolders) {
+  const TempDir dir("race-default-scenario");
+  RunOptions here;
+  here.cwd = dir.path();
+  EXPECT_TRUE(is_one_line_error(run_program(AUTOMODE_BINARY, {"race"}, here),
+                                "race: missing --scenario FILE (and no ./scenario.txt here)"));
+  std::ofstream(dir.file("scenario.txt")) << "maxExperiments = 5\n";
+  // Read: its (default) parameterFile is looked for next to it.
+  EXPECT_TRUE(is_one_line_error(run_program(AUTOMODE_BINARY, {"race"}, here),
+                                dir.path() + "/parameters.txt: cannot open the parameter file"));
+}
+
 TEST(RaceCli, Help) {
   const CliResult r = run_cli({"race", "--help"});
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--scenario"), std::string::npos);
+  // Every irace scenario flag is listed, with its short form where irace has one.
+  for (const char* flag :
+       {"--max-experiments VALUE", "--confidence VALUE", "-p,--parameter-file VALUE",
+        "-e,--elitist VALUE", "--seed VALUE", "--target-runner-retries VALUE", "-v,--version"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+}
+
+// The command line (runner/race_options.cpp, docs/race.md "The command line"): irace's -v is
+// the version, unknown and stray arguments and irace's command-only flags are refused by name.
+TEST(RaceCli, CommandLineAsIraceUsersTypeIt) {
+  for (const char* v : {"-v", "--version"}) {
+    const CliResult r = run_cli({"race", v});
+    EXPECT_EQ(r.status, 0) << v;
+    EXPECT_EQ(r.out.rfind("automode ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(" (commit "), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, "");
+  }
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
+      {{"--bogus", "1"},
+       "automode: race: unknown option --bogus (neither automode's nor an "
+       "irace 3.5 scenario flag: automode race --help lists them)"},
+      {{"--bogus=1"}, "automode: race: unknown option --bogus ("},
+      {{"stray"}, "automode: race: unexpected argument \"stray\""},
+      {{"--seed"}, "automode: race: --seed: 1 required VALUE missing"},
+      {{"--scenario"}, "automode: race: --scenario: 1 required FILE missing"},
+      {{"--check"}, "automode: race: --check: irace's check of the scenario is not offered"},
+      {{"-c"}, "automode: race: --check: "},
+      {{"--init"},
+       "automode: race: --init: irace's copy of its scenario templates is not "
+       "offered"},
+      {{"--only-test", "c.txt"},
+       "automode: race: --only-test: testing given configurations "
+       "is not offered"},
+      {{"--timeout", "1e3x"}, "automode: race: --timeout: \"1e3x\" is not a number"},
+  };
+  for (const auto& [args, error] : refused) {
+    std::vector<std::string> all = {"race", "--scenario", kScenario};
+    if (args[0] == "--scenario") all = {"race"};
+    all.insert(all.end(), args.begin(), args.end());
+    EXPECT_TRUE(is_one_line_error(run_cli(all), error)) << args[0];
+  }
+  // A flag given twice takes its last value; irace flags take --opt value and --opt=value.
+  const CliResult twice = run_cli({"race", "--scenario", kScenario, "--max-experiments", "5000",
+                                   "--max-experiments=7", "--mode", "nope", "--mode", "frace"});
+  EXPECT_TRUE(is_one_line_error(twice, "maxExperiments of at least")) << twice.err;
+  EXPECT_NE(twice.err.find("but it is 7\n"), std::string::npos) << twice.err;
 }
 
 // The "# Best configurations as commandlines" section of stdout (to the end).
@@ -96,11 +210,17 @@ std::string temp_path(const std::string& name) { return test_dir().file(name); }
 // A small F-Race of the aggregation scenario, with the builtin evaluator unless `extra` says.
 std::vector<std::string> small_race(int budget, int seed, int parallel,
                                     const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args = {"race",  "--scenario",        kScenario,
-                                    "--mode", "frace",           "--max-experiments",
-                                    std::to_string(budget),      "--seed",
-                                    std::to_string(seed),        "--parallel",
-                                    std::to_string(parallel)};
+  std::vector<std::string> args = {"race",
+                                   "--scenario",
+                                   kScenario,
+                                   "--mode",
+                                   "frace",
+                                   "--max-experiments",
+                                   std::to_string(budget),
+                                   "--seed",
+                                   std::to_string(seed),
+                                   "--parallel",
+                                   std::to_string(parallel)};
   if (std::find(extra.begin(), extra.end(), "--evaluator") == extra.end()) {
     args.push_back("--evaluator");
     args.push_back("builtin");
@@ -123,9 +243,7 @@ TEST(RaceCli, SameSeedGivesTheSameElitesWithOneOrTwoThreads) {
   ASSERT_FALSE(best_section(one.out).empty()) << one.out;
   EXPECT_EQ(best_section(one.out), best_section(two.out));
   // The costs too: the elites' mean cost lines on stderr are the same.
-  const auto elite_lines = [](const std::string& err) {
-    return err.substr(err.find("# elite "));
-  };
+  const auto elite_lines = [](const std::string& err) { return err.substr(err.find("# elite ")); };
   EXPECT_EQ(elite_lines(one.err), elite_lines(two.err));
 }
 

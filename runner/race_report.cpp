@@ -1,0 +1,251 @@
+#include "runner/race_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "race/error.hpp"
+#include "race/process_evaluator.hpp"
+#include "race/progress.hpp"
+#include "race/r_print.hpp"
+#include "runner/cli_support.hpp"
+#include "runner/numbers.hpp"
+#include "runner/stop_signals.hpp"
+
+namespace automode::runner {
+namespace {
+
+using race::duration_text;
+
+void say(const std::string& text) { std::fputs(text.c_str(), stderr); }
+
+// The arguments again, for the "resume with" line (shell-quoted).
+std::string resume_command(const std::vector<std::string>& args, const std::string& journal) {
+  std::vector<std::string> argv{"automode", "race", "--resume", journal};
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--journal" || a == "--resume") {
+      ++i;
+      continue;
+    }
+    if (a.rfind("--journal=", 0) == 0 || a.rfind("--resume=", 0) == 0) continue;
+    argv.push_back(a);
+  }
+  return race::shell_quote(argv);
+}
+
+}  // namespace
+
+RaceReporter::RaceReporter(const RaceCommandOptions& options, const RaceSetup& setup,
+                           race::JournalEvaluator* journaled)
+    : options_(options),
+      setup_(setup),
+      journaled_(journaled),
+      plan_(race::plan_race(setup.scenario, setup.space, setup.instances.size(), setup.options)) {}
+
+void RaceReporter::plan() const {
+  const race::Scenario& scenario = setup_.scenario;
+  if (scenario.quiet) return;
+  const int threads = std::max(1, scenario.parallel);
+  std::string budgets;
+  for (std::int64_t b : plan_.iteration_budgets) budgets += fmt::format(" {}", b);
+  say(fmt::format(
+      "# automode race: {} mode, seed {}, {} evaluator, {} thread{}\n"
+      "# plan: budget {} experiments, d = {} parameters, {} instance{}\n"
+      "# plan: N_iter = {}{}, N_min = {}, B_j estimates:{}, N_1 = {}{}\n",
+      plan_.mode == race::Mode::kFRace ? "F-Race" : "iterated-race", setup_.options.seed,
+      setup_.evaluator_name, threads, threads == 1 ? "" : "s", plan_.budget, plan_.dimension,
+      plan_.instances, plan_.instances == 1 ? "" : "s", plan_.n_iterations,
+      plan_.mode == race::Mode::kIrace && scenario.nb_iterations == 0
+          ? " (a minimum: iterations go on while the budget lasts)"
+          : "",
+      plan_.min_survivors, budgets, plan_.first_configurations,
+      plan_.mode == race::Mode::kFRace ? " (B/6, no cap)" : ""));
+  if (setup_.evaluator_name == "process")
+    say(fmt::format(
+        "# target-runner: {}, timeout {}, {} retr{}, heartbeat {}\n", scenario.target_runner,
+        setup_.timeout > 0 ? fmt::format("{} s per call", format_number(setup_.timeout))
+                           : std::string("none"),
+        scenario.target_runner_retries, scenario.target_runner_retries == 1 ? "y" : "ies",
+        setup_.heartbeat > 0 ? fmt::format("every {} s", format_number(setup_.heartbeat))
+                             : std::string("off")));
+  if (setup_.journal) {
+    std::string done = "none";
+    if (!setup_.journal->iterations.empty()) {
+      const race::JournalIteration& last = setup_.journal->iterations.back();
+      done = fmt::format("1-{} (after {} experiments)", last.iteration, last.experiments_used);
+    }
+    say(
+        fmt::format("# resume: {} finished experiments in {}; finished iterations: {}; "
+                    "replaying the race\n",
+                    setup_.journal->experiments.size(), options_.resume, done));
+  }
+  if (options_.verbose)
+    say("# iteration step marker  alive  best  best-mean  experiments  elapsed\n");
+}
+
+void RaceReporter::step(const race::RaceProgress& p) {
+  current_iteration_ = p.iteration;
+  for (const race::Rejection& r : p.step.rejected)
+    say(
+        fmt::format("automode race: warning: configuration {} rejected: cost {} on "
+                    "instance {} ({}, seed {}); as in irace, it leaves the race and is "
+                    "never sampled again\n",
+                    r.configuration_id, r.cost > 0 ? "Inf" : "-Inf", r.instance_index,
+                    race::escape_control_characters(r.instance), r.seed));
+  if (journaled_) journaled_->set_position(p.iteration, p.step.step + 1);
+  if (setup_.scenario.quiet) return;
+  // Experiments answered from a journal take no time: the pace is that of those run.
+  const std::int64_t run = journaled_ ? static_cast<std::int64_t>(journaled_->run()) : p.used;
+  const double eta = race::eta_seconds(p.elapsed, run, p.budget - p.used);
+  if (options_.verbose)
+    say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|\n", p.iteration, p.step.step,
+                    p.step.marker, p.step.alive, p.step.best_id, format_number(p.step.best_mean),
+                    p.step.experiments, duration_text(p.elapsed)));
+  say(
+      fmt::format("iteration {} step {}: budget {}/{}, alive {}, best {} (mean {}), "
+                  "elapsed {}, ETA {}\n",
+                  p.iteration, p.step.step, p.used, p.budget, p.step.alive, p.step.best_id,
+                  format_number(p.step.best_mean), duration_text(p.elapsed), duration_text(eta)));
+}
+
+void RaceReporter::iteration(const race::IterationRecord& r) {
+  current_iteration_ = r.iteration + 1;
+  if (journaled_) journaled_->set_position(r.iteration + 1, 1);
+  if (!setup_.scenario.quiet) {
+    std::string elites;
+    for (std::size_t k = 0; k < r.elites.size(); ++k)
+      elites += fmt::format("{}{} ({})", k == 0 ? "" : ", ", r.elites[k],
+                            format_number(r.elite_means[k]));
+    say(
+        fmt::format("# iteration {} ended: {} configurations, {} experiments (budget {}), "
+                    "used {}/{}; elites {}\n",
+                    r.iteration, r.configurations, r.experiments, r.budget, r.experiments_used,
+                    plan_.budget, elites.empty() ? "none" : elites));
+  }
+  if (!setup_.writer) return;
+  // A resumed run checks the records the journal already holds instead of writing them.
+  const race::JournalIteration record{r.iteration, r.elites, r.experiments_used, r.elite_means};
+  if (setup_.journal &&
+      race::check_journal_iteration(*setup_.journal, record, setup_.journal_path)) {
+    ++iterations_confirmed_;
+    return;
+  }
+  setup_.writer->write(record);
+}
+
+int RaceReporter::interrupted(const std::exception& error) const {
+  const int signal = StopSignals::received();
+  std::fflush(stdout);
+  say(fmt::format("automode race: {} received: {}\n", StopSignals::name(signal), error.what()));
+  if (journaled_) {
+    const std::size_t finished =
+        (setup_.journal ? setup_.journal->experiments.size() : 0) + journaled_->run();
+    say(
+        fmt::format("automode race: interrupted in iteration {}; {} finished experiments "
+                    "are in {}; resume with: {}\n",
+                    current_iteration_, finished, setup_.journal_path,
+                    resume_command(options_.args, setup_.journal_path)));
+  } else {
+    say("automode race: interrupted (no --journal was given: nothing to resume)\n");
+  }
+  return StopSignals::exit_status(signal);
+}
+
+void RaceReporter::finish(const race::IteratedRaceResult& result) const {
+  const bool quiet = setup_.scenario.quiet;
+  std::size_t from_journal = 0, run_now = static_cast<std::size_t>(result.experiments);
+  if (journaled_) {
+    from_journal = journaled_->answered_from_journal();
+    run_now = journaled_->run();
+    std::string confirmed;
+    if (setup_.journal)
+      confirmed = fmt::format("; {} of its {} iteration records confirmed by the replay",
+                              iterations_confirmed_, setup_.journal->iterations.size());
+    if (!quiet)
+      say(fmt::format("# Journal {}: {} experiments answered from the journal, {} run{}\n",
+                      setup_.journal_path, from_journal, run_now, confirmed));
+    if (setup_.journal && iterations_confirmed_ < setup_.journal->iterations.size())
+      say(fmt::format(
+          "automode race: warning: {} records {} iterations but the replay "
+          "ended after {}\n",
+          setup_.journal_path, setup_.journal->iterations.size(), result.iterations.size()));
+  }
+
+  if (!quiet)
+    say(fmt::format("# Stop: {}\n# Experiments used: {} of {}\n", result.stop_reason,
+                    result.experiments, plan_.budget));
+  if (result.elite_ids.empty() && !result.rejected.empty()) {
+    std::string ids;
+    for (std::size_t k = 0; k < result.rejected.size(); ++k)
+      ids += fmt::format("{}{}", k == 0 ? "" : ", ", result.rejected[k]);
+    throw race::RaceError(fmt::format(
+        "race: every configuration raced was rejected for an infinite cost (the target-runner "
+        "printed Inf, -Inf or a number beyond 1.8e308 for configurations {}); irace 3.5 stops "
+        "the same way: check what the target-runner prints",
+        ids));
+  }
+  if (result.elite_ids.empty())
+    throw race::RaceError(fmt::format("race: no configuration survived ({})", result.stop_reason));
+  const race::ParameterSpace& space = setup_.space;
+  std::size_t width = 0;
+  for (int id : result.elite_ids) width = std::max(width, std::to_string(id).size());
+  // irace's two final sections, worded as irace 3.5 words them.
+  const bool by_ranks =
+      race::parse_test_type(setup_.scenario.test_type) == race::TestType::kFriedman;
+  std::string out = fmt::format(
+      "# Best configurations (first number is the configuration ID; listed from best to worst "
+      "according to the {}):\n",
+      by_ranks ? "sum of ranks" : "mean value");
+  out += race::configurations_table(space, result.elite_ids, result.elites);
+  out +=
+      "# Best configurations as commandlines (first number is the configuration ID; same order "
+      "as above):\n";
+  for (std::size_t k = 0; k < result.elite_ids.size(); ++k)
+    out += fmt::format("{:<{}}  {}\n", result.elite_ids[k], width,
+                       space.command_line(result.elites[k]));
+  std::fputs(out.c_str(), stdout);
+  std::fflush(stdout);
+  for (std::size_t k = 0; k < result.elite_ids.size() && !quiet; ++k)
+    say(fmt::format("# elite {}: mean cost {} over {} experiments\n", result.elite_ids[k],
+                    format_number(result.elite_means[k]), result.elite_experiments[k]));
+
+  if (options_.summary.empty()) return;
+  nlohmann::json j;
+  j["mode"] = plan_.mode == race::Mode::kFRace ? "frace" : "irace";
+  j["seed"] = setup_.options.seed;
+  j["budget"] = plan_.budget;
+  j["experiments"] = result.experiments;
+  j["stop_reason"] = result.stop_reason;
+  j["plan"] = {{"n_iterations", plan_.n_iterations},
+               {"min_survivors", plan_.min_survivors},
+               {"iteration_budgets", plan_.iteration_budgets},
+               {"first_configurations", plan_.first_configurations},
+               {"dimension", plan_.dimension}};
+  nlohmann::json elites = nlohmann::json::array();
+  for (std::size_t k = 0; k < result.elite_ids.size(); ++k)
+    elites.push_back({{"id", result.elite_ids[k]},
+                      {"mean_cost", result.elite_means[k]},
+                      {"experiments", result.elite_experiments[k]},
+                      {"command_line", space.command_line(result.elites[k])}});
+  j["elites"] = elites;
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const race::IterationRecord& r : result.iterations)
+    iterations.push_back({{"iteration", r.iteration},
+                          {"budget", r.budget},
+                          {"configurations", r.configurations},
+                          {"experiments", r.experiments},
+                          {"soft_restart", r.soft_restart},
+                          {"elites", r.elites}});
+  j["iterations"] = iterations;
+  j["rejected"] = result.rejected;
+  j["evaluator"] = setup_.evaluator_name;
+  j["from_journal"] = from_journal;
+  j["run"] = run_now;
+  if (!setup_.journal_path.empty()) j["journal"] = setup_.journal_path;
+  write_file_atomically(options_.summary, j.dump(2) + "\n");
+}
+
+}  // namespace automode::runner

@@ -1,0 +1,44 @@
+#pragma once
+// What `automode race` prints and writes: the plan, a progress line per race step and a line
+// per iteration on stderr, the journal's summary, and at the end irace's two final sections
+// on stdout and the --summary JSON (docs/race.md, "Output").
+#include <exception>
+#include <string>
+
+#include "race/iterated_race.hpp"
+#include "race/journal.hpp"
+#include "runner/race_options.hpp"
+#include "runner/race_setup.hpp"
+
+namespace automode::runner {
+
+class RaceReporter {
+ public:
+  // `journaled` is the journal evaluator of the run, or null without a journal.
+  RaceReporter(const RaceCommandOptions& options, const RaceSetup& setup,
+               race::JournalEvaluator* journaled);
+
+  // The plan (and the target-runner settings, and what a resumed journal holds), up front.
+  void plan() const;
+  // One race step ended (with --verbose, also irace's race table row).
+  void step(const race::RaceProgress& p);
+  // An iteration ended: its line, and its journal record (or, resuming, the check of the
+  // record the journal holds).
+  void iteration(const race::IterationRecord& r);
+  // The race was stopped by a signal: what is kept and how to resume. Returns the exit status.
+  int interrupted(const std::exception& error) const;
+  // The race ended: the journal counts, the stop reason, irace's final sections on stdout,
+  // the elites' means on stderr and the --summary file. Throws race::RaceError when no
+  // configuration survived.
+  void finish(const race::IteratedRaceResult& result) const;
+
+ private:
+  const RaceCommandOptions& options_;
+  const RaceSetup& setup_;
+  race::JournalEvaluator* journaled_;
+  race::RacePlan plan_;
+  int current_iteration_ = 1;
+  std::size_t iterations_confirmed_ = 0;
+};
+
+}  // namespace automode::runner

@@ -1,0 +1,205 @@
+#include "runner/race_setup.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <tuple>
+
+#include "base/files.hpp"
+#include "race/error.hpp"
+#include "race/process_evaluator.hpp"
+#include "runner/builtin_evaluator.hpp"
+#include "runner/stop_signals.hpp"
+
+namespace automode::runner {
+namespace {
+
+std::string extra(const race::Scenario& s, const std::string& name) {
+  auto it = s.extras.find(name);
+  return it == s.extras.end() ? std::string() : it->second;
+}
+
+// A fingerprint of what shapes the race besides the header's own fields: the instances and
+// the race settings (not --parallel, not the evaluator: they do not change results).
+std::string setup_fingerprint(const race::Scenario& s, const std::vector<std::string>& instances,
+                              const std::vector<race::Configuration>& initial,
+                              const race::ParameterSpace& space, bool no_cap) {
+  std::string text;
+  for (const auto& i : instances) text += "instance " + i + "\n";
+  for (const auto& c : initial) text += "initial " + space.command_line(c) + "\n";
+  text += fmt::format(
+      "first_test {} each_test {} confidence {} test_type '{}' elitist {} elitist_limit {} "
+      "elitist_new_instances {} min_nb_survival {} nb_iterations {} nb_configurations {} "
+      "nb_experiments_per_iteration {} mu {} soft_restart {} digits {} sample_instances {} "
+      "deterministic {} no_cap {}\n",
+      s.first_test, s.each_test, s.confidence, s.test_type, s.elitist, s.elitist_limit,
+      s.elitist_new_instances, s.min_nb_survival, s.nb_iterations, s.nb_configurations,
+      s.nb_experiments_per_iteration, s.mu, s.soft_restart, s.digits, s.sample_instances,
+      s.deterministic, no_cap);
+  if (!s.forbidden_file.empty()) {
+    text += "forbidden " + race::read_text_file(s.forbidden_file, "forbidden file");
+  }
+  return race::content_hash(text);
+}
+
+// The files the race writes, checked before it starts (docs/journals.md, docs/outputs.md): no
+// empty path (which would run silently without a journal or summary), a new journal only
+// where nothing is yet and never on a directory or special file, a summary where it can be
+// written.
+void check_output_paths(const RaceCommandOptions& o) {
+  for (const auto& [given, path, flag] : {std::tuple{o.journal_given, &o.journal, "--journal"},
+                                          std::tuple{o.resume_given, &o.resume, "--resume"},
+                                          std::tuple{o.summary_given, &o.summary, "--summary"}})
+    if (given && path->empty()) throw race::RaceError(fmt::format("race: {}: empty path", flag));
+  if (!o.journal.empty() && o.resume.empty()) {
+    const base::FileKind kind = base::file_kind(o.journal);
+    if (kind == base::FileKind::kRegular)
+      throw race::RaceError(
+          fmt::format("race: journal {} exists (continue it with --resume {}, or remove it)",
+                      o.journal, o.journal));
+    if (kind != base::FileKind::kMissing)
+      throw race::RaceError(fmt::format("race: --journal {}: is {}, not a journal file", o.journal,
+                                        base::file_kind_name(kind)));
+  }
+  if (!o.summary.empty())
+    if (const std::string problem = base::check_writable(o.summary); !problem.empty())
+      throw race::RaceError(fmt::format("race: --summary {}: {}", o.summary, problem));
+}
+
+race::Mode mode_of(const RaceCommandOptions& o, const race::Scenario& scenario) {
+  const std::string name = !o.mode.empty() ? o.mode : extra(scenario, ".automode_mode");
+  if (name.empty() || name == "irace") return race::Mode::kIrace;
+  if (name == "frace") return race::Mode::kFRace;
+  throw race::RaceError(fmt::format("race: mode \"{}\" is not irace or frace", name));
+}
+
+std::string evaluator_of(const RaceCommandOptions& o, const race::Scenario& scenario) {
+  std::string name = !o.evaluator.empty() ? o.evaluator : extra(scenario, ".automode_evaluator");
+  if (name.empty()) name = "process";
+  if (name != "builtin" && name != "process")
+    throw race::RaceError(fmt::format("race: evaluator \"{}\" is not builtin or process", name));
+  return name;
+}
+
+// The configurations file's rows, without the forbidden ones (a warning names each).
+std::vector<race::Configuration> initial_configurations(const race::Scenario& scenario,
+                                                        const race::ParameterSpace& space,
+                                                        const race::Forbidden& forbidden) {
+  std::vector<race::Configuration> initial;
+  if (scenario.configurations_file.empty()) return initial;
+  const race::ConfigurationsFile file =
+      race::read_configurations(scenario.configurations_file, space, forbidden);
+  for (std::size_t k = 0; k < file.configurations.size(); ++k) {
+    if (std::find(file.forbidden.begin(), file.forbidden.end(), k) != file.forbidden.end()) {
+      std::fputs(fmt::format("automode race: warning: {}:{}: forbidden configuration dropped\n",
+                             scenario.configurations_file, file.lines[k])
+                     .c_str(),
+                 stderr);
+      continue;
+    }
+    initial.push_back(file.configurations[k]);
+  }
+  return initial;
+}
+
+}  // namespace
+
+RaceSetup set_up_race(const RaceCommandOptions& given) {
+  // As irace: without --scenario, ./scenario.txt when there is one.
+  RaceCommandOptions o = given;
+  if (o.scenario.empty() && base::file_kind("scenario.txt") == base::FileKind::kRegular)
+    o.scenario = "./scenario.txt";
+  if (o.scenario.empty())
+    throw race::RaceError(o.resume.empty()
+                              ? "race: missing --scenario FILE (and no ./scenario.txt here)"
+                              : "race: --resume needs the run's --scenario FILE (and overrides)");
+  if (!o.journal.empty() && !o.resume.empty() && o.journal != o.resume)
+    throw race::RaceError("race: --resume appends to its journal; do not give --journal too");
+  check_output_paths(o);
+  RaceSetup s;
+  s.scenario = race::read_scenario(o.scenario);
+  race::apply_overrides(s.scenario, o.overrides);
+  s.scenario.validate();
+  race::check_race_support(s.scenario);
+  s.options.mode = mode_of(o, s.scenario);
+  s.options.lift_cap = o.no_cap;
+  s.evaluator_name = evaluator_of(o, s.scenario);
+
+  s.space = race::read_parameters(s.scenario.parameter_file, s.scenario.digits);
+  if (!s.scenario.forbidden_file.empty())
+    s.forbidden = race::read_forbidden(s.scenario.forbidden_file, s.space);
+  s.initial = initial_configurations(s.scenario, s.space, s.forbidden);
+  s.instances = race::train_instances(s.scenario);
+
+  // Resuming: read the journal first (a seed drawn at random is taken from its header).
+  if (!o.resume.empty()) {
+    s.journal = race::read_journal(o.resume);
+    if (!s.journal->checksums)
+      std::fputs(fmt::format("automode race: warning: {} has no checksums (written before "
+                             "automode checked its lines): resuming without checking them\n",
+                             o.resume)
+                     .c_str(),
+                 stderr);
+    if (!s.scenario.seed && s.journal->header && s.journal->header->seed)
+      s.scenario.seed = s.journal->header->seed;
+    race::check_journal_iterations(*s.journal, o.resume);
+  }
+  s.options.seed = s.scenario.seed
+                       ? static_cast<std::uint64_t>(*s.scenario.seed)
+                       : static_cast<std::uint64_t>(std::random_device{}() & 0x7fffffff);
+  s.journal_path = !o.resume.empty() ? o.resume : o.journal;
+  if (!s.journal_path.empty()) {
+    // The seed goes in the header even when drawn, so a resume replays the same race.
+    race::Scenario seeded = s.scenario;
+    seeded.seed = static_cast<std::int64_t>(s.options.seed);
+    race::JournalHeader header =
+        race::journal_header(seeded, s.options.mode == race::Mode::kFRace ? "frace" : "irace");
+    header.setup = setup_fingerprint(s.scenario, s.instances, s.initial, s.space, o.no_cap);
+    if (s.journal) {
+      race::check_journal_header(header, *s.journal, o.resume);
+      s.writer =
+          std::make_unique<race::JournalWriter>(o.resume, race::JournalWriter::Mode::kAppend);
+    } else {
+      s.writer =
+          std::make_unique<race::JournalWriter>(o.journal, race::JournalWriter::Mode::kCreate);
+      s.writer->write(header);
+    }
+  }
+
+  // The timeout and the heartbeat: the command line, else the scenario's variables.
+  s.timeout =
+      o.timeout ? *o.timeout : race::extra_seconds(s.scenario, ".automode_timeout").value_or(0.0);
+  s.heartbeat = o.heartbeat ? *o.heartbeat
+                            : race::extra_seconds(s.scenario, ".automode_heartbeat").value_or(60.0);
+  return s;
+}
+
+RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
+  RaceEvaluators e;
+  if (setup.evaluator_name == "builtin") {
+    auto builtin = std::make_unique<BuiltinEvaluator>(std::max(1, setup.scenario.parallel));
+    builtin->set_stop_flag(&StopSignals::stop_flag());
+    e.evaluator = std::move(builtin);
+  } else {
+    race::ProcessEvaluatorOptions process_options =
+        race::process_options(setup.scenario, setup.timeout);
+    process_options.heartbeat_seconds = setup.heartbeat;
+    process_options.log = [](const std::string& line) {
+      std::fputs(fmt::format("automode race: {}\n", line).c_str(), stderr);
+    };
+    auto process = std::make_unique<race::ProcessEvaluator>(std::move(process_options));
+    process->set_stop_flag(&StopSignals::stop_flag());
+    e.evaluator = std::move(process);
+  }
+  if (setup.writer) {
+    static const std::vector<race::JournalExperiment> kNone;
+    e.journaled = std::make_unique<race::JournalEvaluator>(
+        *e.evaluator, *setup.writer, setup.journal ? setup.journal->experiments : kNone);
+    e.journaled->set_position(1, 1);
+  }
+  return e;
+}
+
+}  // namespace automode::runner
