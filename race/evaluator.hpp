@@ -19,6 +19,9 @@ struct Experiment {
   std::uint32_t seed = 0;        // in [1, 2^31 - 1], as irace draws them
   const Configuration* configuration = nullptr;  // valid during evaluate()
   std::string command_line;      // ParameterSpace::command_line(*configuration)
+  // The ID the target-runner is given when it is not the number (irace's --check passes
+  // "testConfig1", "testConfig2"); "" = configuration_id.
+  std::string configuration_label;
 };
 
 struct Result {

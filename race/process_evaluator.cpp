@@ -30,6 +30,11 @@
 namespace automode::race {
 namespace {
 
+// The ID the target-runner gets and messages name: the label when there is one.
+std::string id_of(const Experiment& e) {
+  return e.configuration_label.empty() ? std::to_string(e.configuration_id) : e.configuration_label;
+}
+
 using Clock = std::chrono::steady_clock;
 
 // The blanks of an unquoted sh word list (IFS) and of R's [[:space:]], which splits output.
@@ -357,8 +362,8 @@ double ProcessEvaluator::long_call_seconds() {
 }
 
 std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const {
-  std::vector<std::string> argv{options_.target_runner, std::to_string(e.configuration_id),
-                                std::to_string(e.instance_index), std::to_string(e.seed)};
+  std::vector<std::string> argv{options_.target_runner, id_of(e), std::to_string(e.instance_index),
+                                std::to_string(e.seed)};
   for (auto& word : split_words(e.instance)) argv.push_back(std::move(word));
   if (options_.bound_max > 0) argv.push_back(std::to_string(options_.bound_max));
   for (auto& word : split_words(e.command_line)) argv.push_back(std::move(word));
@@ -483,14 +488,14 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
       log(fmt::format(
           "target runner call failed for configuration {} on instance {} (seed {}): "
           "{}; retrying (retry {} of {}, {} left after it)",
-          e.configuration_id, e.instance_index, e.seed, what, attempt + 1, options_.retries, left));
+          id_of(e), e.instance_index, e.seed, what, attempt + 1, options_.retries, left));
       pending.emplace_front(index, attempt + 1);
       return;
     }
     std::string message = fmt::format(
         "target runner failed for configuration {} on instance {} (seed {}){}: {}\n"
         "  call: {}\n  cwd: {}\n",
-        e.configuration_id, e.instance_index, e.seed,
+        id_of(e), e.instance_index, e.seed,
         attempt > 0 ? fmt::format(" after {} attempts", attempt + 1) : "", what,
         shell_quote(argvs[index]), options_.exec_dir);
     const auto& tried = failures[index];

@@ -1,15 +1,78 @@
 #include "runner/race_command.hpp"
 
+#include <fmt/format.h>
+
+#include <cstdio>
 #include <exception>
 #include <optional>
 
+#include "race/error.hpp"
 #include "race/iterated_race.hpp"
+#include "race/process_evaluator.hpp"
+#include "race/random.hpp"
+#include "race/sampler.hpp"
+#include "runner/numbers.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_report.hpp"
 #include "runner/race_setup.hpp"
 #include "runner/stop_signals.hpp"
 
 namespace automode::runner {
+namespace {
+
+// irace's --check (its checkTargetFiles): two configurations sampled uniformly, IDs
+// "testConfig1" and "testConfig2", then those of configurationsFile (IDs 1, 2, ...), each run
+// once on the first instance (a random one with sampleInstances) with seed 1234567.
+int run_check(const RaceSetup& setup, race::Evaluator& evaluator) {
+  race::Random rng(setup.options.seed);
+  std::vector<race::Configuration> configurations;
+  std::vector<race::Experiment> batch;
+  for (int k = 0; k < 2; ++k)
+    configurations.push_back(race::sample_uniform(setup.space, setup.forbidden, rng));
+  configurations.insert(configurations.end(), setup.initial.begin(), setup.initial.end());
+  const std::size_t instance =
+      setup.scenario.sample_instances
+          ? rng.uniform_int(static_cast<std::uint32_t>(setup.instances.size()))
+          : 0;
+  for (std::size_t k = 0; k < configurations.size(); ++k) {
+    race::Experiment e;
+    e.configuration_id = static_cast<int>(k < 2 ? k + 1 : k - 1);
+    if (k < 2) e.configuration_label = fmt::format("testConfig{}", k + 1);
+    e.instance_index = static_cast<int>(instance) + 1;
+    e.instance = setup.instances[instance];
+    e.seed = 1234567;
+    e.configuration = &configurations[k];
+    e.command_line = setup.space.command_line(configurations[k]);
+    batch.push_back(std::move(e));
+  }
+  std::vector<race::Result> results;
+  try {
+    results = evaluator.evaluate(batch);
+  } catch (const std::exception& error) {  // RaceError, or automode::Error from the simulator
+    throw race::RaceError(fmt::format("race: --check: check unsuccessful: {}", error.what()));
+  }
+  const std::string checking = fmt::format(
+      "# Checking scenario {}: {} parameters, {} instance{}; executing the "
+      "{} evaluator ({} times) on instance {} ({}), seed 1234567\n",
+      setup.scenario.scenario_file, setup.space.size(), setup.instances.size(),
+      setup.instances.size() == 1 ? "" : "s", setup.evaluator_name, batch.size(), instance + 1,
+      race::escape_control_characters(setup.instances[instance]));
+  // All on stdout once the runs succeeded, as irace prints its check (stderr stays for errors).
+  std::string out = checking + "# ID  cost  time  command line\n";
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    const race::Experiment& e = batch[k];
+    out += fmt::format(
+        "{}  {}  {}  {}\n",
+        e.configuration_label.empty() ? std::to_string(e.configuration_id) : e.configuration_label,
+        format_number(results[k].cost),
+        results[k].time ? format_number(*results[k].time) : std::string("NA"), e.command_line);
+  }
+  out += "# Check successful.\n";
+  std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
 
 int cmd_race(const std::vector<std::string>& args) {
   const std::optional<RaceCommandOptions> options = parse_race_options(args);
@@ -17,6 +80,7 @@ int cmd_race(const std::vector<std::string>& args) {
   const RaceSetup setup = set_up_race(*options);
   StopSignals stop_signals;
   RaceEvaluators evaluators = make_race_evaluators(setup);
+  if (options->check) return run_check(setup, evaluators.used());
   RaceReporter reporter(*options, setup, evaluators.journaled.get());
   reporter.plan();
   race::IteratedRaceResult result;

@@ -44,9 +44,6 @@ struct Refused {
   const char* why;
 };
 const Refused kRefused[] = {
-    {"-c,--check", false,
-     "irace's check of the scenario is not offered by automode race: a short race "
-     "(--max-experiments with a small budget) reads and checks the same files"},
     {"-i,--init", false,
      "irace's copy of its scenario templates is not offered: start from a scenario of "
      "irace_scenarios/"},
@@ -108,6 +105,10 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
                  ".automode_heartbeat, else 60; 0 = none)")
       ->type_name("SECONDS");
   app.add_flag("-v,--version", version, "print automode's version and exit (as irace -v)");
+  app.add_flag("-c,--check", o.check,
+               "as irace --check: read and check the scenario and its files, run the "
+               "target-runner (or the builtin evaluator) once for two uniformly sampled "
+               "configurations and those of configurationsFile, then exit; no race");
 
   // irace's scenario flags: each value is kept as typed, for race::apply_overrides.
   const std::vector<race::ScenarioFlag> table = race::scenario_flag_table();

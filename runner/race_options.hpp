@@ -15,6 +15,7 @@ struct RaceCommandOptions {
   bool summary_given = false, journal_given = false, resume_given = false;
   std::optional<double> timeout, heartbeat;  // seconds, automode's grammar
   bool verbose = false, no_cap = false;
+  bool check = false;  // irace's --check: run the target-runner on sample configurations, no race
   // irace scenario overrides as race::apply_overrides takes them: "--flag", "value", ...
   std::vector<std::string> overrides;
   // The arguments as given, for the "resume with" line.

@@ -115,6 +115,9 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     throw race::RaceError(o.resume.empty()
                               ? "race: missing --scenario FILE (and no ./scenario.txt here)"
                               : "race: --resume needs the run's --scenario FILE (and overrides)");
+  if (o.check && (o.journal_given || o.resume_given || o.summary_given))
+    throw race::RaceError(
+        "race: --check runs no race: give it without --journal, --resume and --summary");
   if (!o.journal.empty() && !o.resume.empty() && o.journal != o.resume)
     throw race::RaceError("race: --resume appends to its journal; do not give --journal too");
   check_output_paths(o);

@@ -161,8 +161,6 @@ TEST(RaceCli, CommandLineAsIraceUsersTypeIt) {
       {{"stray"}, "automode: race: unexpected argument \"stray\""},
       {{"--seed"}, "automode: race: --seed: 1 required VALUE missing"},
       {{"--scenario"}, "automode: race: --scenario: 1 required FILE missing"},
-      {{"--check"}, "automode: race: --check: irace's check of the scenario is not offered"},
-      {{"-c"}, "automode: race: --check: "},
       {{"--init"},
        "automode: race: --init: irace's copy of its scenario templates is not "
        "offered"},
@@ -1010,6 +1008,60 @@ TEST(RaceCli, OpenFileLimitCapsTheCallsAtOnceTable) {
     }
     EXPECT_EQ(caps, c.capped ? 1u : 0u) << r.err;
   }
+}
+
+// irace's --check: the target-runner once per configuration, IDs testConfig1 and testConfig2
+// for two uniform samples then 1, 2, ... for configurationsFile's rows, on the first instance
+// (sampleInstances = 0) with seed 1234567 and boundMax as the bound; no race, no journal.
+TEST(RaceCli, CheckRunsTheTargetRunnerOnSampledAndGivenConfigurations) {
+  const std::string calls = temp_path("check-calls.txt");
+  const std::string runner = temp_path("check-runner.sh");
+  std::ofstream(runner) << "#!/bin/sh\necho \"$*\" >> " << calls << "\necho 2.5\n";
+  std::filesystem::permissions(runner, std::filesystem::perms::owner_all);
+  const std::string configurations = temp_path("check-configurations.txt");
+  std::ofstream(configurations) << "x y algo z\n1 -2 c 0.1\n";
+  const std::string scenario = synthetic_scenario_file(
+      "check", runner,
+      "sampleInstances = 0\nboundMax = 7\nconfigurationsFile = \"" + configurations + "\"\n");
+  const CliResult r = run_cli({"race", "--scenario", scenario, "--check", "--seed", "5"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> out = lines_of(r.out);
+  ASSERT_EQ(out.size(), 6u) << r.out;
+  EXPECT_EQ(out[0].rfind("# Checking scenario " + scenario +
+                             ": 4 parameters, 20 instances; "
+                             "executing the process evaluator (3 times) on instance 1 (inst1), "
+                             "seed 1234567",
+                         0),
+            0u)
+      << out[0];
+  EXPECT_EQ(out[2].rfind("testConfig1  2.5  NA  --x ", 0), 0u) << out[2];
+  EXPECT_EQ(out[3].rfind("testConfig2  2.5  NA  --x ", 0), 0u) << out[3];
+  EXPECT_EQ(out[4], "1  2.5  NA  --x 1 --y -2 --algo c --z 0.1");
+  EXPECT_EQ(out[5], "# Check successful.");
+  const std::vector<std::string> argv = lines_of(read_all(calls));
+  ASSERT_EQ(argv.size(), 3u);
+  EXPECT_EQ(argv[0].rfind("testConfig1 1 1234567 inst1 7 --x ", 0), 0u) << argv[0];
+  EXPECT_EQ(argv[1].rfind("testConfig2 1 1234567 inst1 7 --x ", 0), 0u) << argv[1];
+  EXPECT_EQ(argv[2], "1 1 1234567 inst1 7 --x 1 --y -2 --algo c --z 0.1");
+
+  // A target-runner that fails makes the check fail (the process evaluator's failure block:
+  // the call, its folder and output); --check runs no race, so a journal is refused.
+  const std::string failing = temp_path("check-failing.sh");
+  std::ofstream(failing) << "#!/bin/sh\necho broken >&2\nexit 3\n";
+  std::filesystem::permissions(failing, std::filesystem::perms::owner_all);
+  const CliResult failed = run_cli(
+      {"race", "--scenario", synthetic_scenario_file("check-failing", failing, ""), "--check"});
+  EXPECT_EQ(failed.status, 1);
+  EXPECT_EQ(failed.out, "");
+  EXPECT_EQ(failed.err.rfind("automode: race: --check: check unsuccessful: target runner failed "
+                             "for configuration testConfig1 on instance ",
+                             0),
+            0u)
+      << failed.err;
+  EXPECT_NE(failed.err.find("    | broken\n"), std::string::npos) << failed.err;
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--check", "--journal", temp_path("check.jsonl")}),
+      "race: --check runs no race: give it without --journal"));
 }
 
 }  // namespace
