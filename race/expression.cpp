@@ -573,7 +573,8 @@ class Parser {
     static const char* const kFunctions[] = {
         "as.numeric", "as.double", "as.integer", "as.character", "as.logical", "is.na",
         "c",          "min",       "max",        "round",        "floor",      "ceiling",
-        "trunc",      "abs",       "sqrt",       "exp",          "log"};
+        "trunc",      "abs",       "sqrt",       "exp",          "log",        "paste",
+        "paste0",     "file.path"};
     if (std::none_of(std::begin(kFunctions), std::end(kFunctions),
                      [&](const char* f) { return name.text == f; })) {
       fail(name, "unknown function '" + name.text + "'");
@@ -806,6 +807,52 @@ class Evaluator {
                          hi == 1 ? "" : "s", args.size()));
       }
     };
+    if (f == "paste" || f == "paste0" || f == "file.path") {
+      // R's paste(..., sep = " ", collapse = NULL), paste0 (sep = ""), file.path (sep = "/",
+      // and any zero-length part makes the result zero-length): parts as.character, recycled.
+      std::string sep = f == "paste" ? " " : f == "paste0" ? "" : "/";
+      std::optional<std::string> collapse;
+      std::vector<Value> parts;
+      auto one_string = [&](const Value& v, const std::string& what) {
+        if (v.size() != 1 || v[0].na || v.type() != ValueType::kString)
+          fail(fmt::format("invalid '{}' argument to {}()", what, f));
+        return v[0].string;
+      };
+      for (std::size_t i = 0; i < args.size(); ++i) {
+        if (names[i] == (f == "file.path" ? "fsep" : "sep") && f != "paste0") {
+          sep = one_string(args[i], names[i]);
+        } else if (names[i] == "collapse" && f != "file.path") {
+          collapse = one_string(args[i], "collapse");
+        } else if (!names[i].empty()) {
+          fail("unused argument '" + names[i] + "' to " + f + "()");
+        } else {
+          parts.push_back(args[i].as(ValueType::kString));
+        }
+      }
+      std::size_t n = 0;
+      bool empty_part = false;
+      for (const Value& p : parts) {
+        n = std::max(n, p.size());
+        empty_part = empty_part || p.size() == 0;
+      }
+      if (f == "file.path" && empty_part) n = 0;
+      std::erase_if(parts, [](const Value& p) { return p.size() == 0; });
+      std::vector<Scalar> out;
+      for (std::size_t i = 0; i < n; ++i) {
+        std::string joined;
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+          const Scalar& x = parts[k][i % parts[k].size()];
+          joined += (k == 0 ? "" : sep) + (x.na ? std::string("NA") : x.string);
+        }
+        out.push_back({false, 0.0, std::move(joined)});
+      }
+      if (collapse) {
+        std::string all;
+        for (std::size_t i = 0; i < out.size(); ++i) all += (i == 0 ? "" : *collapse) + out[i].string;
+        out.assign(1, Scalar{false, 0.0, std::move(all)});
+      }
+      return Value::of(ValueType::kString, std::move(out));
+    }
     if (f == "c" || f == "min" || f == "max") {
       bool na_rm = false;
       std::vector<Value> parts;

@@ -160,6 +160,13 @@ std::string shown_value(const Value& v, std::string_view written) {
 void store(Scenario& s, const Option& o, const Value& v, const fs::path& base,
            const std::function<void(const std::string&)>& fail, std::string_view written) {
   const std::string shown = shown_value(v, written);
+  if (v.size() == 0) {
+    // NULL (or another empty vector): irace drops the option, so its default applies.
+    static const Scenario defaults;
+    std::visit([&](auto member) { s.*member = defaults.*member; }, o.member);
+    s.set_options.erase(o.name);
+    return;
+  }
   if (v.size() != 1) fail(fmt::format("{} needs a single value, not {}", o.name, shown));
   const Scalar& x = v[0];
   auto number = [&]() -> double {
@@ -274,72 +281,213 @@ double Scenario::effective_soft_restart_threshold() const {
   return soft_restart_threshold ? *soft_restart_threshold : std::pow(10.0, -digits);
 }
 
+namespace {
+
+// R's `if` in a scenario file: the branch an `if (COND) {` ... `} else if (COND) {` ...
+// `} else {` ... `}` chain is in, and whether an earlier branch of the chain ran.
+struct Branch {
+  bool outer_active;  // the chain's enclosing code runs
+  bool taken;         // a branch of this chain was (or is) the one that runs
+  bool active;        // this branch runs
+};
+
+// The position just past the parenthesis that closes the one at `open` (quotes respected),
+// or npos.
+std::size_t matching_paren(const std::string& s, std::size_t open) {
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = open; i < s.size(); ++i) {
+    const char c = s[i];
+    if (quote) {
+      if (c == '\\')
+        ++i;
+      else if (c == quote)
+        quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'')
+      quote = c;
+    else if (c == '(')
+      ++depth;
+    else if (c == ')' && --depth == 0)
+      return i + 1;
+  }
+  return std::string::npos;
+}
+
+// The position of a top-level " else " in `s` (outside quotes and parentheses), or npos.
+std::size_t top_level_else(const std::string& s) {
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (quote) {
+      if (c == '\\')
+        ++i;
+      else if (c == quote)
+        quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'')
+      quote = c;
+    else if (c == '(')
+      ++depth;
+    else if (c == ')')
+      --depth;
+    else if (depth == 0 && s.compare(i, 6, " else ") == 0)
+      return i;
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 Scenario parse_scenario(const std::string& text, const std::string& path) {
   Scenario s;
   s.scenario_file = path;
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
   std::map<std::string, Value> variables;
+  std::vector<Branch> branches;
   std::size_t line_no = 0;
+  auto fail = [&](const std::string& what) {
+    throw RaceError(fmt::format("{}:{}: {}", path, line_no, what));
+  };
+  auto evaluate = [&](const std::string& expression) {
+    Value value;
+    try {
+      value = Expression::parse(expression).evaluate([&](const std::string& var) -> Value {
+        const auto it = variables.find(var);
+        if (it == variables.end()) throw RaceError("object '" + var + "' not found");
+        return it->second;
+      });
+    } catch (const RaceError& e) {
+      fail(e.what());
+    }
+    return value;
+  };
+  auto active = [&] { return branches.empty() || branches.back().active; };
+  // `(COND)` at the start of `rest`: its value as R's `if` takes it; `rest` keeps what follows.
+  auto condition = [&](std::string& rest, bool live) {
+    if (!rest.starts_with("(")) fail("expected '(' after 'if', not: " + rest);
+    const std::size_t close = matching_paren(rest, 0);
+    if (close == std::string::npos) fail("unbalanced parentheses in: if " + rest);
+    const std::string cond = rest.substr(1, close - 2);
+    rest = trim(rest.substr(close));
+    if (!live) return false;  // a branch that does not run: its syntax only
+    const Value v = evaluate(cond);
+    if (v.size() != 1 || v[0].na)
+      fail(fmt::format("the condition of 'if ({})' must be one TRUE or FALSE, not {}", cond,
+                       v.to_string()));
+    return v.is_true();
+  };
+  // name = value or name <- value; the name is the leading R identifier.
+  auto assign = [&](const std::string& stmt) {
+    std::size_t n = 0;
+    while (n < stmt.size() && (std::isalnum(static_cast<unsigned char>(stmt[n])) ||
+                               stmt[n] == '.' || stmt[n] == '_')) {
+      ++n;
+    }
+    const std::string name = stmt.substr(0, n);
+    std::string rest = trim(stmt.substr(n));
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) {
+      fail("expected an assignment 'name = value', not: " + stmt);
+    }
+    if (rest.starts_with("<-")) {
+      rest = trim(rest.substr(2));
+    } else if (rest.starts_with("=") && !rest.starts_with("==")) {
+      rest = trim(rest.substr(1));
+    } else {
+      fail("expected an assignment 'name = value', not: " + stmt);
+    }
+    if (rest.empty()) fail("missing value after '" + name + " ='");
+    if (!active()) return;
+    const Value value = evaluate(rest);
+    variables[name] = value;
+    if (name[0] == '.') {
+      s.extras[name] = value.to_string();
+      return;
+    }
+    if (std::find_if(std::begin(kROnly), std::end(kROnly),
+                     [&](const char* r) { return name == r; }) != std::end(kROnly)) {
+      fail(
+          fmt::format("'{}' is an R object that only R irace can use; automode cannot read "
+                      "it from a scenario file",
+                      name));
+    }
+    const Option* o = find_by_name(name);
+    if (!o) fail(fmt::format("unknown scenario option '{}'", name));
+    store(s, *o, value, base, fail, rest);
+  };
+  auto is_if = [](const std::string& stmt) {
+    return stmt.starts_with("if") && stmt.size() > 2 && (stmt[2] == '(' || is_space(stmt[2]));
+  };
+  // `if (COND) {` opens a chain; `if (COND) STATEMENT [else STATEMENT]` is one line.
+  auto open_if = [&](std::string rest, bool outer_active) {
+    const bool cond = condition(rest, outer_active);
+    if (rest == "{") {
+      branches.push_back({outer_active, cond, outer_active && cond});
+      return;
+    }
+    if (rest.empty() || rest.find('{') != std::string::npos)
+      fail(
+          "write 'if (COND) name = value [else name = value]' on one line, or end the line "
+          "with '{' and close the block with '}' on a line of its own");
+    std::string then = rest, otherwise;
+    if (const std::size_t e = top_level_else(rest); e != std::string::npos) {
+      then = trim(rest.substr(0, e));
+      otherwise = trim(rest.substr(e + 6));
+    }
+    branches.push_back({outer_active, cond, outer_active && cond});
+    assign(then);
+    branches.back().active = outer_active && !cond;
+    if (!otherwise.empty()) assign(otherwise);
+    branches.pop_back();
+  };
+
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     const std::string line = text.substr(start, end - start);
     ++line_no;
-    auto fail = [&](const std::string& what) {
-      throw RaceError(fmt::format("{}:{}: {}", path, line_no, what));
-    };
     for (const std::string& raw : statements(line)) {
-      const std::string stmt = trim(raw);
+      std::string stmt = trim(raw);
       if (stmt.empty()) continue;
-      // name = value or name <- value; the name is the leading R identifier.
-      std::size_t n = 0;
-      while (n < stmt.size() && (std::isalnum(static_cast<unsigned char>(stmt[n])) ||
-                                 stmt[n] == '.' || stmt[n] == '_')) {
-        ++n;
-      }
-      const std::string name = stmt.substr(0, n);
-      std::string rest = trim(stmt.substr(n));
-      if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) {
-        fail("expected an assignment 'name = value', not: " + stmt);
-      }
-      if (rest.starts_with("<-")) {
-        rest = trim(rest.substr(2));
-      } else if (rest.starts_with("=") && !rest.starts_with("==")) {
-        rest = trim(rest.substr(1));
-      } else {
-        fail("expected an assignment 'name = value', not: " + stmt);
-      }
-      if (rest.empty()) fail("missing value after '" + name + " ='");
-      Value value;
-      try {
-        value = Expression::parse(rest).evaluate([&](const std::string& var) -> Value {
-          const auto it = variables.find(var);
-          if (it == variables.end()) throw RaceError("object '" + var + "' not found");
-          return it->second;
-        });
-      } catch (const RaceError& e) {
-        fail(e.what());
-      }
-      variables[name] = value;
-      if (name[0] == '.') {
-        s.extras[name] = value.to_string();
+      if (stmt.starts_with("}")) {
+        if (branches.empty()) fail("'}' without an open 'if (...) {'");
+        std::string rest = trim(stmt.substr(1));
+        if (rest.empty()) {
+          branches.pop_back();
+          continue;
+        }
+        if (!rest.starts_with("else")) fail("expected 'else' or nothing after '}', not: " + rest);
+        rest = trim(rest.substr(4));
+        Branch& b = branches.back();
+        if (rest == "{") {
+          b.active = b.outer_active && !b.taken;
+          b.taken = true;
+          continue;
+        }
+        if (!is_if(rest) || rest.back() != '{')
+          fail("expected '} else {' or '} else if (COND) {', not: " + stmt);
+        std::string cond_rest = trim(rest.substr(2));
+        // The condition is evaluated only when no earlier branch of the chain ran.
+        const bool live = !b.taken && b.outer_active;
+        const bool cond = condition(cond_rest, live);
+        b.active = live && cond;
+        b.taken = b.taken || cond;
         continue;
       }
-      if (std::find_if(std::begin(kROnly), std::end(kROnly),
-                       [&](const char* r) { return name == r; }) != std::end(kROnly)) {
-        fail(
-            fmt::format("'{}' is an R object that only R irace can use; automode cannot read "
-                        "it from a scenario file",
-                        name));
+      if (is_if(stmt)) {
+        open_if(trim(stmt.substr(2)), active());
+        continue;
       }
-      const Option* o = find_by_name(name);
-      if (!o) fail(fmt::format("unknown scenario option '{}'", name));
-      store(s, *o, value, base, fail, rest);
+      assign(stmt);
     }
     if (end == text.size()) break;
     start = end + 1;
   }
+  if (!branches.empty()) fail("missing '}' at the end of the file");
   return s;
 }
 
@@ -425,15 +573,18 @@ void check_race_support(const Scenario& s) {
     throw RaceError(fmt::format("race: irace option {} ({}) {}", name, o ? o->flag : "?", what));
   };
   if (s.set_options.count("logFile") > 0 && !s.log_file.empty())
-    refuse("logFile", "is set, but automode race does not write irace's Rdata log yet: remove "
-                      "it or set it to \"\" (--journal FILE.jsonl keeps every experiment, "
-                      "--summary FILE.json the result)");
+    refuse("logFile",
+           "is set, but automode race does not write irace's Rdata log yet: remove "
+           "it or set it to \"\" (--journal FILE.jsonl keeps every experiment, "
+           "--summary FILE.json the result)");
   if (!s.recovery_file.empty())
-    refuse("recoveryFile", "is set: automode resumes from its journal instead (start the run "
-                           "with --journal FILE.jsonl, continue it with --resume FILE.jsonl)");
+    refuse("recoveryFile",
+           "is set: automode resumes from its journal instead (start the run "
+           "with --journal FILE.jsonl, continue it with --resume FILE.jsonl)");
   if (s.mpi)
-    refuse("mpi", "is 1, but this automode has no MPI evaluator: use --parallel N (threads, or "
-                  "target-runner processes) on one machine");
+    refuse("mpi",
+           "is 1, but this automode has no MPI evaluator: use --parallel N (threads, or "
+           "target-runner processes) on one machine");
   if (s.batchmode != "0")
     refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
                                     "use --parallel N on one machine",
@@ -443,26 +594,30 @@ void check_race_support(const Scenario& s) {
            "is set, but automode race does not test the elites on test instances yet: remove "
            "it and assess the best configuration with its own runs (e.g. automode run --runs)");
   if (!s.target_runner_launcher.empty())
-    refuse("targetRunnerLauncher", "is set, but automode race does not run launchers yet: "
-                                   "make targetRunner a script that calls the launcher");
+    refuse("targetRunnerLauncher",
+           "is set, but automode race does not run launchers yet: "
+           "make targetRunner a script that calls the launcher");
   if (!s.target_evaluator.empty())
-    refuse("targetEvaluator", "is set, but automode race does not run target evaluators yet: "
-                              "make targetRunner print the cost");
+    refuse("targetEvaluator",
+           "is set, but automode race does not run target evaluators yet: "
+           "make targetRunner print the cost");
   if (s.debug_level > 0)
     refuse("debugLevel", fmt::format("is {}, but automode race has no debug levels: use "
                                      "--verbose for the race table (debugLevel = 0 silences "
                                      "this)",
                                      s.debug_level));
   if (s.capping)
-    refuse("capping", "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "
-                      "still reaches the target-runner as its bound)");
+    refuse("capping",
+           "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "
+           "still reaches the target-runner as its bound)");
   if (s.postselection > 0)
     refuse("postselection", fmt::format("is {}, but automode race runs no post-selection race "
                                         "yet: set it to 0",
                                         r_as_character(s.postselection)));
   if (s.aclib)
-    refuse("aclib", "is 1, but automode race does not read AClib output yet: make the "
-                    "target-runner print the cost alone");
+    refuse("aclib",
+           "is 1, but automode race does not read AClib output yet: make the "
+           "target-runner print the cost alone");
 }
 
 std::vector<ScenarioFlag> scenario_flag_table() {

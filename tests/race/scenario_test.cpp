@@ -293,8 +293,9 @@ TEST(Scenario, CommandLineOverrides) {
               "command line --parallel two: parallel must be a number, not \"two\"");
   }
   EXPECT_EQ(message_of([&] { apply_overrides(s, {"--mu"}); }), "command line --mu: missing value");
-  EXPECT_EQ(message_of([&] { apply_overrides(s, {"--bogus=1"}); })
-                .rfind("unknown option --bogus (irace scenario options: ", 0),
+  EXPECT_EQ(message_of([&] {
+              apply_overrides(s, {"--bogus=1"});
+            }).rfind("unknown option --bogus (irace scenario options: ", 0),
             0u);
   apply_override(s, "--seed", "NA");
   EXPECT_FALSE(s.seed);
@@ -381,6 +382,96 @@ TEST(Instances, FromDirectoryRecursiveSorted) {
   EXPECT_TRUE(test_instances(s).empty());
   s.test_instances_dir = d;
   EXPECT_EQ(test_instances(s).size(), 4u);
+}
+
+// R's constructs in scenario files (if / else if / else blocks, one-line if-else, NULL,
+// file.path, paste, paste0, NA): each case of tests/data/race/scenario-r/cases.tsv gives the
+// value irace 3.5's readScenario gives (r-values.tsv, written by make.R there).
+std::vector<std::vector<std::string>> tsv_rows(const std::string& file) {
+  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/scenario-r/" + file);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::size_t start = 0, tab;
+    while ((tab = line.find('\t', start)) != std::string::npos) {
+      f.push_back(line.substr(start, tab - start));
+      start = tab + 1;
+    }
+    f.push_back(line.substr(start));
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+// The option's value as the R table writes it ("NULL" where irace leaves it unset, i.e. ours
+// is the default).
+std::string option_text(const Scenario& s, const std::string& option) {
+  const Scenario defaults;
+  auto path = [](const std::string& p, const std::string& d) { return p == d ? "NULL" : p; };
+  if (option == "maxExperiments") return std::to_string(s.max_experiments);
+  if (option == "seed") return s.seed ? std::to_string(*s.seed) : "NA";
+  if (option == "digits") return std::to_string(s.digits);
+  if (option == "forbiddenFile") return path(s.forbidden_file, defaults.forbidden_file);
+  if (option == "trainInstancesFile")
+    return path(s.train_instances_file, defaults.train_instances_file);
+  if (option == "targetRunner") return s.target_runner;
+  if (option == "execDir") return s.exec_dir;
+  return "(option not in the test's list: " + option + ")";
+}
+
+TEST(Scenario, RConstructsGiveIracesValues) {
+  const auto cases = tsv_rows("cases.tsv");
+  const auto r = tsv_rows("r-values.tsv");
+  ASSERT_EQ(cases.size(), r.size());
+  ASSERT_GE(cases.size(), 12u);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    ASSERT_EQ(cases[k].size(), 3u);
+    ASSERT_EQ(r[k].size(), 3u);
+    ASSERT_EQ(cases[k][0], r[k][0]);
+    std::string text;  // "\\n" in the table is a newline
+    for (std::size_t i = 0; i < cases[k][2].size(); ++i) {
+      if (cases[k][2].compare(i, 2, "\\n") == 0) {
+        text.push_back('\n');
+        ++i;
+      } else {
+        text.push_back(cases[k][2][i]);
+      }
+    }
+    const fs::path dir = temp_dir() / cases[k][0];
+    fs::create_directories(dir);
+    const Scenario s = parse_scenario(text, (dir / "scenario.txt").string());
+    std::string value = option_text(s, cases[k][1]);
+    if (value.rfind(dir.string(), 0) == 0) value = "DIR" + value.substr(dir.string().size());
+    EXPECT_EQ(value, r[k][2]) << cases[k][0];
+  }
+}
+
+TEST(Scenario, MalformedIfIsAOneLineError) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"if (NA) seed = 1\n",
+       "s.txt:1: the condition of 'if (NA)' must be one TRUE or FALSE, "
+       "not NA"},
+      {"if (TRUE) {\nseed = 1\n", "s.txt:3: missing '}' at the end of the file"},
+      {"}\n", "s.txt:1: '}' without an open 'if (...) {'"},
+      {"if (TRUE)\nseed = 2\n",
+       "s.txt:1: write 'if (COND) name = value [else name = value]' "
+       "on one line, or end the line with '{'"},
+      {"if TRUE seed = 2\n", "s.txt:1: expected '(' after 'if', not: TRUE seed = 2"},
+      {"if (TRUE {\n", "s.txt:1: unbalanced parentheses in: if (TRUE {"},
+      {"if (TRUE) {\n} otherwise {\n}\n", "s.txt:2: expected 'else' or nothing after '}'"},
+      {"if (c(TRUE, FALSE)) seed = 1\n",
+       "s.txt:1: the condition of 'if (c(TRUE, FALSE))' must be one TRUE or FALSE, not TRUE FALSE"},
+  };
+  for (const auto& [text, error] : cases) {
+    try {
+      parse_scenario(text, "s.txt");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const RaceError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(error, 0), 0u) << e.what();
+    }
+  }
 }
 
 }  // namespace
