@@ -8,6 +8,7 @@ add_library(automode_race
   evaluator.cpp
   sampler.cpp
   race.cpp
+  testing.cpp
   iterated_race.cpp
   process_evaluator.cpp
   journal.cpp

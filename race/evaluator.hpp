@@ -22,6 +22,9 @@ struct Experiment {
   // The ID the target-runner is given when it is not the number (irace's --check passes
   // "testConfig1", "testConfig2"); "" = configuration_id.
   std::string configuration_label;
+  // The instance ID the target-runner is given when it is not the number (irace names test
+  // instances "1t", "2t", ...); "" = instance_index.
+  std::string instance_label;
 };
 
 struct Result {

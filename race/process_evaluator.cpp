@@ -35,6 +35,11 @@ std::string id_of(const Experiment& e) {
   return e.configuration_label.empty() ? std::to_string(e.configuration_id) : e.configuration_label;
 }
 
+// The instance ID the target-runner gets and messages name (IID): the label when there is one.
+std::string iid_of(const Experiment& e) {
+  return e.instance_label.empty() ? std::to_string(e.instance_index) : e.instance_label;
+}
+
 using Clock = std::chrono::steady_clock;
 
 // The blanks of an unquoted sh word list (IFS) and of R's [[:space:]], which splits output.
@@ -362,7 +367,7 @@ double ProcessEvaluator::long_call_seconds() {
 }
 
 std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const {
-  std::vector<std::string> argv{options_.target_runner, id_of(e), std::to_string(e.instance_index),
+  std::vector<std::string> argv{options_.target_runner, id_of(e), iid_of(e),
                                 std::to_string(e.seed)};
   for (auto& word : split_words(e.instance)) argv.push_back(std::move(word));
   if (options_.bound_max > 0) argv.push_back(std::to_string(options_.bound_max));
@@ -485,17 +490,17 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
     const Experiment& e = batch[index];
     if (attempt < options_.retries) {
       const int left = options_.retries - attempt - 1;
-      log(fmt::format(
-          "target runner call failed for configuration {} on instance {} (seed {}): "
-          "{}; retrying (retry {} of {}, {} left after it)",
-          id_of(e), e.instance_index, e.seed, what, attempt + 1, options_.retries, left));
+      log(
+          fmt::format("target runner call failed for configuration {} on instance {} (seed {}): "
+                      "{}; retrying (retry {} of {}, {} left after it)",
+                      id_of(e), iid_of(e), e.seed, what, attempt + 1, options_.retries, left));
       pending.emplace_front(index, attempt + 1);
       return;
     }
     std::string message = fmt::format(
         "target runner failed for configuration {} on instance {} (seed {}){}: {}\n"
         "  call: {}\n  cwd: {}\n",
-        id_of(e), e.instance_index, e.seed,
+        id_of(e), iid_of(e), e.seed,
         attempt > 0 ? fmt::format(" after {} attempts", attempt + 1) : "", what,
         shell_quote(argvs[index]), options_.exec_dir);
     const auto& tried = failures[index];
@@ -585,7 +590,7 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
           const Child& c = *long_calls[k];
           const Experiment& e = batch[c.index];
           line += fmt::format("{} configuration {} on instance {} ({}, seed {}) for {}{}",
-                              k == 0 ? "" : ";", e.configuration_id, e.instance_index,
+                              k == 0 ? "" : ";", id_of(e), iid_of(e),
                               escape_control_characters(e.instance), e.seed,
                               duration_text(seconds(now - c.started)),
                               c.attempt > 0 ? fmt::format(" (retry {})", c.attempt) : "");

@@ -83,11 +83,13 @@ std::vector<std::string> format_r_numbers(const std::vector<double>& values, int
   if (digits < 1 || digits > 15) throw RaceError(fmt::format("digits {} not in 1..15", digits));
   // R's formatReal: one width w, d decimals, and fixed (e = 0) or scientific for all.
   bool na = false, any_finite = false;
+  std::size_t special_width = 0;  // NA 2, Inf 3, -Inf 4, as R writes them
   bool neg = false;
   int rgt = INT_MIN, mxl = INT_MIN, mnl = INT_MAX, mxsl = INT_MIN, mxns = INT_MIN;
   for (double x : values) {
     if (!std::isfinite(x)) {
       na = true;
+      special_width = std::max<std::size_t>(special_width, std::isnan(x) ? 2 : x > 0 ? 3 : 4);
       continue;
     }
     any_finite = true;
@@ -117,14 +119,15 @@ std::vector<std::string> format_r_numbers(const std::vector<double>& values, int
       w = fixed_width;
     }
   }
-  if (na) w = std::max(w, 2);
+  if (na) w = std::max(w, static_cast<int>(special_width));
 
   std::vector<std::string> out;
   out.reserve(values.size());
   char buffer[512];
   for (double x : values) {
     if (!std::isfinite(x)) {
-      out.push_back(pad("NA", static_cast<std::size_t>(w), true));
+      out.push_back(pad(std::isnan(x) ? "NA" : x > 0 ? "Inf" : "-Inf", static_cast<std::size_t>(w),
+                        true));
       continue;
     }
     if (e != 0) {

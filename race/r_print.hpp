@@ -21,7 +21,8 @@
 namespace automode::race {
 
 // R's format() of a numeric vector with `digits` significant digits (1..15): every element
-// in the same format and width, right-aligned; NaN stands for NA and prints "NA".
+// in the same format and width, right-aligned; NaN stands for NA and prints "NA", infinities
+// print "Inf" and "-Inf".
 // {2, 1234567, 0.0001} gives {"      2.0000", "1234567.0000", "      0.0001"};
 // {1e-4, 0.5, 1} gives {"1e-04", "5e-01", "1e+00"} (scientific when it is narrower).
 std::vector<std::string> format_r_numbers(const std::vector<double>& values, int digits = 15);

@@ -589,10 +589,6 @@ void check_race_support(const Scenario& s) {
     refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
                                     "use --parallel N on one machine",
                                     s.batchmode));
-  if (!s.test_instances_dir.empty() || !s.test_instances_file.empty())
-    refuse(!s.test_instances_file.empty() ? "testInstancesFile" : "testInstancesDir",
-           "is set, but automode race does not test the elites on test instances yet: remove "
-           "it and assess the best configuration with its own runs (e.g. automode run --runs)");
   if (!s.target_runner_launcher.empty())
     refuse("targetRunnerLauncher",
            "is set, but automode race does not run launchers yet: "

@@ -48,8 +48,8 @@ std::vector<race::Result> BuiltinEvaluator::evaluate(const std::vector<race::Exp
     results[i].cost = base::parse_r_as_numeric(format_number(-score)).value_or(-score);
   };
   const auto interrupted = [&](std::size_t done) {
-    return race::RaceError(fmt::format("interrupted: {} of {} experiments of the step run", done,
-                                       batch.size()));
+    return race::RaceError(
+        fmt::format("interrupted: {} of {} experiments of the step run", done, batch.size()));
   };
 
   base::ParallelOptions options;

@@ -1,12 +1,12 @@
 #include "runner/cli_support.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numeric>
-
-#include <fmt/format.h>
 
 #include "base/files.hpp"
 #include "base/numbers.hpp"

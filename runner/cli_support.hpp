@@ -2,10 +2,9 @@
 // What the subcommands of `automode` share: option parsing, the `--runs` summary line, the
 // target-runner's BOUND test and atomic file writes (the signals that stop long jobs:
 // runner/stop_signals.hpp).
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace automode::runner {
 

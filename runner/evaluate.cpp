@@ -4,9 +4,8 @@
 
 namespace automode::runner {
 
-sim::RunResult evaluate(const fsm::Spec& spec, const sim::Mission& mission,
-                        const sim::Model& model, std::uint32_t seed,
-                        const sim::RunOptions& options) {
+sim::RunResult evaluate(const fsm::Spec& spec, const sim::Mission& mission, const sim::Model& model,
+                        std::uint32_t seed, const sim::RunOptions& options) {
   return sim::run(mission, model, fsm::machine_factory(spec), seed, options);
 }
 

@@ -13,9 +13,8 @@
 namespace automode::runner {
 
 // One seeded run of `spec` on `mission`; the score as the command line prints it.
-sim::RunResult evaluate(const fsm::Spec& spec, const sim::Mission& mission,
-                        const sim::Model& model, std::uint32_t seed,
-                        const sim::RunOptions& options = {});
+sim::RunResult evaluate(const fsm::Spec& spec, const sim::Mission& mission, const sim::Model& model,
+                        std::uint32_t seed, const sim::RunOptions& options = {});
 
 // Loads the model file (the reference model when `path` is empty).
 sim::Model load_model_or_reference(const std::string& path);

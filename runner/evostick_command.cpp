@@ -29,8 +29,8 @@
 #include "race/progress.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
-#include "runner/stop_signals.hpp"
 #include "runner/numbers.hpp"
+#include "runner/stop_signals.hpp"
 #include "sim/error.hpp"
 #include "sim/mission.hpp"
 #include "sim/world.hpp"
@@ -42,7 +42,7 @@ using Args = std::vector<std::string>;
 using race::duration_text;
 
 // The line each --help prints about the numbers it reads.
-#define AUTOMODE_OUR_NUMBERS                                                         \
+#define AUTOMODE_OUR_NUMBERS                                                          \
   "Numbers follow automode's strict decimal grammar (no +1, 01, .5, 1., 0x10, Inf): " \
   "docs/numbers.md\n"
 
@@ -63,8 +63,7 @@ constexpr const char* kUsage =
     "A genome file is one line of 50 numbers, weight w[o*25 + i] for output o (0 left,\n"
     "1 right) and input i (0-7 proximity, 8-15 light, 16-18 ground, 19 neighbours, 20-23\n"
     "attraction projections, 24 bias).\n"
-    "Run 'automode evostick <command> --help' for the options of a command.\n"
-    AUTOMODE_OUR_NUMBERS;
+    "Run 'automode evostick <command> --help' for the options of a command.\n" AUTOMODE_OUR_NUMBERS;
 
 // --- design
 

@@ -1,4 +1,7 @@
 // automode: the command-line tool. Every error is one line on stderr and exit status 1.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,18 +12,15 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
-
 #include "fsm/dot.hpp"
 #include "grammar/codec.hpp"
 #include "grammar/irace_parameters.hpp"
 #include "race/error.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
-#include "runner/probes.hpp"
 #include "runner/evostick_command.hpp"
 #include "runner/numbers.hpp"
+#include "runner/probes.hpp"
 #include "runner/race_command.hpp"
 #include "runner/version.hpp"
 #include "sim/error.hpp"
@@ -35,7 +35,7 @@ namespace {
 using Args = std::vector<std::string>;
 
 // The line each --help prints about the numbers it reads.
-#define AUTOMODE_OUR_NUMBERS                                                         \
+#define AUTOMODE_OUR_NUMBERS                                                          \
   "Numbers follow automode's strict decimal grammar (no +1, 01, .5, 1., 0x10, Inf): " \
   "docs/numbers.md\n"
 
@@ -96,9 +96,10 @@ std::string trace_csv(const std::vector<std::vector<sim::Pose>>& trace) {
 
 int cmd_run(const Args& all) {
   auto [args, tokens] = split_fsm(all);
-  CLI::App app("Simulates a PFSM on a mission and prints \"Score <value>\". Everything after "
-               "--fsm-config is the PFSM (the AutoMoDe string).",
-               "automode run");
+  CLI::App app(
+      "Simulates a PFSM on a mission and prints \"Score <value>\". Everything after "
+      "--fsm-config is the PFSM (the AutoMoDe string).",
+      "automode run");
   std::string mission_path, model_path, trace_path, probes_path, seed_text, runs_text = "1";
   std::string sensing = "on-demand";
   bool quiet = false;
@@ -115,8 +116,9 @@ int cmd_run(const Args& all) {
                  "on-demand (default: only the sensors the current state reads) or eager "
                  "(every sensor every step); both give the same run")
       ->check(CLI::IsMember({"on-demand", "eager"}));
-  app.footer("Example: automode run --mission irace_scenarios/missions/aggregation.toml "
-             "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50\n" AUTOMODE_OUR_NUMBERS);
+  app.footer(
+      "Example: automode run --mission irace_scenarios/missions/aggregation.toml "
+      "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   if (app.count("--trace") > 0 && trace_path.empty()) throw Error("run: --trace: empty path");
   if (app.count("--probes") > 0 && probes_path.empty()) throw Error("run: --probes: empty path");
@@ -146,8 +148,8 @@ int cmd_run(const Args& all) {
     sim::RunOptions options;
     options.trace = !trace_path.empty();
     options.sensing = sensing == "eager" ? sim::Sensing::kEager : sim::Sensing::kOnDemand;
-    const sim::RunResult r = evaluate(spec, mission, model, seed + static_cast<std::uint32_t>(k),
-                                      options);
+    const sim::RunResult r =
+        evaluate(spec, mission, model, seed + static_cast<std::uint32_t>(k), options);
     if (options.trace) write_file_atomically(trace_path, trace_csv(r.trace));
     scores.push_back(r.score);
     std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
@@ -170,9 +172,10 @@ int cmd_target_runner(const Args& args) {
     return 0;
   }
   if (args.size() < 5)
-    throw Error(fmt::format("target-runner: expected ID IID SEED INSTANCE [BOUND] PFSM..., got {} "
-                            "argument{}",
-                            args.size(), args.size() == 1 ? "" : "s"));
+    throw Error(
+        fmt::format("target-runner: expected ID IID SEED INSTANCE [BOUND] PFSM..., got {} "
+                    "argument{}",
+                    args.size(), args.size() == 1 ? "" : "s"));
   const std::uint32_t seed = parse_seed(args[2], "target-runner: SEED");
   const std::string& instance = args[3];
   std::size_t first = 4;
@@ -189,10 +192,10 @@ int cmd_target_runner(const Args& args) {
 
 int cmd_dot(const Args& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::fputs("Usage: automode dot [--fsm-config] PFSM-TOKENS...\n"
-               "Prints the PFSM as Graphviz DOT (pipe it into `dot -Tsvg`).\n"
-               AUTOMODE_OUR_NUMBERS,
-               stdout);
+    std::fputs(
+        "Usage: automode dot [--fsm-config] PFSM-TOKENS...\n"
+        "Prints the PFSM as Graphviz DOT (pipe it into `dot -Tsvg`).\n" AUTOMODE_OUR_NUMBERS,
+        stdout);
     return 0;
   }
   Args tokens = args;
@@ -203,9 +206,10 @@ int cmd_dot(const Args& args) {
 }
 
 int cmd_grammar(const Args& args) {
-  CLI::App app("Prints the irace parameter file of the PFSM space (grammar/vanilla.txt is "
-               "--states 4 --transitions 4).",
-               "automode grammar");
+  CLI::App app(
+      "Prints the irace parameter file of the PFSM space (grammar/vanilla.txt is "
+      "--states 4 --transitions 4).",
+      "automode grammar");
   std::string states_text = "4", transitions_text = "4", output;
   app.add_option("--states", states_text, "maximum number of states, 1..4");
   app.add_option("--transitions", transitions_text, "maximum outgoing transitions per state, 1..4");
@@ -224,9 +228,10 @@ int cmd_grammar(const Args& args) {
 }
 
 int cmd_bench(const Args& args) {
-  CLI::App app("Times whole 250-s runs of the reference PFSMs PA1 (aggregation) and PF1 "
-               "(foraging), single thread.",
-               "automode bench");
+  CLI::App app(
+      "Times whole 250-s runs of the reference PFSMs PA1 (aggregation) and PF1 "
+      "(foraging), single thread.",
+      "automode bench");
   std::string runs_text = "20";
   std::string missions_dir = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions";
   std::string model_path;
@@ -250,9 +255,10 @@ int cmd_bench(const Args& args) {
        "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
        "--c1x0 2 --p1x0 1"},
   };
-  std::fputs("pfsm,mission,runs,median_ms,mean_ms,physics_pct,neighbours_pct,proximity_pct,"
-             "light_pct,ground_pct,messages_pct,controllers_pct,wheels_pct,mean_score\n",
-             stdout);
+  std::fputs(
+      "pfsm,mission,runs,median_ms,mean_ms,physics_pct,neighbours_pct,proximity_pct,"
+      "light_pct,ground_pct,messages_pct,controllers_pct,wheels_pct,mean_score\n",
+      stdout);
   for (const Case& c : cases) {
     const sim::Mission mission = sim::load_mission(missions_dir + "/" + c.mission + ".toml");
     const fsm::Spec spec = grammar::parse(std::string_view(c.pfsm));
@@ -262,8 +268,8 @@ int cmd_bench(const Args& args) {
       sim::RunOptions options;
       options.profile = k % 2 == 1;  // profile every other run; time the others clean
       const auto t0 = std::chrono::steady_clock::now();
-      const sim::RunResult r = evaluate(spec, mission, model, static_cast<std::uint32_t>(k + 1),
-                                        options);
+      const sim::RunResult r =
+          evaluate(spec, mission, model, static_cast<std::uint32_t>(k + 1), options);
       const auto t1 = std::chrono::steady_clock::now();
       if (options.profile) {
         total += r.profile;
@@ -278,14 +284,15 @@ int cmd_bench(const Args& args) {
     auto pct = [&](std::chrono::nanoseconds v) {
       return parts > 0 ? 100.0 * static_cast<double>(v.count()) / parts : 0.0;
     };
-    std::fputs(fmt::format("{},{},{},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},"
-                           "{:.1f},{}\n",
-                           c.name, c.mission, runs, s.median, s.mean, pct(total.physics),
-                           pct(total.neighbours), pct(total.proximity), pct(total.light),
-                           pct(total.ground), pct(total.messages), pct(total.controllers),
-                           pct(total.wheels), format_number(summarise(scores).mean))
-                   .c_str(),
-               stdout);
+    std::fputs(
+        fmt::format("{},{},{},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},"
+                    "{:.1f},{}\n",
+                    c.name, c.mission, runs, s.median, s.mean, pct(total.physics),
+                    pct(total.neighbours), pct(total.proximity), pct(total.light),
+                    pct(total.ground), pct(total.messages), pct(total.controllers),
+                    pct(total.wheels), format_number(summarise(scores).mean))
+            .c_str(),
+        stdout);
   }
   return 0;
 }

@@ -1,9 +1,9 @@
 #include "runner/probes.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "fsm/machine.hpp"
 #include "fsm/registry.hpp"
@@ -13,8 +13,8 @@ namespace automode::runner {
 
 namespace {
 
-constexpr int kStates = 4;              // columns state0..state3 (the grammar's maximum)
-constexpr double kTouching = 0.071;     // m, centre distance of a contact (2 radii + 1 mm)
+constexpr int kStates = 4;           // columns state0..state3 (the grammar's maximum)
+constexpr double kTouching = 0.071;  // m, centre distance of a contact (2 radii + 1 mm)
 
 std::string number(double v) { return std::isnan(v) ? "NA" : fmt::format("{:.9g}", v); }
 
@@ -47,7 +47,8 @@ ProbedRun probe_run(const fsm::Spec& spec, const sim::Mission& mission, const si
   const int n = world.robot_count();
   const double dt = model.control_step;
   auto behaviour_of = [&](int i) {
-    return spec.states[static_cast<std::size_t>(machines[static_cast<std::size_t>(i)]->current_state())]
+    return spec
+        .states[static_cast<std::size_t>(machines[static_cast<std::size_t>(i)]->current_state())]
         .behaviour.id;
   };
 
@@ -96,12 +97,12 @@ ProbedRun probe_run(const fsm::Spec& spec, const sim::Mission& mission, const si
       behaviour_before[u] = behaviour;
     }
     const double nan = std::nan("");
-    out.csv += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", seed, world.steps_done(), states[0],
-        states[1], states[2], states[3], on_pos, on_neg, stopped,
-        number(stopped_moving > 0 ? stopped_speed / stopped_moving : nan),
-        number(msgs / n), attr_n, number(attr_n > 0 ? attr_len / attr_n : nan),
-        number(attr_n > 0 ? attr_bearing / attr_n : nan), contacts);
+    out.csv +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", seed, world.steps_done(),
+                    states[0], states[1], states[2], states[3], on_pos, on_neg, stopped,
+                    number(stopped_moving > 0 ? stopped_speed / stopped_moving : nan),
+                    number(msgs / n), attr_n, number(attr_n > 0 ? attr_len / attr_n : nan),
+                    number(attr_n > 0 ? attr_bearing / attr_n : nan), contacts);
     before = poses;
   }
   out.score = world.score();

@@ -11,6 +11,7 @@
 #include "race/process_evaluator.hpp"
 #include "race/random.hpp"
 #include "race/sampler.hpp"
+#include "race/testing.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_report.hpp"
@@ -72,6 +73,10 @@ int run_check(const RaceSetup& setup, race::Evaluator& evaluator) {
   return 0;
 }
 
+// The seed of the test instances' seeds: derived from the race's, so a run repeats them (R's
+// random stream, which irace draws them from, cannot be reproduced; docs/race.md, "Testing").
+std::uint64_t testing_seed(std::uint64_t race_seed) { return race_seed ^ 0x74657374ULL; }
+
 }  // namespace
 
 int cmd_race(const std::vector<std::string>& args) {
@@ -84,16 +89,26 @@ int cmd_race(const std::vector<std::string>& args) {
   RaceReporter reporter(*options, setup, evaluators.journaled.get());
   reporter.plan();
   race::IteratedRaceResult result;
+  std::optional<race::TestingResult> testing;
   try {
     result = race::iterated_race(
         setup.scenario, setup.space, setup.forbidden, setup.initial, setup.instances,
         evaluators.used(), setup.options, [&](const race::RaceProgress& p) { reporter.step(p); },
         [&](const race::IterationRecord& r) { reporter.iteration(r); });
+    reporter.finish(result);
+    if (!setup.test_instances.empty()) {
+      // Not journaled: a resumed run replays the race from its journal and tests again.
+      const std::vector<int> ids = race::configurations_to_test(
+          result, setup.scenario.test_nb_elites, setup.scenario.test_iteration_elites);
+      testing = race::test_configurations(result, setup.space, setup.test_instances, ids,
+                                          *evaluators.evaluator, testing_seed(setup.options.seed));
+      reporter.testing(*testing, result);
+    }
   } catch (const std::exception& error) {
     if (!StopSignals::stop_flag().load()) throw;
     return reporter.interrupted(error);
   }
-  reporter.finish(result);
+  reporter.write_summary(result, testing ? &*testing : nullptr);
   return 0;
 }
 

@@ -211,8 +211,26 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
   for (std::size_t k = 0; k < result.elite_ids.size() && !quiet; ++k)
     say(fmt::format("# elite {}: mean cost {} over {} experiments\n", result.elite_ids[k],
                     format_number(result.elite_means[k]), result.elite_experiments[k]));
+}
 
+void RaceReporter::testing(const race::TestingResult& testing,
+                           const race::IteratedRaceResult& result) const {
+  std::fputs(race::testing_report(testing, setup_.space, result, setup_.scenario.test_nb_elites,
+                                  setup_.scenario.test_iteration_elites, setup_.scenario.quiet)
+                 .c_str(),
+             stdout);
+  std::fflush(stdout);
+}
+
+void RaceReporter::write_summary(const race::IteratedRaceResult& result,
+                                 const race::TestingResult* testing) const {
   if (options_.summary.empty()) return;
+  const race::ParameterSpace& space = setup_.space;
+  std::size_t from_journal = 0, run_now = static_cast<std::size_t>(result.experiments);
+  if (journaled_) {
+    from_journal = journaled_->answered_from_journal();
+    run_now = journaled_->run();
+  }
   nlohmann::json j;
   j["mode"] = plan_.mode == race::Mode::kFRace ? "frace" : "irace";
   j["seed"] = setup_.options.seed;
@@ -245,6 +263,11 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
   j["from_journal"] = from_journal;
   j["run"] = run_now;
   if (!setup_.journal_path.empty()) j["journal"] = setup_.journal_path;
+  if (testing)
+    j["testing"] = {{"configurations", testing->ids},
+                    {"instances", testing->instances},
+                    {"seeds", testing->seeds},
+                    {"costs", testing->costs}};
   write_file_atomically(options_.summary, j.dump(2) + "\n");
 }
 

@@ -7,6 +7,7 @@
 
 #include "race/iterated_race.hpp"
 #include "race/journal.hpp"
+#include "race/testing.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_setup.hpp"
 
@@ -27,10 +28,14 @@ class RaceReporter {
   void iteration(const race::IterationRecord& r);
   // The race was stopped by a signal: what is kept and how to resume. Returns the exit status.
   int interrupted(const std::exception& error) const;
-  // The race ended: the journal counts, the stop reason, irace's final sections on stdout,
-  // the elites' means on stderr and the --summary file. Throws race::RaceError when no
-  // configuration survived.
+  // The race ended: the journal counts, the stop reason, irace's final sections on stdout and
+  // the elites' means on stderr. Throws race::RaceError when no configuration survived.
   void finish(const race::IteratedRaceResult& result) const;
+  // The testing on the test instances (when the scenario has some), printed as irace prints it.
+  void testing(const race::TestingResult& testing, const race::IteratedRaceResult& result) const;
+  // The --summary file, when asked for (with the testing, when there was one).
+  void write_summary(const race::IteratedRaceResult& result,
+                     const race::TestingResult* testing) const;
 
  private:
   const RaceCommandOptions& options_;

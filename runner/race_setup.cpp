@@ -135,6 +135,7 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     s.forbidden = race::read_forbidden(s.scenario.forbidden_file, s.space);
   s.initial = initial_configurations(s.scenario, s.space, s.forbidden);
   s.instances = race::train_instances(s.scenario);
+  s.test_instances = race::test_instances(s.scenario);
 
   // Resuming: read the journal first (a seed drawn at random is taken from its header).
   if (!o.resume.empty()) {

@@ -24,8 +24,9 @@ struct RaceSetup {
   race::Forbidden forbidden;
   std::vector<race::Configuration> initial;  // the configurations file, forbidden rows dropped
   std::vector<std::string> instances;
-  std::optional<race::Journal> journal;  // the journal --resume read
-  std::string journal_path;              // --resume's or --journal's path; "" for none
+  std::vector<std::string> test_instances;  // testInstancesDir / testInstancesFile, or none
+  std::optional<race::Journal> journal;     // the journal --resume read
+  std::string journal_path;                 // --resume's or --journal's path; "" for none
   std::unique_ptr<race::JournalWriter> writer;
   double timeout = 0.0;     // seconds per target-runner call, 0 = none
   double heartbeat = 60.0;  // seconds between heartbeat lines, 0 = none

@@ -49,7 +49,7 @@ endif()
 
 file(GLOB RUNNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*_test.cpp)
 if(RUNNER_TESTS AND TARGET automode)
-  automode_test(runner_tests SOURCES ${RUNNER_TESTS} LIBS automode_runner_lib)
+  automode_test(runner_tests SOURCES ${RUNNER_TESTS} LIBS automode_runner_lib nlohmann_json::nlohmann_json)
   add_dependencies(runner_tests automode)
 endif()
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "race/error.hpp"
@@ -38,6 +39,10 @@ TEST(FormatRNumbers, MatchesRsFormatWithFifteenDigits) {
   EXPECT_EQ(format_r_numbers({123456, 3}), (Strings{"123456", "     3"}));
   EXPECT_EQ(format_r_numbers({0, 0}), (Strings{"0", "0"}));
   EXPECT_EQ(format_r_numbers({-0.5, 10}), (Strings{"-0.5", "10.0"}));
+  // R's format(c(1.5, Inf, -Inf, NA), digits = 7) and format(c(1.25, Inf), digits = 7).
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(format_r_numbers({1.5, inf, -inf, kNA}, 7), (Strings{" 1.5", " Inf", "-Inf", "  NA"}));
+  EXPECT_EQ(format_r_numbers({1.25, inf}, 7), (Strings{"1.25", " Inf"}));
   EXPECT_EQ(format_r_numbers({1e15, 1}), (Strings{"1e+15", "1e+00"}));
   EXPECT_EQ(format_r_numbers({0.1 + 0.2}), (Strings{"0.3"}));
   EXPECT_EQ(format_r_numbers({1.0 / 3}), (Strings{"0.333333333333333"}));

@@ -3,18 +3,22 @@
 // target-runner of tests/data/race/synthetic (final table, interrupt and resume in a later
 // iteration, closeness to the optimum). The interrupted runs go through a target-runner that
 // blocks after a given number of calls, so they never depend on the speed of the simulator.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <utility>
 
 #include "tests/support/cli.hpp"
@@ -77,8 +81,6 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {{"--recovery-file", "x.Rdata"},
        "irace option recoveryFile (--recovery-file) is set: "
        "automode resumes from its journal instead"},
-      {{"--test-instances-dir", "tests"}, "irace option testInstancesDir"},
-      {{"--test-instances-file", "t.txt"}, "irace option testInstancesFile"},
       {{"--target-runner-launcher", "/bin/sh"}, "irace option targetRunnerLauncher"},
       {{"--target-evaluator", "./eval"}, "irace option targetEvaluator"},
       {{"--mpi", "1"}, "irace option mpi (--mpi) is 1, but this automode has no MPI"},
@@ -96,9 +98,15 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
     EXPECT_TRUE(is_one_line_error(run_cli(all), error)) << args[0];
   }
   const std::vector<std::vector<std::string>> accepted = {
-      {"--log-file", ""},           {"--test-num-elites", "3"},     {"--load-balancing", "0"},
-      {"--bound-type", "instance"}, {"--debug-level", "0"},         {"--quiet", "1"},
-      {"--bound-max", "10"},        {"--budget-estimation", "0.5"},
+      {"--test-instances-file", "t.txt"},
+      {"--log-file", ""},
+      {"--test-num-elites", "3"},
+      {"--load-balancing", "0"},
+      {"--bound-type", "instance"},
+      {"--debug-level", "0"},
+      {"--quiet", "1"},
+      {"--bound-max", "10"},
+      {"--budget-estimation", "0.5"},
   };
   for (const auto& args : accepted) {
     std::vector<std::string> all = {"race", "--scenario", kScenario};
@@ -1062,6 +1070,85 @@ TEST(RaceCli, CheckRunsTheTargetRunnerOnSampledAndGivenConfigurations) {
   EXPECT_TRUE(is_one_line_error(
       run_cli({"race", "--scenario", scenario, "--check", "--journal", temp_path("check.jsonl")}),
       "race: --check runs no race: give it without --journal"));
+}
+
+// irace's testing (docs/race.md, "Testing"): with testIterationElites the first testNbElites
+// elites of every iteration, duplicates dropped, each run once on every test instance (IID
+// "1t", "2t", ...; one seed per instance for every configuration), printed as irace prints it
+// and kept in the summary.
+TEST(RaceCli, TestingRunsTheElitesOnTheTestInstancesAsIrace) {
+  const std::string calls = temp_path("testing-calls.txt");
+  const std::string runner = temp_path("testing-runner.sh");
+  std::ofstream(runner) << "#!/bin/sh\necho \"$1 $2 $3 $4\" >> " << calls << "\nexec " << kSynthetic
+                        << "/target-runner \"$@\"\n";
+  std::filesystem::permissions(runner, std::filesystem::perms::owner_all);
+  const std::string tests = temp_path("test-instances.txt");
+  std::ofstream(tests) << "t1\nt2\nt3\n";
+  const std::string scenario =
+      synthetic_scenario_file("testing", runner,
+                              "maxExperiments = 400\ntestInstancesFile = \"" + tests +
+                                  "\"\ntestNbElites = 2\ntestIterationElites = 1\n");
+  const std::string summary = temp_path("testing-summary.json");
+  const CliResult r =
+      run_cli({"race", "--scenario", scenario, "--seed", "3", "--summary", summary});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_all(summary));
+  std::vector<int> expected;
+  for (const auto& it : j["iterations"]) {
+    const std::vector<int> elites = it["elites"].get<std::vector<int>>();
+    for (std::size_t k = 0; k < elites.size() && k < 2; ++k)
+      if (std::find(expected.begin(), expected.end(), elites[k]) == expected.end())
+        expected.push_back(elites[k]);
+  }
+  ASSERT_GE(j["iterations"].size(), 2u);
+  const auto& testing = j["testing"];
+  const std::vector<int> ids = testing["configurations"].get<std::vector<int>>();
+  EXPECT_EQ(ids, expected);
+  EXPECT_EQ(testing["instances"], (nlohmann::json{"t1", "t2", "t3"}));
+  const std::vector<std::uint32_t> seeds = testing["seeds"].get<std::vector<std::uint32_t>>();
+  ASSERT_EQ(seeds.size(), 3u);
+  ASSERT_EQ(testing["costs"].size(), 3u);
+  for (const auto& row : testing["costs"]) EXPECT_EQ(row.size(), ids.size());
+
+  // The calls on test instances: every tested ID once per instance, with that instance's seed.
+  std::multiset<std::string> test_calls;
+  for (const std::string& line : lines_of(read_all(calls))) {
+    const std::size_t a = line.find(' '), b = line.find(' ', a + 1);
+    if (b != std::string::npos && line[b - 1] == 't') test_calls.insert(line);  // IID "kt"
+  }
+  std::multiset<std::string> expected_calls;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (int id : ids)
+      expected_calls.insert(fmt::format("{} {}t {} t{}", id, i + 1, seeds[i], i + 1));
+  EXPECT_EQ(test_calls, expected_calls);
+
+  std::string id_list;
+  for (int id : ids) id_list += fmt::format("{}{}", id_list.empty() ? "" : " ", id);
+  const std::size_t at = r.out.find("\n\n# Testing of elite configurations: 2 \n");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::vector<std::string> out = lines_of(r.out.substr(at + 2));
+  EXPECT_EQ(out[1], "# Testing iteration configurations: TRUE ");
+  EXPECT_EQ(out[2], "# Testing configurations (in no particular order): " + id_list);
+  ASSERT_EQ(out.size(), 3 + (ids.size() + 1) + 1 + 4 + 1);
+  EXPECT_EQ(out[4 + ids.size()],
+            "# Testing results (column number is configuration ID in no particular order):");
+  EXPECT_EQ(out[5 + ids.size()].find(std::to_string(ids[0])) != std::string::npos, true);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(
+        out[6 + ids.size() + static_cast<std::size_t>(i)].rfind(std::to_string(i + 1) + "t ", 0),
+        0u);
+  EXPECT_EQ(out.back(), "# Finished testing");
+
+  // testNbElites = 0: the two settings lines, nothing tested.
+  std::remove(calls.c_str());
+  const CliResult none =
+      run_cli({"race", "--scenario", scenario, "--seed", "3", "--test-num-elites", "0"});
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_NE(none.out.find("\n\n# Testing of elite configurations: 0 \n# Testing iteration "
+                          "configurations: TRUE \n"),
+            std::string::npos)
+      << none.out;
+  EXPECT_EQ(none.out.find("# Testing configurations"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+#pragma once
+// irace's testing of the final (and iteration) elites on test instances, after the race
+// (docs/race.md, "Testing"): which configurations, the experiments, and the report irace
+// prints ("# Testing of elite configurations" ... "# Finished testing").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "race/evaluator.hpp"
+#include "race/iterated_race.hpp"
+#include "race/parameters.hpp"
+
+namespace automode::race {
+
+// The configurations irace 3.5 tests (its testing_fromlog): with `iteration_elites`, the first
+// min(n, test_nb_elites) elites of every iteration, else those of the last iteration; duplicates
+// dropped, first occurrence kept. Empty when test_nb_elites <= 0.
+std::vector<int> configurations_to_test(const IteratedRaceResult& result, int test_nb_elites,
+                                        bool iteration_elites);
+
+struct TestingResult {
+  std::vector<int> ids;                    // the configurations tested, in that order
+  std::vector<std::string> instances;      // the test instances, IDs "1t", "2t", ...
+  std::vector<std::uint32_t> seeds;        // one per test instance, the same for every ID
+  std::vector<std::vector<double>> costs;  // costs[instance][configuration]
+};
+
+// Runs every configuration of `ids` once on every test instance (seed per instance drawn with
+// Random(seed) as irace draws instance seeds, IID "kt" for the k-th instance), in one batch.
+TestingResult test_configurations(const IteratedRaceResult& result, const ParameterSpace& space,
+                                  const std::vector<std::string>& instances,
+                                  const std::vector<int>& ids, Evaluator& evaluator,
+                                  std::uint64_t seed);
+
+// What irace prints on stdout for the testing, without its time stamps: the two settings
+// lines, the tested IDs, their table and the matrix of costs (rows "1t", "2t", ...; columns the
+// IDs, each formatted as R prints a numeric matrix column with 7 digits), unless `quiet`.
+std::string testing_report(const TestingResult& testing, const ParameterSpace& space,
+                           const IteratedRaceResult& result, int test_nb_elites,
+                           bool iteration_elites, bool quiet);
+
+}  // namespace automode::race
