@@ -606,10 +606,6 @@ void check_race_support(const Scenario& s) {
     refuse("capping",
            "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "
            "still reaches the target-runner as its bound)");
-  if (s.postselection > 0)
-    refuse("postselection", fmt::format("is {}, but automode race runs no post-selection race "
-                                        "yet: set it to 0",
-                                        r_as_character(s.postselection)));
   if (s.aclib)
     refuse("aclib",
            "is 1, but automode race does not read AClib output yet: make the "

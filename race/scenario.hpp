@@ -110,7 +110,7 @@ struct Scenario {
 // options"): RaceError "race: irace option NAME (FLAG) ...: what to do instead" for the first one
 // set to a value that asks for what automode does not do (logFile given and not "",
 // recoveryFile, targetRunnerLauncher, targetEvaluator, mpi, batchmode,
-// debugLevel > 0, capping, postselection > 0, aclib). Options that only matter together with
+// debugLevel > 0, capping, aclib). Options that only matter together with
 // one of these (testNbElites, boundType, ...) are accepted, as irace ignores them too.
 void check_race_support(const Scenario& scenario);
 

@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
 
 #include "race/error.hpp"
 #include "race/iterated_race.hpp"
+#include "race/postselection.hpp"
 #include "race/process_evaluator.hpp"
 #include "race/random.hpp"
 #include "race/sampler.hpp"
@@ -89,6 +91,7 @@ int cmd_race(const std::vector<std::string>& args) {
   RaceReporter reporter(*options, setup, evaluators.journaled.get());
   reporter.plan();
   race::IteratedRaceResult result;
+  std::optional<race::PostselectionResult> postselection;
   std::optional<race::TestingResult> testing;
   try {
     result = race::iterated_race(
@@ -96,6 +99,15 @@ int cmd_race(const std::vector<std::string>& args) {
         evaluators.used(), setup.options, [&](const race::RaceProgress& p) { reporter.step(p); },
         [&](const race::IterationRecord& r) { reporter.iteration(r); });
     reporter.finish(result);
+    if (setup.scenario.postselection > 0) {
+      // Not journaled, like the testing; extra experiments beyond maxExperiments, as in irace.
+      const std::int64_t budget = static_cast<std::int64_t>(std::ceil(
+          setup.scenario.postselection * static_cast<double>(setup.scenario.max_experiments)));
+      postselection = race::postselection_race(
+          setup.scenario, setup.space, result, setup.instances, *evaluators.evaluator,
+          [&](const race::RaceStep& step) { reporter.postselection_step(step, budget); });
+      reporter.postselection(*postselection, result);
+    }
     if (!setup.test_instances.empty()) {
       // Not journaled: a resumed run replays the race from its journal and tests again.
       const std::vector<int> ids = race::configurations_to_test(
@@ -108,7 +120,8 @@ int cmd_race(const std::vector<std::string>& args) {
     if (!StopSignals::stop_flag().load()) throw;
     return reporter.interrupted(error);
   }
-  reporter.write_summary(result, testing ? &*testing : nullptr);
+  reporter.write_summary(result, postselection ? &*postselection : nullptr,
+                         testing ? &*testing : nullptr);
   return 0;
 }
 

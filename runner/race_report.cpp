@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -222,7 +223,21 @@ void RaceReporter::testing(const race::TestingResult& testing,
   std::fflush(stdout);
 }
 
+void RaceReporter::postselection_step(const race::RaceStep& step, std::int64_t budget) const {
+  if (setup_.scenario.quiet) return;
+  say(fmt::format("post-selection step {}: budget {}/{}, alive {}, best {} (mean {})\n", step.step,
+                  step.experiments, budget, step.alive, step.best_id,
+                  format_number(step.best_mean)));
+}
+
+void RaceReporter::postselection(const race::PostselectionResult& ps,
+                                 const race::IteratedRaceResult& result) const {
+  std::fputs(race::postselection_report(ps, setup_.scenario, setup_.space, result).c_str(), stdout);
+  std::fflush(stdout);
+}
+
 void RaceReporter::write_summary(const race::IteratedRaceResult& result,
+                                 const race::PostselectionResult* postselection,
                                  const race::TestingResult* testing) const {
   if (options_.summary.empty()) return;
   const race::ParameterSpace& space = setup_.space;
@@ -263,6 +278,18 @@ void RaceReporter::write_summary(const race::IteratedRaceResult& result,
   j["from_journal"] = from_journal;
   j["run"] = run_now;
   if (!setup_.journal_path.empty()) j["journal"] = setup_.journal_path;
+  if (postselection) {
+    nlohmann::json means = nlohmann::json::array();
+    for (double m : postselection->means)
+      means.push_back(std::isnan(m) ? nlohmann::json() : nlohmann::json(m));
+    j["postselection"] = {{"candidates", postselection->candidates},
+                          {"budget", postselection->budget},
+                          {"experiments", postselection->outcome.experiments},
+                          {"best", postselection->outcome.alive.empty()
+                                       ? nlohmann::json()
+                                       : nlohmann::json(postselection->outcome.alive.front())},
+                          {"means", means}};
+  }
   if (testing)
     j["testing"] = {{"configurations", testing->ids},
                     {"instances", testing->instances},

@@ -7,6 +7,7 @@
 
 #include "race/iterated_race.hpp"
 #include "race/journal.hpp"
+#include "race/postselection.hpp"
 #include "race/testing.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_setup.hpp"
@@ -33,8 +34,13 @@ class RaceReporter {
   void finish(const race::IteratedRaceResult& result) const;
   // The testing on the test instances (when the scenario has some), printed as irace prints it.
   void testing(const race::TestingResult& testing, const race::IteratedRaceResult& result) const;
-  // The --summary file, when asked for (with the testing, when there was one).
+  // A step of the post-selection race (stderr), and its report (stdout).
+  void postselection_step(const race::RaceStep& step, std::int64_t budget) const;
+  void postselection(const race::PostselectionResult& ps,
+                     const race::IteratedRaceResult& result) const;
+  // The --summary file, when asked for (with the post-selection and the testing, when run).
   void write_summary(const race::IteratedRaceResult& result,
+                     const race::PostselectionResult* postselection,
                      const race::TestingResult* testing) const;
 
  private:

@@ -356,12 +356,15 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
   const TempDir out_dir("paper-quick");
   const std::string out = out_dir.path();
   const std::string script = kSource + "/scripts/reproduce-paper";
-  const std::vector<std::string> args = {"--quick", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2", "--analyze"};
+  // Two designs per method and task (the quick plan's default is 3): the same path end to end
+  // in two thirds of the time.
+  const std::vector<std::string> args = {"--quick", "--designs", "2", "--bin", AUTOMODE_BINARY,
+                                         "--out", out, "--jobs", "2", "--analyze"};
   CliResult r = run_program(script, args);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = read_all(out + "/results.csv");
   const auto lines = lines_of(csv);
-  ASSERT_EQ(lines.size(), 25u) << csv;
+  ASSERT_EQ(lines.size(), 17u) << csv;
   EXPECT_EQ(lines[0], "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller,run,"
                       "fingerprint");
   std::set<std::string> models, keys;
@@ -386,7 +389,7 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
     keys.insert(f[0] + f[1] + f[4] + f[6]);
   }
   EXPECT_EQ(models, (std::set<std::string>{"reference", "pr3-biases"}));
-  EXPECT_EQ(keys.size(), 24u);
+  EXPECT_EQ(keys.size(), 16u);
   EXPECT_TRUE(is_png(out + "/fig-aggregation-quick.png"));
   EXPECT_TRUE(is_png(out + "/fig-foraging-quick.png"));
   const std::string report = read_all(out + "/REPORT.md");
@@ -394,10 +397,11 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
   EXPECT_NE(report.find("## foraging, budget quick"), std::string::npos) << report;
 
   // Resume: everything is done, so nothing runs again and the CSV is the same.
-  r = run_program(script, {"--quick", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2"});
+  r = run_program(script,
+                  {"--quick", "--designs", "2", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("12 designs"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("12 already done"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("8 designs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("8 already done"), std::string::npos) << r.err;
   EXPECT_EQ(read_all(out + "/results.csv"), csv);
 }
 

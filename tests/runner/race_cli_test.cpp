@@ -89,7 +89,6 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {{"--debug-level", "2"}, "irace option debugLevel (--debug-level) is 2"},
       {{"--capping", "1", "--elitist", "1", "--bound-max", "10"},
        "irace option capping (--capping) is 1"},
-      {{"--postselection", "0.1"}, "irace option postselection (--postselection) is 0.1"},
       {{"--aclib", "1"}, "irace option aclib (--aclib) is 1"},
   };
   for (const auto& [args, error] : refused) {
@@ -99,6 +98,7 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
   }
   const std::vector<std::vector<std::string>> accepted = {
       {"--test-instances-file", "t.txt"},
+      {"--postselection", "0.1"},
       {"--log-file", ""},
       {"--test-num-elites", "3"},
       {"--load-balancing", "0"},
@@ -1149,6 +1149,53 @@ TEST(RaceCli, TestingRunsTheElitesOnTheTestInstancesAsIrace) {
             std::string::npos)
       << none.out;
   EXPECT_EQ(none.out.find("# Testing configurations"), std::string::npos);
+}
+
+// irace's post-selection (docs/race.md, "Post-selection"): a race of every iteration's elites,
+// duplicates dropped, with ceiling(postselection x maxExperiments) more experiments, printed as
+// irace prints it; fewer than two elites in all is irace's error.
+TEST(RaceCli, PostselectionRacesTheIterationElites) {
+  const std::string summary = temp_path("postselection-summary.json");
+  const CliResult r = run_cli(synthetic_race(
+      300, 4, 2, {"--postselection", "0.1", "--summary", summary, "--min-survival", "2"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_all(summary));
+  std::vector<int> expected;
+  for (const auto& it : j["iterations"])
+    for (int id : it["elites"].get<std::vector<int>>())
+      if (std::find(expected.begin(), expected.end(), id) == expected.end()) expected.push_back(id);
+  const auto& ps = j["postselection"];
+  EXPECT_EQ(ps["candidates"].get<std::vector<int>>(), expected);
+  ASSERT_GE(expected.size(), 2u);
+  EXPECT_EQ(ps["budget"], 30);  // ceiling(0.1 x 300)
+  EXPECT_LE(ps["experiments"].get<int>(), 30);
+  EXPECT_GE(ps["experiments"].get<int>(), 5 * static_cast<int>(expected.size()) <= 30
+                                              ? 5 * static_cast<int>(expected.size())
+                                              : 0);
+  const int best = ps["best"].get<int>();
+  EXPECT_NE(std::find(expected.begin(), expected.end(), best), expected.end());
+  const std::size_t at = r.out.find("# Starting post-selection:\n");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::vector<std::string> out = lines_of(r.out.substr(at));
+  ASSERT_GE(out.size(), 10u);
+  EXPECT_EQ(out[1], "# Seed:1234567");
+  EXPECT_EQ(out[2], fmt::format("# configurations: {} ", expected.size()));
+  EXPECT_EQ(out[3], "# postselection % 0.1 ");
+  EXPECT_EQ(out[4], "# scenario experiments: 300 ");
+  EXPECT_EQ(out[5], "# available experiments: 30 ");
+  EXPECT_EQ(out[6], "# minSurvival: 1");
+  EXPECT_EQ(out[7].rfind("# Elite configurations (first number is the configuration ID;", 0), 0u);
+  EXPECT_EQ(out[9].rfind(std::to_string(best) + " ", 0), 0u) << out[9];
+  EXPECT_NE(r.err.find("post-selection step 1: "), std::string::npos) << r.err;
+
+  // After the final sections (irace prints them, then stops with its error).
+  const CliResult one = run_cli(synthetic_race(
+      200, 4, 2, {"--postselection", "0.1", "--min-survival", "1", "--iterations", "1"}));
+  EXPECT_EQ(one.status, 1);
+  EXPECT_NE(one.out.find("# Best configurations as commandlines"), std::string::npos);
+  EXPECT_EQ(lines_of(one.err).back(),
+            "automode: postselection: the number of configurations should be > 1, but the "
+            "iterations had 1 elite in all (as irace 3.5, which stops with this error)");
 }
 
 }  // namespace
