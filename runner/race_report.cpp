@@ -200,7 +200,8 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
       "# Best configurations (first number is the configuration ID; listed from best to worst "
       "according to the {}):\n",
       by_ranks ? "sum of ranks" : "mean value");
-  out += race::configurations_table(space, result.elite_ids, result.elites);
+  // irace's command line prints with options(width = 9999): one row per configuration.
+  out += race::configurations_table(space, result.elite_ids, result.elites, 9999);
   out +=
       "# Best configurations as commandlines (first number is the configuration ID; same order "
       "as above):\n";

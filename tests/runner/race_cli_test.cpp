@@ -125,6 +125,15 @@ TEST(RaceCli, QuietPrintsOnlyTheResult) {
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out.rfind("# Best configurations (first number", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("# Best configurations as commandlines"), std::string::npos);
+  // One row per configuration however many parameters (irace prints with width 9999): the
+  // header, the column names, the rows, then as many command lines.
+  const std::vector<std::string> lines = lines_of(r.out);
+  std::size_t commands = 0;
+  while (commands < lines.size() && lines[commands].rfind("# Best configurations as", 0) != 0)
+    ++commands;
+  ASSERT_LT(commands, lines.size());
+  EXPECT_EQ(commands - 2, lines.size() - commands - 1) << r.out;
+  EXPECT_NE(lines[1].find(" NumStates "), std::string::npos);
 }
 
 // As irace: without --scenario, ./scenario.txt of the current folder.
