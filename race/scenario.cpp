@@ -291,12 +291,13 @@ struct Branch {
   bool active;        // this branch runs
 };
 
-// The position just past the parenthesis that closes the one at `open` (quotes respected),
-// or npos.
-std::size_t matching_paren(const std::string& s, std::size_t open) {
+// Walks `s` from `from`, skipping quoted strings, and returns the first position i where
+// `stop(i, depth)` holds, depth counting the parentheses open at i (s[i] included), or npos.
+template <class Stop>
+std::size_t scan_unquoted(const std::string& s, std::size_t from, Stop stop) {
   int depth = 0;
   char quote = 0;
-  for (std::size_t i = open; i < s.size(); ++i) {
+  for (std::size_t i = from; i < s.size(); ++i) {
     const char c = s[i];
     if (quote) {
       if (c == '\\')
@@ -305,39 +306,28 @@ std::size_t matching_paren(const std::string& s, std::size_t open) {
         quote = 0;
       continue;
     }
-    if (c == '"' || c == '\'')
+    if (c == '"' || c == '\'') {
       quote = c;
-    else if (c == '(')
-      ++depth;
-    else if (c == ')' && --depth == 0)
-      return i + 1;
+      continue;
+    }
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (stop(i, depth)) return i;
   }
   return std::string::npos;
 }
 
+// The position just past the parenthesis that closes the one at `open`, or npos.
+std::size_t matching_paren(const std::string& s, std::size_t open) {
+  const std::size_t close =
+      scan_unquoted(s, open, [&](std::size_t i, int depth) { return s[i] == ')' && depth == 0; });
+  return close == std::string::npos ? close : close + 1;
+}
+
 // The position of a top-level " else " in `s` (outside quotes and parentheses), or npos.
 std::size_t top_level_else(const std::string& s) {
-  int depth = 0;
-  char quote = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (quote) {
-      if (c == '\\')
-        ++i;
-      else if (c == quote)
-        quote = 0;
-      continue;
-    }
-    if (c == '"' || c == '\'')
-      quote = c;
-    else if (c == '(')
-      ++depth;
-    else if (c == ')')
-      --depth;
-    else if (depth == 0 && s.compare(i, 6, " else ") == 0)
-      return i;
-  }
-  return std::string::npos;
+  return scan_unquoted(
+      s, 0, [&](std::size_t i, int depth) { return depth == 0 && s.compare(i, 6, " else ") == 0; });
 }
 
 }  // namespace
