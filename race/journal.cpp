@@ -541,7 +541,7 @@ JournalWriter::~JournalWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void JournalWriter::write_line(const std::string& record) {
+void JournalWriter::write_line(const std::string& record, const JournalExperiment* mirrored) {
   const std::lock_guard lock(mutex_);
   if (!checksums_) {
     write_all(fd_, record + "\n", path_);
@@ -551,6 +551,7 @@ void JournalWriter::write_line(const std::string& record) {
     chain_ = chain;
   }
   if (sync_) ::fsync(fd_);
+  if (mirror_ != nullptr && mirrored != nullptr) mirror_->write(*mirrored);
 }
 
 void JournalWriter::write(const JournalHeader& h) {
@@ -578,7 +579,7 @@ void JournalWriter::write(const JournalExperiment& e) {
             {"iteration", e.iteration},
             {"step", e.step}};
   // Invalid UTF-8 in a path or a value is replaced rather than aborting the race.
-  write_line(r.dump(-1, ' ', false, json::error_handler_t::replace));
+  write_line(r.dump(-1, ' ', false, json::error_handler_t::replace), &e);
 }
 
 void JournalWriter::write(const JournalIteration& it) {
@@ -590,6 +591,62 @@ void JournalWriter::write(const JournalIteration& it) {
             {"elite_means", means},
             {"experiments_used", it.experiments_used}};
   write_line(r.dump());
+}
+
+// --- the experiments table
+
+namespace {
+
+std::string table_number(double v) {
+  if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
+  if (std::isnan(v)) return "NA";
+  return fmt::format("{}", v);
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out.push_back('"');
+    out.push_back(c);
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+ExperimentTable::ExperimentTable(const std::string& path) : path_(path) {
+  const base::FileKind kind = base::file_kind(path);
+  if (kind != base::FileKind::kMissing && kind != base::FileKind::kRegular)
+    throw RaceError(
+        fmt::format("{}: is {}, not an experiments table", path, base::file_kind_name(kind)));
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOCTTY, 0644);
+  if (fd_ < 0) {
+    throw RaceError(fmt::format("{}: cannot open the experiments table for writing: {}", path,
+                                std::strerror(errno)));
+  }
+  write_all(fd_, "iteration,step,configuration,instance_index,instance,seed,cost,time\n", path_);
+}
+
+ExperimentTable::~ExperimentTable() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void ExperimentTable::write(const JournalExperiment& e) {
+  write_all(
+      fd_,
+      fmt::format("{},{},{},{},{},{},{},{}\n", e.iteration, e.step, e.configuration_id,
+                  e.instance_index, csv_field(e.instance), e.seed, table_number(e.result.cost),
+                  e.result.time ? table_number(*e.result.time) : std::string("NA")),
+      path_);
+}
+
+std::string experiment_table_path(const std::string& journal_path) {
+  const std::size_t slash = journal_path.rfind('/');
+  const std::size_t name = slash == std::string::npos ? 0 : slash + 1;
+  const std::size_t dot = journal_path.rfind('.');
+  const bool has_extension = dot != std::string::npos && dot > name;
+  return (has_extension ? journal_path.substr(0, dot) : journal_path) + ".experiments.csv";
 }
 
 JournalEvaluator::JournalEvaluator(Evaluator& inner, JournalWriter& writer,

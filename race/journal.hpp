@@ -122,6 +122,32 @@ Journal read_journal(const std::string& path);
 // Same from text; `path` names it in messages.
 Journal parse_journal(const std::string& text, const std::string& path);
 
+// The CSV of every experiment that a journal holds, beside it (docs/journals.md, "The
+// experiments table"): a header line, then one line per experiment in the journal's order,
+//   iteration,step,configuration,instance_index,instance,seed,cost,time
+// with costs and times at full precision (shortest round trip, "Inf"/"-Inf", "NA" for no
+// time) and the instance quoted when it holds a comma, a quote or a line break. Each line is
+// one write(), so an interrupted race leaves whole lines only.
+class ExperimentTable {
+ public:
+  // Creates (or empties) `path` and writes the header; RaceError naming it otherwise.
+  explicit ExperimentTable(const std::string& path);
+  ~ExperimentTable();
+  ExperimentTable(const ExperimentTable&) = delete;
+  ExperimentTable& operator=(const ExperimentTable&) = delete;
+  void write(const JournalExperiment& experiment);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+// Where the experiments table of a journal goes: the journal's name with its extension
+// replaced ("out/race.jsonl" -> "out/race.experiments.csv", "out/race" ->
+// "out/race.experiments.csv").
+std::string experiment_table_path(const std::string& journal_path);
+
 // Appends records to a journal file, each line with its checksum. Thread-safe; each record
 // is one write() of one line. The path must be a regular file or nothing (RaceError "PATH: is a
 // directory, not a journal file" and the like otherwise).
@@ -145,11 +171,15 @@ class JournalWriter {
   void write(const JournalIteration& iteration);
   const std::string& path() const { return path_; }
   bool checksums() const { return checksums_; }
+  // Every experiment written from now on also goes to `table` (null: none), in the same
+  // order as in the journal. `table` must outlive the writer's use of it.
+  void mirror_to(ExperimentTable* table) { mirror_ = table; }
 
  private:
   void continue_journal();  // kAppend: mends a cut-short last line, picks up the chain
-  void write_line(const std::string& record);
+  void write_line(const std::string& record, const JournalExperiment* mirrored = nullptr);
   std::string path_;
+  ExperimentTable* mirror_ = nullptr;
   int fd_ = -1;
   bool sync_ = false;
   bool checksums_ = true;    // false: continuing a journal written before checksums

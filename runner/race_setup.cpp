@@ -11,6 +11,7 @@
 #include "race/error.hpp"
 #include "race/process_evaluator.hpp"
 #include "runner/builtin_evaluator.hpp"
+#include "runner/console.hpp"
 #include "runner/stop_signals.hpp"
 
 namespace automode::runner {
@@ -161,6 +162,12 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     race::JournalHeader header =
         race::journal_header(seeded, s.options.mode == race::Mode::kFRace ? "frace" : "irace");
     header.setup = setup_fingerprint(s.scenario, s.instances, s.initial, s.space, o.no_cap);
+    const std::string table_path = race::experiment_table_path(s.journal_path);
+    if (table_path == s.journal_path) {
+      throw race::RaceError(fmt::format(
+          "race: {}: a journal cannot have the name of its experiments table: rename it",
+          s.journal_path));
+    }
     if (s.journal) {
       race::check_journal_header(header, *s.journal, o.resume);
       s.writer =
@@ -170,6 +177,11 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
           std::make_unique<race::JournalWriter>(o.journal, race::JournalWriter::Mode::kCreate);
       s.writer->write(header);
     }
+    s.table = std::make_unique<race::ExperimentTable>(table_path);
+    if (s.journal) {
+      for (const race::JournalExperiment& e : s.journal->experiments) s.table->write(e);
+    }
+    s.writer->mirror_to(s.table.get());
   }
 
   // The timeout and the heartbeat: the command line, else the scenario's variables.
@@ -191,7 +203,7 @@ RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
         race::process_options(setup.scenario, setup.timeout);
     process_options.heartbeat_seconds = setup.heartbeat;
     process_options.log = [](const std::string& line) {
-      std::fputs(fmt::format("automode race: {}\n", line).c_str(), stderr);
+      Console::err().print(fmt::format("automode race: {}\n", line));
     };
     auto process = std::make_unique<race::ProcessEvaluator>(std::move(process_options));
     process->set_stop_flag(&StopSignals::stop_flag());

@@ -28,6 +28,8 @@ struct RaceSetup {
   std::optional<race::Journal> journal;     // the journal --resume read
   std::string journal_path;                 // --resume's or --journal's path; "" for none
   std::unique_ptr<race::JournalWriter> writer;
+  // Beside the journal: every experiment as a CSV row (race::experiment_table_path).
+  std::unique_ptr<race::ExperimentTable> table;
   double timeout = 0.0;     // seconds per target-runner call, 0 = none
   double heartbeat = 60.0;  // seconds between heartbeat lines, 0 = none
 };

@@ -398,6 +398,56 @@ TEST(JournalEvaluator, SkipsFinishedExperiments) {
   EXPECT_EQ(after.experiments[2].step, 2);
 }
 
+TEST(ExperimentTable, MirrorsEveryJournaledExperimentAsACsvRow) {
+  const fs::path path = temp_dir() / "race.jsonl";
+  const fs::path table_path = experiment_table_path(path.string());
+  EXPECT_EQ(table_path, temp_dir() / "race.experiments.csv");
+  {
+    JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
+    ExperimentTable table(table_path.string());
+    writer.mirror_to(&table);
+    writer.write(header());
+    JournalExperiment e;
+    e.configuration_id = 4;
+    e.command_line = "--x 1";
+    e.instance_index = 2;
+    e.instance = "/inst/a,b \"c\"";
+    e.seed = 77;
+    e.result = {0.1 + 0.2, std::nullopt};
+    e.iteration = 3;
+    e.step = 5;
+    writer.write(e);
+    e.result = {-std::numeric_limits<double>::infinity(), 2.5};
+    e.instance = "/inst/plain";
+    writer.write(e);
+    JournalIteration it;
+    it.iteration = 1;
+    it.elites = {4};
+    writer.write(it);  // not an experiment: no row
+  }
+  EXPECT_EQ(read(table_path),
+            "iteration,step,configuration,instance_index,instance,seed,cost,time\n"
+            "3,5,4,2,\"/inst/a,b \"\"c\"\"\",77,0.30000000000000004,NA\n"
+            "3,5,4,2,/inst/plain,77,-Inf,2.5\n");
+  EXPECT_EQ(read_journal(path.string()).experiments.size(), 2u);
+}
+
+TEST(ExperimentTable, PathsAndRefusals) {
+  EXPECT_EQ(experiment_table_path("out/race.jsonl"), "out/race.experiments.csv");
+  EXPECT_EQ(experiment_table_path("out/race"), "out/race.experiments.csv");
+  EXPECT_EQ(experiment_table_path("out.d/race"), "out.d/race.experiments.csv");
+  EXPECT_EQ(experiment_table_path(".journal"), ".journal.experiments.csv");
+  EXPECT_EQ(experiment_table_path("a/b.c.jsonl"), "a/b.c.experiments.csv");
+  try {
+    ExperimentTable table(temp_dir().string());
+    ADD_FAILURE() << "a directory was accepted";
+  } catch (const RaceError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory, not an experiments table"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(JournalEvaluator, RecordsStreamedResultsAsTheyFinish) {
   const fs::path path = temp_dir() / "journal.jsonl";
   StreamingCounter inner;

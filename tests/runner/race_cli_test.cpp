@@ -661,8 +661,30 @@ TEST(RaceCli, InterruptedIteratedRaceResumesInALaterIteration) {
     EXPECT_EQ(line_integer(*it, "experiments_used"), json_integer(json, "experiments"));
     break;
   }
+  // Beside the journal, the experiments table holds the same experiments in the same order,
+  // those answered from the journal and those run after the resume (docs/journals.md).
+  const std::string table = temp_path("iterated.experiments.csv");
+  const std::vector<std::string> rows = lines_of(read_all(table));
+  ASSERT_FALSE(rows.empty()) << table;
+  EXPECT_EQ(rows[0], "iteration,step,configuration,instance_index,instance,seed,cost,time");
+  std::size_t row = 1;
+  for (const std::string& line : final_lines) {
+    if (line.find("\"type\":\"experiment\"") == std::string::npos) continue;
+    ASSERT_LT(row, rows.size()) << "the table stops before the journal's experiment " << line;
+    const std::vector<std::string> f = testing::csv_fields(rows[row++]);
+    ASSERT_EQ(f.size(), 8u) << rows[row - 1];
+    EXPECT_EQ(std::stol(f[0]), line_integer(line, "iteration")) << line;
+    EXPECT_EQ(std::stol(f[1]), line_integer(line, "step")) << line;
+    EXPECT_EQ(std::stol(f[2]), line_integer(line, "configuration_id")) << line;
+    EXPECT_EQ(std::stol(f[3]), line_integer(line, "instance_index")) << line;
+    EXPECT_EQ(std::stol(f[5]), line_integer(line, "seed")) << line;
+  }
+  EXPECT_EQ(row, rows.size());
+  EXPECT_NE(resumed.err.find("every experiment as CSV in " + table), std::string::npos)
+      << resumed.err;
   std::remove(journal.c_str());
   std::remove(summary.c_str());
+  std::remove(table.c_str());
 }
 
 // ---------------------------------------------------------------------------------------------
