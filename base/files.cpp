@@ -1,6 +1,7 @@
 #include "base/files.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -203,6 +204,27 @@ const char* file_kind_name(FileKind kind) {
       break;
   }
   return "a special file";
+}
+
+std::string file_problem(const std::string& path, const FileText& file, std::string_view what,
+                         std::size_t max_bytes) {
+  using Problem = FileText::Problem;
+  switch (file.problem) {
+    case Problem::kNone:
+      return "";
+    case Problem::kMissing:
+      return fmt::format("{}: cannot open the {} (no such file)", path, what);
+    case Problem::kDirectory:
+      return fmt::format("{}: is a directory, not a {}", path, what);
+    case Problem::kNotRegular:
+      return fmt::format("{}: not a regular file ({}), not a {}", path, file.detail, what);
+    case Problem::kTooLarge:
+      return fmt::format("{}: larger than {} MiB, the most a {} may be", path, max_bytes >> 20,
+                         what);
+    case Problem::kUnreadable:
+      break;
+  }
+  return fmt::format("{}: cannot read the {} ({})", path, what, file.detail);
 }
 
 FileText read_regular_file(const std::string& path, std::size_t max_bytes) {

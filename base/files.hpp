@@ -52,6 +52,12 @@ struct FileText {
 // Reads the regular file `path` whole when it holds at most `max_bytes` bytes.
 FileText read_regular_file(const std::string& path, std::size_t max_bytes);
 
+// The one-line error for `file`'s problem, `what` naming the kind of file ("trace", "parameter
+// file"): "PATH: is a directory, not a trace", "PATH: larger than 256 MiB, the most a trace
+// may be", ...; "" when there is none.
+std::string file_problem(const std::string& path, const FileText& file, std::string_view what,
+                         std::size_t max_bytes);
+
 // Writes `content` to `path` under the rules above. Returns "" on success, otherwise the
 // problem, worded to follow "PATH: " ("is a directory", "cannot write (No space left on
 // device)", "cannot write: the folder /x does not exist", ...).

@@ -58,6 +58,9 @@ struct BehaviourInfo {
   int id;
   std::string_view name;   // "exploration"
   std::string_view label;  // DOT label stem: "Exploration"
+  // The behaviour's colour in the viewer, the SVG drawings and the README's key
+  // (docs/trace.md, "Colours"): "#rrggbb".
+  std::string_view colour;
   std::vector<ParamInfo> params;
   std::unique_ptr<Behaviour> (*make)(std::span<const double> params, const sim::Model& model);
 };
@@ -69,6 +72,9 @@ struct ConditionInfo {
   std::vector<ParamInfo> params;
   std::unique_ptr<Condition> (*make)(std::span<const double> params, const sim::Model& model);
 };
+
+// The colour of robots that run no PFSM (EvoStick) in the viewer.
+inline constexpr std::string_view kNoBehaviourColour = "#555555";
 
 // Indexed by id (ids are 0..size-1).
 const std::vector<BehaviourInfo>& behaviours();

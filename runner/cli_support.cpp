@@ -28,6 +28,13 @@ bool parse_cli(CLI::App& app, std::vector<std::string> args) {
   return true;
 }
 
+std::pair<std::vector<std::string>, std::vector<std::string>> split_fsm(
+    const std::vector<std::string>& args) {
+  auto it = std::find(args.begin(), args.end(), "--fsm-config");
+  if (it == args.end()) return {args, {}};
+  return {std::vector<std::string>(args.begin(), it), std::vector<std::string>(it + 1, args.end())};
+}
+
 double mean_of(const std::vector<double>& scores) {
   return std::accumulate(scores.begin(), scores.end(), 0.0) / static_cast<double>(scores.size());
 }
@@ -41,9 +48,9 @@ std::string summary_line(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t m = v.size() / 2;
   const double median = v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-  return fmt::format("n {} mean {} sd {} min {} median {} max {}\n", v.size(), format_number(mean),
-                     format_number(sd), format_number(v.front()), format_number(median),
-                     format_number(v.back()));
+  return fmt::format("n {} mean {} sd {} min {} median {} max {}\n", v.size(), human_number(mean),
+                     human_number(sd), human_number(v.front()), human_number(median),
+                     human_number(v.back()));
 }
 
 // irace prints the bound with as.character(): R's grammar (docs/numbers.md), "1e+05" included.

@@ -4,6 +4,7 @@
 // runner/stop_signals.hpp).
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace automode::runner {
@@ -12,8 +13,13 @@ namespace automode::runner {
 // A parse error becomes an Error naming the subcommand.
 bool parse_cli(CLI::App& app, std::vector<std::string> args);
 
+// Splits `args` at the first "--fsm-config": the options before it, the PFSM tokens after it
+// (`run`, `view`: --fsm-config ends the options).
+std::pair<std::vector<std::string>, std::vector<std::string>> split_fsm(
+    const std::vector<std::string>& args);
+
 // The summary line `automode run --runs K` prints on stderr:
-// "n K mean M sd S min A median B max C\n" (numbers as format_number prints them).
+// "n K mean M sd S min A median B max C\n" (numbers for people: human_number).
 std::string summary_line(std::vector<double> scores);
 
 // Mean of `scores` (the benchmark's figure).

@@ -28,9 +28,11 @@
 #include "evostick/perceptron.hpp"
 #include "race/progress.hpp"
 #include "runner/cli_support.hpp"
+#include "runner/console.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/numbers.hpp"
 #include "runner/stop_signals.hpp"
+#include "runner/view_command.hpp"
 #include "sim/error.hpp"
 #include "sim/mission.hpp"
 #include "sim/world.hpp"
@@ -167,7 +169,7 @@ int cmd_design(const Args& args) {
   });
   const evostick::BudgetSplit split = evolution.split();
   auto say = [&](const std::string& line) {
-    if (!quiet) std::fputs(line.c_str(), stderr);
+    if (!quiet) Console::err().print(line);
   };
   say(
       fmt::format("# automode evostick design: budget {} runs = {} generations x 100 genomes x "
@@ -186,11 +188,14 @@ int cmd_design(const Args& args) {
     const double t = elapsed();
     const double eta = t * static_cast<double>(r.budget - r.runs) /
                        static_cast<double>(std::max<std::int64_t>(r.runs, 1));
-    say(fmt::format(
-        "generation {}/{}: best {} (genome {}), mean {}, budget {}/{} runs, elapsed "
-        "{}, ETA {}\n",
-        r.generation, r.generations, format_number(r.best_fitness), r.best,
-        format_number(r.mean_fitness), r.runs, r.budget, duration_text(t), duration_text(eta)));
+    if (!quiet)
+      Console::err().progress(
+          fmt::format("generation {}/{}: best {} (genome {}), mean {}, budget {}/{} runs, "
+                      "elapsed {}, ETA {}",
+                      r.generation, r.generations, human_number(r.best_fitness), r.best,
+                      human_number(r.mean_fitness), r.runs, r.budget, duration_text(t),
+                      duration_text(eta)),
+          r.runs, r.budget);
     if (log) {
       nlohmann::json line = {{"generation", r.generation},
                              {"generations", r.generations},
@@ -207,13 +212,14 @@ int cmd_design(const Args& args) {
     }
   });
 
+  Console::err().end_progress();
   if (outcome.interrupted) {
     if (log) log->write({{"interrupted", true}, {"generations_done", outcome.generations_done}});
     if (outcome.has_best)
       std::fputs(fmt::format("automode evostick design: interrupted after {} of {} generations; "
                              "the best genome of generation {} (mean {}) is in {}\n",
                              outcome.generations_done, split.generations, outcome.generations_done,
-                             format_number(outcome.best_fitness), out_path)
+                             human_number(outcome.best_fitness), out_path)
                      .c_str(),
                  stderr);
     else
@@ -242,11 +248,11 @@ int cmd_design(const Args& args) {
       fmt::format("post-evaluation: 100 genomes x {} seeds from {}: winner genome {} of "
                   "generation {} (mean {} there)\n",
                   split.post_runs, outcome.post_first_seed, outcome.winner, split.generations,
-                  format_number(outcome.winner_generation_fitness)));
+                  human_number(outcome.winner_generation_fitness)));
   say(fmt::format(
       "done: {} runs in {}; post-evaluation mean of the winner {}; genome written to "
       "{}\n",
-      outcome.runs, duration_text(elapsed()), format_number(outcome.best_fitness), out_path));
+      outcome.runs, duration_text(elapsed()), human_number(outcome.best_fitness), out_path));
   return 0;
 }
 
@@ -257,9 +263,12 @@ int cmd_run(const Args& args) {
       "Simulates an EvoStick genome on a mission and prints \"Score <value>\", like "
       "`automode run`.",
       "automode evostick run");
-  std::string mission_path, model_path, genome_path, seed_text, runs_text = "1";
+  std::string mission_path, model_path, genome_path, seed_text, runs_text = "1", trace_path;
   bool quiet = false;
   app.add_option("--mission", mission_path, "mission file (TOML)")->required();
+  app.add_option("--trace", trace_path,
+                 "write the run's trace as JSON for `automode view` (FILE.json, one run only, "
+                 "docs/trace.md)");
   app.add_option("--model", model_path, "robot model file (default: the reference model)");
   app.add_option("--genome", genome_path, "genome file (one line of 50 weights)")->required();
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
@@ -273,6 +282,14 @@ int cmd_run(const Args& args) {
   const int runs = parse_count(runs_text, "--runs", 1000000);
   if (static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(runs) - 1 > 4294967295ULL)
     throw Error("--runs: seeds beyond 4294967295");
+  if (app.count("--trace") > 0) {
+    if (!is_json_path(trace_path)) throw Error("evostick run: --trace: expected a FILE.json");
+    if (runs != 1) throw Error("--trace: needs a single run (--runs 1)");
+    const double score =
+        write_genome_trace(genome_path, mission_path, model_path, seed, trace_path);
+    std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
+    return 0;
+  }
   const evostick::Genome genome = evostick::read_genome(genome_path);
   const sim::Mission mission = sim::load_mission(mission_path);
   const sim::Model model = load_model_or_reference(model_path);

@@ -22,7 +22,9 @@
 #include "runner/numbers.hpp"
 #include "runner/probes.hpp"
 #include "runner/race_command.hpp"
+#include "runner/svg.hpp"
 #include "runner/version.hpp"
+#include "runner/view_command.hpp"
 #include "sim/error.hpp"
 
 #ifndef AUTOMODE_VERSION
@@ -48,21 +50,16 @@ constexpr const char* kUsage =
     "Commands:\n"
     "  run            simulate a PFSM on a mission and print its score\n"
     "  target-runner  irace's target-runner protocol: ID IID SEED INSTANCE [BOUND] PFSM...\n"
-    "  dot            print a PFSM as Graphviz DOT\n"
+    "  dot            print a PFSM as Graphviz DOT, or draw it as SVG (--svg FILE)\n"
     "  grammar        print the irace parameter file of the PFSM space\n"
     "  bench          time whole runs of the reference PFSMs\n"
     "  race           tune an irace scenario: iterated race or F-Race (--scenario FILE)\n"
     "  evostick       EvoStick, the neuro-evolution baseline: design, run, target-runner, ...\n"
+    "  view           write one HTML page that plays a run back in the browser\n"
     "\n"
-    "Run 'automode <command> --help' for the options of a command.\n"
+    "Run 'automode <command> --help' for the options of a command; 'automode --version'\n"
+    "(or -v, as in irace) prints the version; docs/flags.md lists every flag of every command.\n"
     "Numbers: automode's flags and PFSMs strict decimal, what irace reads R's: docs/numbers.md\n";
-
-// Splits `args` at the first "--fsm-config": options before, PFSM tokens after.
-std::pair<Args, Args> split_fsm(const Args& args) {
-  auto it = std::find(args.begin(), args.end(), "--fsm-config");
-  if (it == args.end()) return {args, {}};
-  return {Args(args.begin(), it), Args(it + 1, args.end())};
-}
 
 struct Summary {
   double mean, sd, min, median, max;
@@ -107,7 +104,9 @@ int cmd_run(const Args& all) {
   app.add_option("--model", model_path, "robot model file (default: the reference model)");
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
   app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
-  app.add_option("--trace", trace_path, "write the poses of every step as CSV (one run only)");
+  app.add_option("--trace", trace_path,
+                 "write the run's trace (one run only): FILE.json everything `automode view` "
+                 "shows (docs/trace.md), any other name the poses of every step as CSV");
   app.add_option("--probes", probes_path,
                  "write per-step probes (states, spots, pushed stopped robots, messages, "
                  "contacts) as CSV, docs/fidelity.md (one run only)");
@@ -134,6 +133,11 @@ int cmd_run(const Args& all) {
   if (!probes_path.empty() && !trace_path.empty())
     throw Error("--probes: give --trace and --probes in separate runs");
 
+  if (is_json_path(trace_path)) {
+    const double score = write_pfsm_trace(tokens, mission_path, model_path, seed, trace_path);
+    std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
+    return 0;
+  }
   const fsm::Spec spec = grammar::parse(tokens);
   const sim::Mission mission = sim::load_mission(mission_path);
   const sim::Model model = load_model_or_reference(model_path);
@@ -190,18 +194,38 @@ int cmd_target_runner(const Args& args) {
   return 0;
 }
 
-int cmd_dot(const Args& args) {
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::fputs(
-        "Usage: automode dot [--fsm-config] PFSM-TOKENS...\n"
-        "Prints the PFSM as Graphviz DOT (pipe it into `dot -Tsvg`).\n" AUTOMODE_OUR_NUMBERS,
-        stdout);
+int cmd_dot(const Args& all) {
+  // The short form: `automode dot [--fsm-config] PFSM...` prints DOT. Once an option is given,
+  // --fsm-config is required and ends the options, as in `run`.
+  const bool short_form =
+      all.empty() || all[0] == "--fsm-config" ||
+      (all[0] != "--svg" && all[0] != "--help" && all[0] != "-h" && all[0].rfind("--svg=", 0) != 0);
+  if (short_form) {
+    Args tokens = all;
+    if (!tokens.empty() && tokens[0] == "--fsm-config") tokens.erase(tokens.begin());
+    if (tokens.empty()) throw Error("dot: no PFSM tokens");
+    std::fputs(fsm::to_dot(grammar::parse(tokens)).c_str(), stdout);
     return 0;
   }
-  Args tokens = args;
-  if (!tokens.empty() && tokens[0] == "--fsm-config") tokens.erase(tokens.begin());
-  if (tokens.empty()) throw Error("dot: no PFSM tokens");
-  std::fputs(fsm::to_dot(grammar::parse(tokens)).c_str(), stdout);
+  auto [args, tokens] = split_fsm(all);
+  const bool help = std::find(args.begin(), args.end(), "--help") != args.end() ||
+                    std::find(args.begin(), args.end(), "-h") != args.end();
+  if (!help && args.size() == all.size())
+    throw Error("dot: missing --fsm-config followed by the PFSM (it ends the options)");
+  CLI::App app(
+      "Prints a PFSM as Graphviz DOT, or draws it as SVG through Graphviz's dot with the "
+      "viewer's behaviour colours (docs/trace.md).",
+      "automode dot");
+  std::string svg_path;
+  app.add_option("--svg", svg_path, "write the drawing as SVG to this file");
+  app.footer(
+      "Usage: automode dot [--fsm-config] PFSM-TOKENS...   (DOT on stdout)\n"
+      "       automode dot --svg FILE --fsm-config PFSM-TOKENS...\n" AUTOMODE_OUR_NUMBERS);
+  if (!parse_cli(app, args)) return 0;
+  if (tokens.empty()) throw Error("dot: no PFSM after --fsm-config");
+  if (svg_path.empty()) throw Error("dot: --svg: empty path");
+  const std::string dot = fsm::to_dot(grammar::parse(tokens));
+  write_file_atomically(svg_path, dot_to_svg(dot));
   return 0;
 }
 
@@ -308,7 +332,7 @@ int dispatch(const Args& args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  if (cmd == "--version") {
+  if (cmd == "--version" || cmd == "-v") {
     std::fputs(version_line().c_str(), stdout);
     return 0;
   }
@@ -319,6 +343,7 @@ int dispatch(const Args& args) {
   if (cmd == "bench") return cmd_bench(rest);
   if (cmd == "race") return cmd_race(rest);
   if (cmd == "evostick") return cmd_evostick(rest);
+  if (cmd == "view") return cmd_view(rest);
   throw Error(fmt::format("unknown command \"{}\" (try automode --help)", cmd));
 }
 

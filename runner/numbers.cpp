@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "base/numbers.hpp"
 #include "sim/error.hpp"
 
@@ -31,6 +33,15 @@ double parse_seconds(std::string_view text, std::string_view what) {
 std::string format_number(double v) {
   if (v == 0.0) return "0";
   return fmt::format("{}", v);
+}
+
+std::string human_number(double v) {
+  if (v == 0.0) return "0";
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
+  const double a = std::fabs(v);
+  if (a >= 1e4 && a < 1e15) return fmt::format("{:.0f}", v);
+  return fmt::format("{:.4g}", v);
 }
 
 }  // namespace automode::runner

@@ -13,7 +13,11 @@ std::uint32_t parse_seed(std::string_view text, std::string_view what);
 int parse_count(std::string_view text, std::string_view what, int limit);
 // A number of seconds in [0, 1e9] (a real of our grammar); throws Error naming `what`.
 double parse_seconds(std::string_view text, std::string_view what);
-// Shortest form that reads back to the same double; 0 prints as "0", never "-0".
+// Shortest form that reads back to the same double; 0 prints as "0", never "-0". For what
+// programs read: stdout of run and target-runner, CSV, JSON, --quiet.
 std::string format_number(double v);
+// For people (progress lines, summaries on stderr): 4 significant digits ("0.525", "0.2333",
+// "-21", "1.5e-05"), whole numbers from 10^4 on ("12346"), "Inf", "-Inf", "NaN".
+std::string human_number(double v);
 
 }  // namespace automode::runner

@@ -12,6 +12,7 @@
 #include "race/progress.hpp"
 #include "race/r_print.hpp"
 #include "runner/cli_support.hpp"
+#include "runner/console.hpp"
 #include "runner/numbers.hpp"
 #include "runner/stop_signals.hpp"
 
@@ -20,7 +21,8 @@ namespace {
 
 using race::duration_text;
 
-void say(const std::string& text) { std::fputs(text.c_str(), stderr); }
+// Everything on stderr goes above the progress line (runner/console.hpp).
+void say(const std::string& text) { Console::err().print(text); }
 
 // The arguments again, for the "resume with" line (shell-quoted).
 std::string resume_command(const std::vector<std::string>& args, const std::string& journal) {
@@ -103,13 +105,14 @@ void RaceReporter::step(const race::RaceProgress& p) {
   const double eta = race::eta_seconds(p.elapsed, run, p.budget - p.used);
   if (options_.verbose)
     say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|\n", p.iteration, p.step.step,
-                    p.step.marker, p.step.alive, p.step.best_id, format_number(p.step.best_mean),
+                    p.step.marker, p.step.alive, p.step.best_id, human_number(p.step.best_mean),
                     p.step.experiments, duration_text(p.elapsed)));
-  say(
+  Console::err().progress(
       fmt::format("iteration {} step {}: budget {}/{}, alive {}, best {} (mean {}), "
-                  "elapsed {}, ETA {}\n",
+                  "elapsed {}, ETA {}",
                   p.iteration, p.step.step, p.used, p.budget, p.step.alive, p.step.best_id,
-                  format_number(p.step.best_mean), duration_text(p.elapsed), duration_text(eta)));
+                  human_number(p.step.best_mean), duration_text(p.elapsed), duration_text(eta)),
+      p.used, p.budget);
 }
 
 void RaceReporter::iteration(const race::IterationRecord& r) {
@@ -118,8 +121,8 @@ void RaceReporter::iteration(const race::IterationRecord& r) {
   if (!setup_.scenario.quiet) {
     std::string elites;
     for (std::size_t k = 0; k < r.elites.size(); ++k)
-      elites += fmt::format("{}{} ({})", k == 0 ? "" : ", ", r.elites[k],
-                            format_number(r.elite_means[k]));
+      elites +=
+          fmt::format("{}{} ({})", k == 0 ? "" : ", ", r.elites[k], human_number(r.elite_means[k]));
     say(
         fmt::format("# iteration {} ended: {} configurations, {} experiments (budget {}), "
                     "used {}/{}; elites {}\n",
@@ -138,6 +141,7 @@ void RaceReporter::iteration(const race::IterationRecord& r) {
 }
 
 int RaceReporter::interrupted(const std::exception& error) const {
+  Console::err().end_progress();
   const int signal = StopSignals::received();
   std::fflush(stdout);
   say(fmt::format("automode race: {} received: {}\n", StopSignals::name(signal), error.what()));
@@ -156,6 +160,7 @@ int RaceReporter::interrupted(const std::exception& error) const {
 }
 
 void RaceReporter::finish(const race::IteratedRaceResult& result) const {
+  Console::err().end_progress();
   const bool quiet = setup_.scenario.quiet;
   std::size_t from_journal = 0, run_now = static_cast<std::size_t>(result.experiments);
   if (journaled_) {
@@ -166,8 +171,11 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
       confirmed = fmt::format("; {} of its {} iteration records confirmed by the replay",
                               iterations_confirmed_, setup_.journal->iterations.size());
     if (!quiet)
-      say(fmt::format("# Journal {}: {} experiments answered from the journal, {} run{}\n",
-                      setup_.journal_path, from_journal, run_now, confirmed));
+      say(
+          fmt::format("# Journal {}: {} experiments answered from the journal, {} run{}; "
+                      "every experiment as CSV in {}\n",
+                      setup_.journal_path, from_journal, run_now, confirmed,
+                      setup_.table ? setup_.table->path() : std::string("-")));
     if (setup_.journal && iterations_confirmed_ < setup_.journal->iterations.size())
       say(fmt::format(
           "automode race: warning: {} records {} iterations but the replay "
@@ -212,7 +220,7 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
   std::fflush(stdout);
   for (std::size_t k = 0; k < result.elite_ids.size() && !quiet; ++k)
     say(fmt::format("# elite {}: mean cost {} over {} experiments\n", result.elite_ids[k],
-                    format_number(result.elite_means[k]), result.elite_experiments[k]));
+                    human_number(result.elite_means[k]), result.elite_experiments[k]));
 }
 
 void RaceReporter::testing(const race::TestingResult& testing,
@@ -226,9 +234,10 @@ void RaceReporter::testing(const race::TestingResult& testing,
 
 void RaceReporter::postselection_step(const race::RaceStep& step, std::int64_t budget) const {
   if (setup_.scenario.quiet) return;
-  say(fmt::format("post-selection step {}: budget {}/{}, alive {}, best {} (mean {})\n", step.step,
-                  step.experiments, budget, step.alive, step.best_id,
-                  format_number(step.best_mean)));
+  Console::err().progress(
+      fmt::format("post-selection step {}: budget {}/{}, alive {}, best {} (mean {})", step.step,
+                  step.experiments, budget, step.alive, step.best_id, human_number(step.best_mean)),
+      step.experiments, budget);
 }
 
 void RaceReporter::postselection(const race::PostselectionResult& ps,

@@ -19,6 +19,8 @@ class ObjectiveTracker {
   // The score so far (aggregation: at `poses`).
   double score(std::span<const Pose> poses) const;
   int deliveries() const { return deliveries_; }
+  // Whether robot i carries an item (foraging; always false otherwise).
+  bool carrying(int i) const { return carrying_[static_cast<std::size_t>(i)] != 0; }
 
  private:
   const Mission& mission_;

@@ -122,6 +122,7 @@ class World {
 
   // Foraging bookkeeping.
   int deliveries() const { return objective_.deliveries(); }
+  bool carrying(int i) const { return objective_.carrying(i); }
 
   void enable_profile(bool on) { profiling_ = on; }
   const Profile& profile() const { return profile_; }

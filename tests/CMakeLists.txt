@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
 include(GoogleTest)
 
 # ctest labels and timeouts. Every test is labelled with its executable and with exactly one of
@@ -9,8 +10,8 @@ include(GoogleTest)
 # matches runner_tests, race_tests, ...). The patterns below are regular expressions on the
 # ctest names: gtest's Suite.Test, value-parameterized tests as Prefix/Suite.Test/Value.
 set(AUTOMODE_SLOW_TESTS
-    "^(EvostickCliSlow|ReproducePaperSlow|Regression|RIrace)\\.|Fidelity|^RaceCli\\.SlowBash")
-set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow)\\.")
+    "^(EvostickCliSlow|ReproducePaperSlow|Regression|RIrace|Browser|ViewerBrowser|DesignScript)\\.|Fidelity|^RaceCli\\.SlowBash")
+set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow|PlotRace)\\.")
 # The sanitizer builds raise the fast timeout (scripts/test: a run is 3-10 times slower there).
 set(AUTOMODE_FAST_TIMEOUT 120 CACHE STRING "Timeout in seconds of each test labelled fast")
 set(AUTOMODE_SLOW_TIMEOUT 1800 CACHE STRING "Timeout in seconds of each test labelled slow")
@@ -49,8 +50,16 @@ endif()
 
 file(GLOB RUNNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*_test.cpp)
 if(RUNNER_TESTS AND TARGET automode)
-  automode_test(runner_tests SOURCES ${RUNNER_TESTS} LIBS automode_runner_lib nlohmann_json::nlohmann_json)
+  automode_test(runner_tests
+                SOURCES ${RUNNER_TESTS} ${AUTOMODE_SOURCE_DIR}/tests/support/browser.cpp
+                LIBS automode_runner_lib nlohmann_json::nlohmann_json PNG::PNG)
   add_dependencies(runner_tests automode)
+endif()
+
+# tests/runner/svg_test.cpp reads the SVG drawings with libxml2 (Debian libxml2-dev).
+find_package(LibXml2 REQUIRED)
+if(TARGET runner_tests)
+  target_link_libraries(runner_tests PRIVATE LibXml2::LibXml2)
 endif()
 
 file(GLOB RACE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/race/*_test.cpp)

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
+#include "fsm/registry.hpp"
 #include "fsm/spec.hpp"
 #include "tests/support/text.hpp"
 
@@ -115,6 +117,26 @@ TEST(Dot, EdgesCarryTheirConditionAndParameters) {
   EXPECT_TRUE(contains(e20, "eta = 12.25")) << e20;
   EXPECT_FALSE(contains(dot, "s1 -> s0"));
   EXPECT_FALSE(contains(dot, "s2 -> s1"));
+}
+
+TEST(Dot, StatesAreDrawnInTheirBehavioursColour) {
+  const std::string dot = to_dot(example());
+  // docs/trace.md, "Colours": exploration blue, attraction green, stop vermillion; the fill
+  // is the same colour at a quarter opacity.
+  EXPECT_TRUE(contains(node_line(dot, 0), "color=\"#0072b2\", fillcolor=\"#0072b240\""));
+  EXPECT_TRUE(contains(node_line(dot, 1), "color=\"#009e73\""));
+  EXPECT_TRUE(contains(node_line(dot, 2), "color=\"#d55e00\""));
+}
+
+TEST(Dot, ColoursAreDistinctAndOfTheFormRrggbb) {
+  std::set<std::string_view> seen;
+  for (const BehaviourInfo& b : behaviours()) {
+    ASSERT_EQ(b.colour.size(), 7u) << b.name;
+    EXPECT_EQ(b.colour[0], '#') << b.name;
+    EXPECT_EQ(b.colour.find_first_not_of("0123456789abcdef", 1), std::string_view::npos) << b.name;
+    EXPECT_TRUE(seen.insert(b.colour).second) << b.name;
+  }
+  EXPECT_FALSE(seen.count(kNoBehaviourColour));
 }
 
 TEST(Dot, SingleStateHasNoEdges) {

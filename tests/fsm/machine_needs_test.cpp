@@ -15,6 +15,7 @@
 #include "sim/model.hpp"
 #include "sim/rng.hpp"
 #include "sim/world.hpp"
+#include "tests/support/random_pfsm.hpp"
 
 namespace automode::fsm {
 namespace {
@@ -23,8 +24,8 @@ constexpr int kExploration = 0, kStop = 1, kPhototaxis = 2, kAttraction = 4;
 constexpr int kBlackFloor = 0, kNeighbourCount = 3, kFixed = 5;
 
 sim::Mission mission(const std::string& name) {
-  return sim::load_mission(std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/" +
-                           name + ".toml");
+  return sim::load_mission(std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/" + name +
+                           ".toml");
 }
 
 sim::RunResult run(const Spec& spec, const sim::Mission& m, std::uint32_t seed,
@@ -61,23 +62,30 @@ struct Named {
   Spec spec;
 };
 std::vector<Named> peer_pfsms() {
-  auto st = [](Module b, std::vector<Transition> t = {}) { return State{std::move(b), std::move(t)}; };
+  auto st = [](Module b, std::vector<Transition> t = {}) {
+    return State{std::move(b), std::move(t)};
+  };
   return {
-      {"PA1", "aggregation",
+      {"PA1",
+       "aggregation",
        {{st(module(kAttraction, {3}), {{1, module(kBlackFloor, {1})}}),
          st(module(kStop), {{0, module(kFixed, {0.25})}})}}},
       {"PA2", "aggregation", {{st(module(kExploration, {50}))}}},
-      {"PA3", "aggregation",
+      {"PA3",
+       "aggregation",
        {{st(module(kExploration, {10}), {{1, module(kBlackFloor, {0.9})}}),
          st(module(kStop), {{0, module(4, {2, 5})}})}}},
-      {"PA4", "aggregation",
+      {"PA4",
+       "aggregation",
        {{st(module(5, {1}), {{1, module(kBlackFloor, {1})}}),
          st(module(kStop), {{0, module(1, {0.1})}})}}},
-      {"PF1", "foraging",
+      {"PF1",
+       "foraging",
        {{st(module(kExploration, {50}), {{1, module(kBlackFloor, {1})}}),
          st(module(kPhototaxis), {{0, module(2, {1})}})}}},
       {"PF2", "foraging", {{st(module(kExploration, {50}))}}},
-      {"PF3", "foraging",
+      {"PF3",
+       "foraging",
        {{st(module(3), {{1, module(kFixed, {0.05})}}),
          st(module(kExploration, {20}), {{0, module(2, {0.5})}})}}},
   };
@@ -90,36 +98,7 @@ TEST(MachineNeeds, EagerAndOnDemandRunsAreIdenticalForThePeerPfsms) {
   }
 }
 
-// A uniformly drawn valid PFSM: 1-4 states, 0-4 transitions each, parameters uniform in
-// the registry's ranges (integers rounded).
-Spec random_spec(sim::Rng& rng) {
-  auto draw = [&](const std::vector<ParamInfo>& infos) {
-    std::vector<double> params;
-    for (const ParamInfo& p : infos) {
-      double v = p.lo + (p.hi - p.lo) * rng.uniform();
-      if (p.type == ParamType::kInteger) v = std::round(v);
-      params.push_back(v);
-    }
-    return params;
-  };
-  Spec spec;
-  const int states = 1 + static_cast<int>(rng.uniform_int(4));
-  for (int s = 0; s < states; ++s) {
-    State state;
-    const auto& b = behaviours()[rng.uniform_int(static_cast<std::uint32_t>(behaviours().size()))];
-    state.behaviour = {b.id, draw(b.params)};
-    const int edges = states == 1 ? 0 : static_cast<int>(rng.uniform_int(5));
-    for (int e = 0; e < edges; ++e) {
-      int target = static_cast<int>(rng.uniform_int(static_cast<std::uint32_t>(states - 1)));
-      if (target >= s) ++target;
-      const auto& c =
-          conditions()[rng.uniform_int(static_cast<std::uint32_t>(conditions().size()))];
-      state.transitions.push_back({target, {c.id, draw(c.params)}});
-    }
-    spec.states.push_back(std::move(state));
-  }
-  return spec;
-}
+using testing::random_spec;
 
 TEST(MachineNeeds, EagerAndOnDemandRunsAreIdenticalFor200RandomPfsms) {
   sim::Rng rng(2026, 17);
@@ -135,7 +114,9 @@ TEST(MachineNeeds, EagerAndOnDemandRunsAreIdenticalFor200RandomPfsms) {
 
 TEST(MachineNeeds, NeedsFollowTheCurrentStateAndTheWindows) {
   const sim::Model& model = sim::reference_model();
-  auto st = [](Module b, std::vector<Transition> t = {}) { return State{std::move(b), std::move(t)}; };
+  auto st = [](Module b, std::vector<Transition> t = {}) {
+    return State{std::move(b), std::move(t)};
+  };
   // Exploration alone reads proximity only.
   EXPECT_EQ(Machine({{st(module(kExploration, {5}))}}, model).needs(), sim::kSenseProximity);
   // Stop with a neighbour-count condition: this step's messages only, in that state.
@@ -162,19 +143,19 @@ TEST(MachineNeeds, DeviceCountersShowWhatWasNotComputed) {
   };
   const long all = 20L * 2500;  // robot-steps
   const sim::DeviceCounts pa1 = counts(peers[0], sim::Sensing::kOnDemand);
-  EXPECT_EQ(pa1.light, 0);           // aggregation's PA1 never reads light
-  EXPECT_EQ(pa1.messages, all);      // attraction's buffer: every step
-  EXPECT_EQ(pa1.ground, all);        // the ground vote: every step
-  EXPECT_GT(pa1.proximity, 0);       // attraction reads it, stop does not
+  EXPECT_EQ(pa1.light, 0);       // aggregation's PA1 never reads light
+  EXPECT_EQ(pa1.messages, all);  // attraction's buffer: every step
+  EXPECT_EQ(pa1.ground, all);    // the ground vote: every step
+  EXPECT_GT(pa1.proximity, 0);   // attraction reads it, stop does not
   EXPECT_LT(pa1.proximity, all);
   const sim::DeviceCounts pa2 = counts(peers[1], sim::Sensing::kOnDemand);
-  EXPECT_EQ(pa2.messages, 0);        // exploration alone: no routing at all
+  EXPECT_EQ(pa2.messages, 0);  // exploration alone: no routing at all
   EXPECT_EQ(pa2.light, 0);
   EXPECT_EQ(pa2.ground, 0);
   EXPECT_EQ(pa2.proximity, all);
   const sim::DeviceCounts pf1 = counts(peers[4], sim::Sensing::kOnDemand);
   EXPECT_EQ(pf1.messages, 0);
-  EXPECT_GT(pf1.light, 0);           // phototaxis only
+  EXPECT_GT(pf1.light, 0);  // phototaxis only
   EXPECT_LT(pf1.light, all / 2);
   const sim::DeviceCounts eager = counts(peers[1], sim::Sensing::kEager);
   EXPECT_EQ(eager.messages, all);

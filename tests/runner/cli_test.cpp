@@ -1,5 +1,7 @@
 // End-to-end tests of the automode binary: exit codes, exact stdout, empty stderr on
 // success, one-line errors.
+#include "tests/support/cli.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include "grammar/codec.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/numbers.hpp"
-#include "tests/support/cli.hpp"
 #include "tests/support/scenes.hpp"
 
 namespace automode::runner {
@@ -47,7 +48,8 @@ TEST(Cli, VersionAndHelp) {
   auto v = run_cli({"--version"});
   EXPECT_EQ(v.status, 0);
   EXPECT_EQ(v.out.rfind("automode ", 0), 0u);
-  for (const char* cmd : {"run", "target-runner", "dot", "grammar", "bench"}) {
+  EXPECT_EQ(run_cli({"-v"}).out, v.out);  // as irace's -v
+  for (const char* cmd : {"run", "target-runner", "dot", "grammar", "bench", "view"}) {
     auto h = run_cli({cmd, "--help"});
     EXPECT_EQ(h.status, 0) << cmd;
     EXPECT_GT(h.out.size(), 40u) << cmd;
@@ -64,30 +66,30 @@ TEST(Cli, VersionAndHelp) {
 }
 
 TEST(Cli, RunPrintsTheScoreOfTheSeed) {
-  const auto r = run_cli(cat({"run", "--mission", mission_path("aggregation"), "--seed", "3",
-                              "--fsm-config"},
-                             words(kPa1)));
+  const auto r =
+      run_cli(cat({"run", "--mission", mission_path("aggregation"), "--seed", "3", "--fsm-config"},
+                  words(kPa1)));
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out, "Score " + format_number(in_process(kPa1, "aggregation", 3)) + "\n");
-  const auto again = run_cli(cat({"run", "--mission", mission_path("aggregation"), "--seed", "3",
-                                  "--fsm-config"},
-                                 words(kPa1)));
+  const auto again =
+      run_cli(cat({"run", "--mission", mission_path("aggregation"), "--seed", "3", "--fsm-config"},
+                  words(kPa1)));
   EXPECT_EQ(again.out, r.out);
 }
 
 TEST(Cli, RunQuietPrintsBareNumber) {
-  const auto r = run_cli(cat({"run", "--quiet", "--mission", mission_path("foraging"), "--seed",
-                              "0", "--fsm-config"},
-                             words(kExplore)));
+  const auto r = run_cli(
+      cat({"run", "--quiet", "--mission", mission_path("foraging"), "--seed", "0", "--fsm-config"},
+          words(kExplore)));
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out, format_number(in_process(kExplore, "foraging", 0)) + "\n");
 }
 
 TEST(Cli, RunsGiveOneLinePerSeedAndASummary) {
-  const auto r = run_cli(cat({"run", "--mission", mission_path("foraging"), "--seed", "5",
-                              "--runs", "3", "--fsm-config"},
-                             words(kExplore)));
+  const auto r = run_cli(cat(
+      {"run", "--mission", mission_path("foraging"), "--seed", "5", "--runs", "3", "--fsm-config"},
+      words(kExplore)));
   EXPECT_EQ(r.status, 0);
   std::string expected;
   for (std::uint32_t s = 5; s < 8; ++s)
@@ -99,22 +101,22 @@ TEST(Cli, RunsGiveOneLinePerSeedAndASummary) {
 
 TEST(Cli, TargetRunnerPrintsExactlyTheNegatedScore) {
   const double score = in_process(kPa1, "aggregation", 11);
-  const auto r = run_cli(cat({"target-runner", "7", "2", "11", mission_path("aggregation")},
-                             words(kPa1)));
+  const auto r =
+      run_cli(cat({"target-runner", "7", "2", "11", mission_path("aggregation")}, words(kPa1)));
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out, format_number(-score) + "\n");
   // irace's boundMax as a fifth, bare-number argument is skipped.
-  const auto b = run_cli(cat({"target-runner", "7", "2", "11", mission_path("aggregation"), "250"},
-                             words(kPa1)));
+  const auto b = run_cli(
+      cat({"target-runner", "7", "2", "11", mission_path("aggregation"), "250"}, words(kPa1)));
   EXPECT_EQ(b.status, 0);
   EXPECT_EQ(b.out, r.out);
 }
 
 TEST(Cli, TargetRunnerZeroIsNotNegative) {
   // Stop forever: no robot moves, aggregation score depends on placement only; foraging is 0.
-  const auto r = run_cli(cat({"target-runner", "1", "1", "4", mission_path("foraging")},
-                             words("--nstates 1 --s0 1")));
+  const auto r = run_cli(
+      cat({"target-runner", "1", "1", "4", mission_path("foraging")}, words("--nstates 1 --s0 1")));
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out, "0\n");
 }
@@ -143,36 +145,35 @@ TEST(Cli, TraceWritesEveryStep) {
 
 TEST(CliErrors, EachBadInputIsOneLineAndExitOne) {
   const std::string agg = mission_path("aggregation");
-  expect_one_line_error(run_cli(cat({"run", "--mission", agg, "--seed", "abc", "--fsm-config"},
-                                    words(kExplore))),
-                        "--seed");
-  expect_one_line_error(run_cli(cat({"run", "--mission", agg, "--seed", "4294967296",
-                                     "--fsm-config"},
-                                    words(kExplore))),
-                        "--seed");
-  expect_one_line_error(run_cli(cat({"run", "--mission", agg, "--seed", "-1", "--fsm-config"},
-                                    words(kExplore))),
-                        "seed");
-  expect_one_line_error(run_cli(cat({"run", "--mission", "/nonexistent/m.toml", "--seed", "1",
-                                     "--fsm-config"},
-                                    words(kExplore))),
-                        "/nonexistent/m.toml");
+  expect_one_line_error(
+      run_cli(cat({"run", "--mission", agg, "--seed", "abc", "--fsm-config"}, words(kExplore))),
+      "--seed");
+  expect_one_line_error(
+      run_cli(
+          cat({"run", "--mission", agg, "--seed", "4294967296", "--fsm-config"}, words(kExplore))),
+      "--seed");
+  expect_one_line_error(
+      run_cli(cat({"run", "--mission", agg, "--seed", "-1", "--fsm-config"}, words(kExplore))),
+      "seed");
+  expect_one_line_error(
+      run_cli(cat({"run", "--mission", "/nonexistent/m.toml", "--seed", "1", "--fsm-config"},
+                  words(kExplore))),
+      "/nonexistent/m.toml");
   expect_one_line_error(run_cli(cat({"run", "--mission", agg, "--seed", "1", "--fsm-config"},
                                     words("--nstates 1 --s0 9"))),
                         "--s0");
   expect_one_line_error(run_cli({"run", "--mission", agg, "--seed", "1"}), "--fsm-config");
-  expect_one_line_error(run_cli({"run", "--mission", agg, "--seed", "1", "--fsm-config"}),
-                        "PFSM");
-  expect_one_line_error(run_cli(cat({"run", "--bogus", "--mission", agg, "--seed", "1",
-                                     "--fsm-config"},
-                                    words(kExplore))),
-                        "--bogus");
+  expect_one_line_error(run_cli({"run", "--mission", agg, "--seed", "1", "--fsm-config"}), "PFSM");
+  expect_one_line_error(
+      run_cli(cat({"run", "--bogus", "--mission", agg, "--seed", "1", "--fsm-config"},
+                  words(kExplore))),
+      "--bogus");
   expect_one_line_error(run_cli(cat({"run", "--seed", "1", "--fsm-config"}, words(kExplore))),
                         "--mission");
-  expect_one_line_error(run_cli(cat({"run", "--mission", agg, "--seed", "1", "--runs", "0",
-                                     "--fsm-config"},
-                                    words(kExplore))),
-                        "--runs");
+  expect_one_line_error(
+      run_cli(cat({"run", "--mission", agg, "--seed", "1", "--runs", "0", "--fsm-config"},
+                  words(kExplore))),
+      "--runs");
   expect_one_line_error(run_cli(cat({"run", "--mission", agg, "--seed", "1", "--model",
                                      "/nonexistent/model.toml", "--fsm-config"},
                                     words(kExplore))),
@@ -181,12 +182,11 @@ TEST(CliErrors, EachBadInputIsOneLineAndExitOne) {
   expect_one_line_error(run_cli({"target-runner", "1", "1", "5"}), "target-runner");
   expect_one_line_error(run_cli(cat({"target-runner", "1", "1", "x5", agg}, words(kExplore))),
                         "SEED");
-  expect_one_line_error(run_cli({"target-runner", "1", "1", "5", agg, "--nstates", "2", "--s0",
-                                 "1"}),
-                        "--s1");
-  expect_one_line_error(run_cli(cat({"target-runner", "1", "1", "5", "/nonexistent.toml"},
-                                    words(kExplore))),
-                        "/nonexistent.toml");
+  expect_one_line_error(
+      run_cli({"target-runner", "1", "1", "5", agg, "--nstates", "2", "--s0", "1"}), "--s1");
+  expect_one_line_error(
+      run_cli(cat({"target-runner", "1", "1", "5", "/nonexistent.toml"}, words(kExplore))),
+      "/nonexistent.toml");
   expect_one_line_error(run_cli({"dot", "--nstates"}), "--nstates");
   expect_one_line_error(run_cli({"grammar", "--states", "9"}), "--states");
 }

@@ -17,10 +17,10 @@
 #include <thread>
 #include <vector>
 
+#include "base/parallel.hpp"
 #include "evostick/evolution.hpp"
 #include "evostick/genome.hpp"
 #include "evostick/irace_parameters.hpp"
-#include "base/parallel.hpp"
 #include "evostick/perceptron.hpp"
 #include "runner/numbers.hpp"
 #include "sim/mission.hpp"
@@ -345,7 +345,8 @@ TEST(EvostickCli, DesignWritesTheWinnerAndIsTheSameOnAnyThreadCount) {
   const CliResult assess = run_cli({"evostick", "run", "--quiet", "--mission", mission, "--genome",
                                     one, "--seed", std::to_string(first), "--runs", "3"});
   ASSERT_EQ(assess.status, 0) << assess.err;
-  EXPECT_NEAR(mean(numbers_of(assess.out)), printed, 1e-12);
+  // Printed for people at 4 significant digits (runner/numbers.hpp, human_number).
+  EXPECT_NEAR(mean(numbers_of(assess.out)), printed, 5e-4 * std::max(1.0, std::abs(printed)));
   EXPECT_GE(first, 2147483648u);
   for (const std::string& p : {one, two, log, mission}) std::remove(p.c_str());
 }
@@ -384,9 +385,10 @@ TEST_P(EvostickStop, LeavesTheBestGenomeSoFar) {
   const std::int64_t budget = evostick::kMaxBudget;
   const int generations = evostick::split_budget(budget).generations;
   ASSERT_EQ(generations, 8000000);
-  const std::vector<std::string> args{"evostick", "design", "--mission", mission,
-                                      "--budget", std::to_string(budget), "--seed", "2",
-                                      "--out", out, "--parallel", "2", "--log", log};
+  const std::vector<std::string> args{
+      "evostick", "design", "--mission", mission, "--budget",   std::to_string(budget),
+      "--seed",   "2",      "--out",     out,     "--parallel", "2",
+      "--log",    log};
   const pid_t pid = testing::start_cli(args, err_path);
   ASSERT_GT(pid, 0);
   // The second generation's progress line comes after its genome is written to --out.
