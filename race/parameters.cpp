@@ -16,28 +16,13 @@
 
 namespace automode::race {
 
-std::string read_text_file(const std::string& path, std::string_view what,
-                           std::size_t max_bytes) {
+std::string read_text_file(const std::string& path, std::string_view what, std::size_t max_bytes) {
   // Only a regular file of bounded size (docs/inputs.md): a device or a fifo would be read
   // until memory runs out.
   base::FileText file = base::read_regular_file(path, max_bytes);
-  using Problem = base::FileText::Problem;
-  switch (file.problem) {
-    case Problem::kNone:
-      return std::move(file.text);
-    case Problem::kMissing:
-      throw RaceError(fmt::format("{}: cannot open the {} (no such file)", path, what));
-    case Problem::kDirectory:
-      throw RaceError(fmt::format("{}: is a directory, not a {}", path, what));
-    case Problem::kNotRegular:
-      throw RaceError(fmt::format("{}: not a regular file ({}), not a {}", path, file.detail, what));
-    case Problem::kTooLarge:
-      throw RaceError(fmt::format("{}: larger than {} MiB, the most a {} may be", path,
-                                  max_bytes >> 20, what));
-    case Problem::kUnreadable:
-      break;
-  }
-  throw RaceError(fmt::format("{}: cannot read the {} ({})", path, what, file.detail));
+  const std::string problem = base::file_problem(path, file, what, max_bytes);
+  if (!problem.empty()) throw RaceError(problem);
+  return std::move(file.text);
 }
 
 namespace {
@@ -719,8 +704,7 @@ ConfigurationsFile parse_configurations(std::string_view text, const std::string
 
 ConfigurationsFile read_configurations(const std::string& path, const ParameterSpace& space,
                                        const Forbidden& forbidden) {
-  return parse_configurations(read_text_file(path, "configurations file"), path, space,
-                              forbidden);
+  return parse_configurations(read_text_file(path, "configurations file"), path, space, forbidden);
 }
 
 }  // namespace automode::race
