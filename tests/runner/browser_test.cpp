@@ -33,22 +33,6 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using Pixel = std::array<std::uint8_t, 4>;
 
-constexpr const char* kMissing =
-    "chromium is missing: scripts/setup installs it (Debian package chromium); "
-    "AUTOMODE_CHROMIUM names another binary";
-
-// Sets `chromium` to the browser to drive. Without one the test fails when CI=true, since CI
-// must run it, and is skipped elsewhere.
-#define AUTOMODE_REQUIRE_CHROMIUM(chromium)                               \
-  const std::string chromium = find_chromium();                           \
-  do {                                                                    \
-    if (chromium.empty()) {                                               \
-      const char* ci = std::getenv("CI");                                 \
-      if (ci != nullptr && std::string(ci) == "true") FAIL() << kMissing; \
-      GTEST_SKIP() << kMissing;                                           \
-    }                                                                     \
-  } while (false)
-
 // Sets an environment variable for one scope, then puts back what was there.
 class ScopedEnv {
  public:

@@ -31,16 +31,6 @@ const char* kPfsm =
     "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
     "--c1x0 5 --p1x0 0.25";
 
-// The browser, or a failure under CI (a skip elsewhere) when Chromium is missing.
-#define REQUIRE_CHROMIUM(path)                                                              \
-  const std::string path = testing::find_chromium();                                        \
-  if (path.empty()) {                                                                       \
-    const char* ci = std::getenv("CI");                                                     \
-    if (ci != nullptr && std::string(ci) == "true")                                         \
-      FAIL() << "chromium is missing: scripts/setup installs it (Debian package chromium)"; \
-    GTEST_SKIP() << "chromium is missing: scripts/setup installs it";                       \
-  }
-
 std::array<int, 3> rgb(std::string_view colour) {
   const auto hex = [&](std::size_t at) {
     return std::stoi(std::string(colour.substr(at, 2)), nullptr, 16);
@@ -132,7 +122,7 @@ void expect_step_drawn(Browser& browser, const Page& page, int step, int robots_
 }
 
 TEST(ViewerBrowser, LoadsCleanlyAndDrawsTheRobotsOfTheRequestedStep) {
-  REQUIRE_CHROMIUM(chromium);
+  AUTOMODE_REQUIRE_CHROMIUM(chromium);
   const testing::TempDir dir("viewer");
   const Page page = make_page(dir, 6);
   // A step where both states are present (the run starts all in attraction).
@@ -172,7 +162,7 @@ TEST(ViewerBrowser, LoadsCleanlyAndDrawsTheRobotsOfTheRequestedStep) {
 }
 
 TEST(ViewerBrowser, AnEvostickPageColoursEveryRobotGrey) {
-  REQUIRE_CHROMIUM(chromium);
+  AUTOMODE_REQUIRE_CHROMIUM(chromium);
   const testing::TempDir dir("viewer-genome");
   ASSERT_EQ(
       run_cli({"evostick", "random-genome", "--seed", "2", "--out", dir.file("g.txt")}).status, 0);

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -122,4 +123,21 @@ class Browser {
   std::vector<std::string> console_, requests_;
 };
 
+inline constexpr const char* kChromiumMissing =
+    "chromium is missing: scripts/setup installs it (Debian package chromium); "
+    "AUTOMODE_CHROMIUM names another binary";
+
 }  // namespace automode::testing
+
+// Sets `chromium` to the browser to drive. Without one the test fails when CI=true, since CI
+// must run it, and is skipped elsewhere.
+#define AUTOMODE_REQUIRE_CHROMIUM(chromium)                          \
+  const std::string chromium = ::automode::testing::find_chromium(); \
+  do {                                                               \
+    if (chromium.empty()) {                                          \
+      const char* ci = std::getenv("CI");                            \
+      if (ci != nullptr && std::string(ci) == "true")                \
+        FAIL() << ::automode::testing::kChromiumMissing;             \
+      GTEST_SKIP() << ::automode::testing::kChromiumMissing;         \
+    }                                                                \
+  } while (false)
