@@ -175,13 +175,14 @@ std::optional<json> parse_line(const std::string& line, std::string* problem) {
   }
 }
 
-void write_all(int fd, const std::string& data, const std::string& path) {
+void write_all(int fd, const std::string& data, const std::string& path,
+               const char* what = "the journal") {
   std::size_t done = 0;
   while (done < data.size()) {
     const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      throw RaceError(fmt::format("{}: cannot write the journal: {}", path, std::strerror(errno)));
+      throw RaceError(fmt::format("{}: cannot write {}: {}", path, what, std::strerror(errno)));
     }
     done += static_cast<std::size_t>(n);
   }
@@ -625,7 +626,13 @@ ExperimentTable::ExperimentTable(const std::string& path) : path_(path) {
     throw RaceError(fmt::format("{}: cannot open the experiments table for writing: {}", path,
                                 std::strerror(errno)));
   }
-  write_all(fd_, "iteration,step,configuration,instance_index,instance,seed,cost,time\n", path_);
+  try {
+    write_all(fd_, "iteration,step,configuration,instance_index,instance,seed,cost,time\n", path_,
+              "the experiments table");
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
 }
 
 ExperimentTable::~ExperimentTable() {

@@ -1,6 +1,7 @@
 #include "runner/console.hpp"
 
 #include <fmt/format.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,6 +15,14 @@ bool stderr_is_a_terminal() {
   const char* term = std::getenv("TERM");
   return ::isatty(STDERR_FILENO) == 1 && (term == nullptr || std::strcmp(term, "dumb") != 0);
 }
+// The terminal's width in columns (80 when it cannot be read): a progress line longer than
+// that would wrap, and rewriting it would leave its first rows behind.
+std::size_t terminal_width() {
+  winsize size{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 1) return size.ws_col;
+  return 80;
+}
+
 }  // namespace
 
 Console& Console::err() {
@@ -48,6 +57,9 @@ void Console::progress(const std::string& line, std::int64_t used, std::int64_t 
   }
   clear_locked();
   shown_ = total > 0 ? fmt::format("{} {}", bar(used, total), line) : line;
+  // One row at most: cut to the width (less one column, so the cursor stays on the row).
+  const std::size_t width = terminal_width() - 1;
+  if (shown_.size() > width) shown_.resize(width);
   std::fputs(shown_.c_str(), stderr);
   std::fflush(stderr);
 }

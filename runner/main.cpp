@@ -17,6 +17,7 @@
 #include "grammar/irace_parameters.hpp"
 #include "race/error.hpp"
 #include "runner/cli_support.hpp"
+#include "runner/console.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/evostick_command.hpp"
 #include "runner/numbers.hpp"
@@ -354,10 +355,13 @@ int main(int argc, char** argv) {
   try {
     return automode::runner::dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const automode::Error& e) {
+    automode::runner::Console::err().end_progress();  // the error starts a line of its own
     std::fprintf(stderr, "automode: %s\n", e.what());
   } catch (const automode::race::RaceError& e) {
+    automode::runner::Console::err().end_progress();
     std::fprintf(stderr, "automode: %s\n", e.what());
   } catch (const std::exception& e) {
+    automode::runner::Console::err().end_progress();
     std::fprintf(stderr, "automode: internal error: %s\n", e.what());
   }
   return 1;

@@ -40,7 +40,8 @@ std::string human_number(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
   const double a = std::fabs(v);
-  if (a >= 1e4 && a < 1e15) return fmt::format("{:.0f}", v);
+  // From 9999.5 on, 4 significant digits would be "1e+04": whole numbers read better.
+  if (a >= 9999.5 && a < 1e15) return fmt::format("{:.0f}", v);
   return fmt::format("{:.4g}", v);
 }
 

@@ -225,6 +225,7 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
 
 void RaceReporter::testing(const race::TestingResult& testing,
                            const race::IteratedRaceResult& result) const {
+  Console::err().end_progress();
   std::fputs(race::testing_report(testing, setup_.space, result, setup_.scenario.test_nb_elites,
                                   setup_.scenario.test_iteration_elites, setup_.scenario.quiet)
                  .c_str(),
@@ -242,6 +243,7 @@ void RaceReporter::postselection_step(const race::RaceStep& step, std::int64_t b
 
 void RaceReporter::postselection(const race::PostselectionResult& ps,
                                  const race::IteratedRaceResult& result) const {
+  Console::err().end_progress();
   std::fputs(race::postselection_report(ps, setup_.scenario, setup_.space, result).c_str(), stdout);
   std::fflush(stdout);
 }

@@ -154,6 +154,13 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   s.options.seed = s.scenario.seed
                        ? static_cast<std::uint64_t>(*s.scenario.seed)
                        : static_cast<std::uint64_t>(std::random_device{}() & 0x7fffffff);
+  // The timeout and the heartbeat: the command line, else the scenario's variables (read
+  // before any file is written, so a bad value leaves nothing behind).
+  s.timeout =
+      o.timeout ? *o.timeout : race::extra_seconds(s.scenario, ".automode_timeout").value_or(0.0);
+  s.heartbeat = o.heartbeat ? *o.heartbeat
+                            : race::extra_seconds(s.scenario, ".automode_heartbeat").value_or(60.0);
+
   s.journal_path = !o.resume.empty() ? o.resume : o.journal;
   if (!s.journal_path.empty()) {
     // The seed goes in the header even when drawn, so a resume replays the same race.
@@ -162,12 +169,11 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     race::JournalHeader header =
         race::journal_header(seeded, s.options.mode == race::Mode::kFRace ? "frace" : "irace");
     header.setup = setup_fingerprint(s.scenario, s.instances, s.initial, s.space, o.no_cap);
+    // The table is checked before the journal is made, so a table that cannot be written
+    // leaves no new journal behind (which a rerun would then refuse as existing).
     const std::string table_path = race::experiment_table_path(s.journal_path);
-    if (table_path == s.journal_path) {
-      throw race::RaceError(fmt::format(
-          "race: {}: a journal cannot have the name of its experiments table: rename it",
-          s.journal_path));
-    }
+    if (const std::string problem = base::check_writable(table_path); !problem.empty())
+      throw race::RaceError(fmt::format("race: the experiments table {}: {}", table_path, problem));
     if (s.journal) {
       race::check_journal_header(header, *s.journal, o.resume);
       s.writer =
@@ -184,11 +190,6 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     s.writer->mirror_to(s.table.get());
   }
 
-  // The timeout and the heartbeat: the command line, else the scenario's variables.
-  s.timeout =
-      o.timeout ? *o.timeout : race::extra_seconds(s.scenario, ".automode_timeout").value_or(0.0);
-  s.heartbeat = o.heartbeat ? *o.heartbeat
-                            : race::extra_seconds(s.scenario, ".automode_heartbeat").value_or(60.0);
   return s;
 }
 

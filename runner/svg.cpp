@@ -28,7 +28,11 @@ namespace fs = std::filesystem;
 class ScratchDir {
  public:
   ScratchDir() {
-    std::string path = (fs::temp_directory_path() / "automode-dot-XXXXXX").string();
+    std::error_code ec;
+    const fs::path base = fs::temp_directory_path(ec);
+    if (ec)
+      throw Error(fmt::format("dot --svg: no temporary folder ({}; check TMPDIR)", ec.message()));
+    std::string path = (base / "automode-dot-XXXXXX").string();
     if (::mkdtemp(path.data()) == nullptr)
       throw Error(
           fmt::format("dot --svg: cannot make a temporary folder ({})", std::strerror(errno)));
@@ -59,7 +63,11 @@ std::string dot_to_svg(const std::string& dot_text) {
   const ScratchDir dir;
   const std::string input = dir.file("pfsm.dot"), output = dir.file("pfsm.svg"),
                     errors = dir.file("errors.txt");
-  { std::ofstream(input, std::ios::binary) << dot_text; }
+  {
+    std::ofstream file(input, std::ios::binary);
+    file << dot_text;
+    if (!file.flush()) throw Error(fmt::format("dot --svg: cannot write {}", input));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -78,7 +86,9 @@ std::string dot_to_svg(const std::string& dot_text) {
   if (spawned != 0)
     throw Error(fmt::format("dot --svg: cannot start Graphviz's dot ({})", std::strerror(spawned)));
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR)
+      throw Error(fmt::format("dot --svg: lost Graphviz's dot ({})", std::strerror(errno)));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string first = read_small(errors);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -263,8 +264,16 @@ const json& member(const json& object, const char* key, const std::string& where
   return *it;
 }
 
+// A character for an error message: itself when printable, else its code ("\x0a").
+std::string shown(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  return u >= 0x20 && u < 0x7f ? std::string(1, c) : fmt::format("\\x{:02x}", u);
+}
+
 std::int64_t integer(const json& v, const std::string& where, std::int64_t lo, std::int64_t hi) {
   if (!v.is_number_integer()) fail(fmt::format("{}: expected an integer", where));
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+    fail(fmt::format("{}: {} is outside [{}, {}]", where, v.get<std::uint64_t>(), lo, hi));
   const std::int64_t x = v.get<std::int64_t>();
   if (x < lo || x > hi) fail(fmt::format("{}: {} is outside [{}, {}]", where, x, lo, hi));
   return x;
@@ -289,7 +298,7 @@ std::vector<int> mask_bits(std::string_view hex, int robots, const std::string& 
     } else if (c >= 'a' && c <= 'f') {
       v = c - 'a' + 10;
     } else {
-      fail(fmt::format("{}: '{}' is not a lowercase hexadecimal digit", where, c));
+      fail(fmt::format("{}: '{}' is not a lowercase hexadecimal digit", where, shown(c)));
     }
     for (int b = 0; b < 4; ++b) {
       if ((v >> b & 1) == 0) continue;
@@ -299,6 +308,57 @@ std::vector<int> mask_bits(std::string_view hex, int robots, const std::string& 
     }
   }
   return bits;
+}
+
+// What the viewer reads besides the frames: the quanta (ours), the arena, the robots' size,
+// the behaviours.
+void check_drawing_keys(const json& trace) {
+  const json& quanta = member(trace, "quanta", "");
+  const std::pair<const char*, double> ours[] = {
+      {"position", kPositionQuantum}, {"angle", kAngleQuantum}, {"wheel", kWheelQuantum}};
+  for (const auto& [key, value] : ours) {
+    const json& q = member(quanta, key, "quanta");
+    if (!q.is_number() || q.get<double>() != value)
+      fail(fmt::format("quanta.{}: expected {} (version 1's quantum)", key, value));
+  }
+  const json& mission = member(trace, "mission", "");
+  const json& arena = member(mission, "arena", "mission");
+  integer(member(arena, "sides", "mission.arena"), "mission.arena.sides", 3, 1000);
+  integer(member(arena, "apothem", "mission.arena"), "mission.arena.apothem", 1, 1LL << 40);
+  integer(member(mission, "robot_radius", "mission"), "mission.robot_radius", 1, 1LL << 40);
+  for (const char* key : {"walls", "lights"}) {
+    if (!member(mission, key, "mission").is_array())
+      fail(fmt::format("mission.{}: expected an array", key));
+  }
+  if (!member(member(mission, "floor", "mission"), "patches", "mission.floor").is_array())
+    fail("mission.floor.patches: expected an array");
+  const json& behaviours = member(trace, "behaviours", "");
+  if (!behaviours.is_array() || behaviours.size() != fsm::behaviours().size())
+    fail(fmt::format("behaviours: expected an array of {}", fsm::behaviours().size()));
+}
+
+// A PFSM's states and transitions; returns the number of states.
+int check_pfsm(const json& controller) {
+  const json& states = member(controller, "states", "controller");
+  if (!states.is_array() || states.empty() || states.size() > 10)
+    fail("controller.states: expected an array of 1 to 10 states");
+  const auto n = static_cast<std::int64_t>(states.size());
+  const auto last_behaviour = static_cast<std::int64_t>(fsm::behaviours().size()) - 1;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const std::string where = fmt::format("controller.states[{}]", i);
+    integer(member(states[i], "behaviour", where), where + ".behaviour", 0, last_behaviour);
+    if (!member(states[i], "label", where).is_string()) fail(where + ".label: expected a string");
+  }
+  const json& transitions = member(controller, "transitions", "controller");
+  if (!transitions.is_array()) fail("controller.transitions: expected an array");
+  for (std::size_t k = 0; k < transitions.size(); ++k) {
+    const std::string where = fmt::format("controller.transitions[{}]", k);
+    integer(member(transitions[k], "from", where), where + ".from", 0, n - 1);
+    integer(member(transitions[k], "to", where), where + ".to", 0, n - 1);
+    if (!member(transitions[k], "label", where).is_string())
+      fail(where + ".label: expected a string");
+  }
+  return static_cast<int>(n);
 }
 
 }  // namespace
@@ -317,6 +377,9 @@ DecodedTrace decode_trace(const json& trace) {
   const json& controller = member(trace, "controller", "");
   const json& kind = member(controller, "kind", "controller");
   if (kind != "pfsm" && kind != "evostick") fail("controller.kind: expected pfsm or evostick");
+  check_drawing_keys(trace);
+  int n_states = 0;
+  if (kind == "pfsm") n_states = check_pfsm(controller);
   const json& frames = member(trace, "frames", "");
   const std::size_t n_frames = static_cast<std::size_t>(out.steps) + 1;
   const std::size_t robots = static_cast<std::size_t>(out.robots);
@@ -333,16 +396,22 @@ DecodedTrace decode_trace(const json& trace) {
       frames.contains("carrying") ? &array_of(frames, "carrying", n_frames) : nullptr;
   constexpr std::int64_t kBig = 1LL << 40;
   std::vector<std::array<std::int64_t, 3>> sum(robots, {0, 0, 0});
-  std::vector<std::vector<bool>> mask(robots, std::vector<bool>(robots, false));
+  // Each robot's set of senders, sorted (sparse: a swarm of many robots hears few of them).
+  std::vector<std::vector<int>> heard(robots);
   for (std::size_t t = 0; t < n_frames; ++t) {
     std::vector<sim::Pose> poses(robots);
     std::vector<sim::Wheels> wheels(robots);
     for (std::size_t i = 0; i < robots; ++i) {
       const std::size_t k = t * robots + i;
       const std::string where = fmt::format("frames[{}] robot {}", t, i);
-      sum[i][0] += integer(xs[k], where + " x", -kBig, kBig);
-      sum[i][1] += integer(ys[k], where + " y", -kBig, kBig);
-      sum[i][2] += integer(thetas[k], where + " theta", -kBig, kBig);
+      const json* coordinates[3] = {&xs[k], &ys[k], &thetas[k]};
+      const char* names[3] = {" x", " y", " theta"};
+      for (std::size_t c = 0; c < 3; ++c) {
+        sum[i][c] += integer(*coordinates[c], where + names[c], -kBig, kBig);
+        if (sum[i][c] < -kBig || sum[i][c] > kBig)
+          fail(fmt::format("{}{}: the sum of the deltas leaves [{}, {}]", where, names[c], -kBig,
+                           kBig));
+      }
       poses[i] = {static_cast<double>(sum[i][0]) * kPositionQuantum,
                   static_cast<double>(sum[i][1]) * kPositionQuantum,
                   static_cast<double>(sum[i][2]) * kAngleQuantum};
@@ -361,7 +430,8 @@ DecodedTrace decode_trace(const json& trace) {
       const std::string s = chars(*states, "state");
       std::vector<int> row;
       for (char c : s) {
-        if (c < '0' || c > '9') fail(fmt::format("frames.state[{}]: '{}' is not a state", t, c));
+        if (c < '0' || c >= '0' + n_states)
+          fail(fmt::format("frames.state[{}]: '{}' is not a state of the PFSM", t, shown(c)));
         row.push_back(c - '0');
       }
       out.states.push_back(std::move(row));
@@ -371,7 +441,7 @@ DecodedTrace decode_trace(const json& trace) {
       std::vector<bool> row;
       for (char c : s) {
         if (c != '0' && c != '1')
-          fail(fmt::format("frames.carrying[{}]: '{}' is not 0 or 1", t, c));
+          fail(fmt::format("frames.carrying[{}]: '{}' is not 0 or 1", t, shown(c)));
         row.push_back(c == '1');
       }
       out.carrying.push_back(std::move(row));
@@ -392,10 +462,15 @@ DecodedTrace decode_trace(const json& trace) {
     std::vector<std::vector<int>> row(robots);
     for (std::size_t i = 0; i < robots; ++i) {
       const std::string where = fmt::format("frames.received[{}] robot {}", t, i);
-      for (int j : mask_bits(fields[i], out.robots, where))
-        mask[i][static_cast<std::size_t>(j)] = !mask[i][static_cast<std::size_t>(j)];
-      for (std::size_t j = 0; j < robots; ++j)
-        if (mask[i][j]) row[i].push_back(static_cast<int>(j));
+      for (int j : mask_bits(fields[i], out.robots, where)) {
+        auto at = std::lower_bound(heard[i].begin(), heard[i].end(), j);
+        if (at != heard[i].end() && *at == j) {
+          heard[i].erase(at);  // XOR: a sender that was heard is no longer
+        } else {
+          heard[i].insert(at, j);
+        }
+      }
+      row[i] = heard[i];
     }
     out.received.push_back(std::move(row));
     if (!score[t].is_number()) fail(fmt::format("frames.score[{}]: expected a number", t));

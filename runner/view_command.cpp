@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "base/files.hpp"
 #include "evostick/genome.hpp"
@@ -98,6 +100,9 @@ int cmd_view(const std::vector<std::string>& all) {
     }
     if (has_pfsm)
       throw Error("view: --fsm-config simulates a run: give it or a trace file, not both");
+    std::error_code ec;
+    if (std::filesystem::equivalent(trace_path, output, ec))
+      throw Error(fmt::format("view: {} is the trace itself: write the page elsewhere", output));
     trace = read_trace(trace_path);
   } else {
     if (app.count("--mission") == 0)

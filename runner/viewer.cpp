@@ -21,13 +21,18 @@ std::string viewer_page(const nlohmann::json& trace) {
   const std::size_t at = page.find(kPlaceholder);
   if (at == std::string_view::npos || page.find(kPlaceholder, at + 1) != std::string_view::npos)
     throw Error("view: the built-in viewer page has no single trace placeholder");
-  // Inside <script type="application/json">, "</" could end the element: JSON allows "<\/".
+  // Inside <script type="application/json">, "</script" ends the element and "<!--" changes
+  // how the parser looks for that end: no '<' at all, as JSON's "\u003c" (only strings hold
+  // one).
   const std::string json = trace_text(trace);
   std::string escaped;
   escaped.reserve(json.size());
-  for (std::size_t k = 0; k < json.size(); ++k) {
-    escaped.push_back(json[k]);
-    if (json[k] == '<' && k + 1 < json.size() && json[k + 1] == '/') escaped.push_back('\\');
+  for (char c : json) {
+    if (c == '<') {
+      escaped += "\\u003c";
+    } else {
+      escaped.push_back(c);
+    }
   }
   std::string out;
   out.reserve(page.size() + escaped.size());

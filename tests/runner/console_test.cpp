@@ -27,6 +27,7 @@ TEST(HumanNumber, FourSignificantDigits) {
       {1.0, "1"},
       {123.456, "123.5"},
       {9999.0, "9999"},
+      {9999.5, "10000"},
       {12345.6, "12346"},
       {-123456.0, "-123456"},
       {1.5e-5, "1.5e-05"},
@@ -35,6 +36,7 @@ TEST(HumanNumber, FourSignificantDigits) {
       {1e300, "1e+300"},
   };
   for (const auto& [v, text] : cases) EXPECT_EQ(human_number(v), text) << v;
+  EXPECT_EQ(human_number(-9999.5), "-10000");
   EXPECT_EQ(human_number(1.0 / 0.0), "Inf");
   EXPECT_EQ(human_number(-1.0 / 0.0), "-Inf");
   EXPECT_EQ(human_number(0.0 / 0.0), "NaN");
@@ -105,11 +107,9 @@ TEST(ConsoleCli, OnATerminalTheProgressLineIsRewrittenInPlace) {
   EXPECT_GT(rewrites, 3u) << r.out;
   EXPECT_GT(count(r.out, "] iteration "), 3u) << r.out;
   EXPECT_NE(r.out.find("[#"), std::string::npos) << r.out;
-  // The progress lines are not separate lines: far fewer line breaks than progress updates.
-  std::size_t progress_lines = 0;
-  for (const std::string& line : testing::lines_of(r.out))
-    progress_lines += line.rfind("iteration ", 0) == 0;
-  EXPECT_EQ(progress_lines, 0u) << r.out;
+  // The progress updates are not lines of their own: fewer line breaks in the whole output
+  // than updates (one line per step would give at least one per update).
+  EXPECT_LT(count(r.out, "\n"), rewrites) << r.out;
   // The final sections still reach the terminal.
   EXPECT_NE(r.out.find("# Best configurations as commandlines"), std::string::npos) << r.out;
 }

@@ -196,6 +196,17 @@ TEST(Trace, BrokenTracesNameWhatIsWrong) {
       {[](json& t) { t["frames"]["received"][2] = ",,"; }, "expected 20 comma-separated fields"},
       {[](json& t) { t["controller"]["kind"] = "lua"; }, "controller.kind: expected pfsm or"},
       {[](json& t) { t["score"] = "high"; }, "score: expected a number"},
+      {[](json& t) { t["quanta"]["position"] = 0.001; }, "quanta.position: expected 0.0001"},
+      {[](json& t) { t["mission"].erase("arena"); }, "mission: missing key \"arena\""},
+      {[](json& t) { t["frames"]["state"][4] = std::string(20, '1'); },
+       "frames.state[4]: '1' is not a state of the PFSM"},
+      {[](json& t) { t["frames"]["x"][5] = 18446744073709551615ULL; },
+       "frames[0] robot 5 x: 18446744073709551615 is outside"},
+      {[](json& t) { t["frames"]["received"][2] = "\n,,,,,,,,,,,,,,,,,,,"; },
+       "robot 0: '\\x0a' is not a lowercase hexadecimal digit"},
+      {[](json& t) { t["controller"]["states"][0]["behaviour"] = 6; },
+       "controller.states[0].behaviour: 6 is outside [0, 5]"},
+      {[](json& t) { t["behaviours"].erase(0); }, "behaviours: expected an array of 6"},
   };
   for (const auto& c : cases) {
     json t = good;
@@ -215,12 +226,12 @@ TEST(Trace, BrokenTracesNameWhatIsWrong) {
 TEST(Viewer, PageInlinesTheTraceAndNeedsNoNetwork) {
   const fsm::Spec spec = grammar::parse(std::string_view("--nstates 1 --s0 1"));
   sim::Mission mission = sim::load_mission(kMissions + "aggregation.toml");
-  mission.name = "a</script><b>";  // must not end the script element
+  mission.name = "a</script><!--<script>";  // must neither end nor change the script element
   const json trace = trace_pfsm(spec, mission, sim::reference_model(), 1).trace;
   const std::string page = viewer_page(trace);
   EXPECT_EQ(page.find("/*AUTOMODE_TRACE*/"), std::string::npos);
   EXPECT_EQ(page.find("a</script>"), std::string::npos);
-  EXPECT_NE(page.find("a<\\/script>"), std::string::npos);
+  EXPECT_NE(page.find("a\\u003c/script>\\u003c!--\\u003cscript>"), std::string::npos);
   // Nothing the browser would fetch: no external script, style, image or font.
   for (const char* fetch : {"src=\"http", "href=\"http", "url(http", "@import", "src=\"//"})
     EXPECT_EQ(page.find(fetch), std::string::npos) << fetch;
@@ -301,6 +312,8 @@ TEST(ViewCli, BadInvocationsAreOneLineErrors) {
       {{"view", dir.path(), "-o", out}, "is a directory, not a trace"},
       {{"view", "/dev/zero", "-o", out}, "not a regular file"},
       {{"view", dir.file("bad.json"), "-o", out}, "bad.json: trace: missing key \"version\""},
+      {{"view", dir.file("bad.json"), "-o", dir.file("bad.json")},
+       "bad.json is the trace itself: write the page elsewhere"},
       {{"view", "--mission", mission, "--seed", "1", "-o", out, "--fsm-config", "--nstates", "9"},
        "nstates"},
       {{"run", "--mission", mission, "--seed", "1", "--runs", "2", "--trace", dir.file("t.json"),
