@@ -27,6 +27,16 @@ struct Experiment {
   std::string instance_label;
 };
 
+// The configuration ID the target-runner gets and messages name: the label when there is one.
+inline std::string id_of(const Experiment& e) {
+  return e.configuration_label.empty() ? std::to_string(e.configuration_id) : e.configuration_label;
+}
+// The instance ID (irace's IID) the target-runner gets and messages name: the label when there
+// is one.
+inline std::string iid_of(const Experiment& e) {
+  return e.instance_label.empty() ? std::to_string(e.instance_index) : e.instance_label;
+}
+
 struct Result {
   double cost = 0.0;            // minimised; +-Inf rejects the configuration at once
   std::optional<double> time;   // seconds, when the target reports it

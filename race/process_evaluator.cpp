@@ -30,16 +30,6 @@
 namespace automode::race {
 namespace {
 
-// The ID the target-runner gets and messages name: the label when there is one.
-std::string id_of(const Experiment& e) {
-  return e.configuration_label.empty() ? std::to_string(e.configuration_id) : e.configuration_label;
-}
-
-// The instance ID the target-runner gets and messages name (IID): the label when there is one.
-std::string iid_of(const Experiment& e) {
-  return e.instance_label.empty() ? std::to_string(e.instance_index) : e.instance_label;
-}
-
 using Clock = std::chrono::steady_clock;
 
 // The blanks of an unquoted sh word list (IFS) and of R's [[:space:]], which splits output.
@@ -316,6 +306,102 @@ Result parse_runner_output(std::string_view output, bool require_time, double mi
   return result;
 }
 
+namespace {
+
+// The text of `"key": VALUE` in `text` where VALUE matches irace's pattern: a double-quoted
+// string without quotes (`quoted`) or a run of characters up to a blank, ',' or '}'; nullopt
+// when the key is not there or its value does not match (R's regmatches gives NA).
+std::optional<std::string> aclib_value(std::string_view text, std::string_view key, bool quoted) {
+  const std::string pattern = fmt::format("\"{}\":", key);
+  for (std::size_t at = text.find(pattern); at != std::string_view::npos;
+       at = text.find(pattern, at + 1)) {
+    std::size_t v = at + pattern.size();
+    while (v < text.size() && is_r_space(text[v])) ++v;
+    if (quoted) {
+      if (v >= text.size() || text[v] != '"') continue;
+      const std::size_t end = text.find('"', v + 1);
+      if (end == std::string_view::npos || end == v + 1) continue;
+      return std::string(text.substr(v + 1, end - v - 1));
+    }
+    std::size_t end = v;
+    while (end < text.size() && !is_r_space(text[end]) && text[end] != ',' && text[end] != '}')
+      ++end;
+    if (end > v) return std::string(text.substr(v, end - v));
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result parse_aclib_output(std::string_view output, double min_measurable_time) {
+  // irace's regular expression "Result of this algorithm run:\\s*\\{(.+)\\}\\s*\n": from the
+  // first marker followed by '{', the text up to the last '}' followed by blanks that hold a
+  // newline. The end of the output counts as a newline here (irace joins the output's lines
+  // without a final one, so there the line cannot be the last).
+  constexpr std::string_view kMarker = "Result of this algorithm run:";
+  std::string_view text;
+  bool found = false;
+  for (std::size_t marker = output.find(kMarker); marker != std::string_view::npos && !found;
+       marker = output.find(kMarker, marker + 1)) {
+    std::size_t open = marker + kMarker.size();
+    while (open < output.size() && is_r_space(output[open])) ++open;
+    if (open >= output.size() || output[open] != '{') continue;
+    for (std::size_t k = output.size(); k-- > open + 2;) {
+      if (output[k] != '}') continue;
+      std::size_t after = k + 1;
+      bool newline = false;
+      while (after < output.size() && is_r_space(output[after]) && !newline)
+        newline = output[after++] == '\n';
+      if (newline || after == output.size()) {
+        text = output.substr(open + 1, k - open - 1);
+        found = true;
+        break;
+      }
+    }
+  }
+  if (!found)
+    throw RaceError(
+        "not valid AClib output (aclib = 1): no line 'Result of this algorithm run: {...}' on "
+        "stdout");
+
+  const std::optional<std::string> status = aclib_value(text, "status", true);
+  if (!status)
+    throw RaceError(fmt::format("not valid AClib output (aclib = 1): no \"status\" in {}",
+                                quoted_output(text)));
+  if (*status == "CRASHED" || *status == "ABORT")
+    throw RaceError(fmt::format("the target runner returned AClib status {}",
+                                escape_control_characters(*status)));
+  if (*status != "SUCCESS" && *status != "TIMEOUT")
+    throw RaceError(
+        fmt::format("not valid AClib output status {} (SUCCESS, TIMEOUT, CRASHED or ABORT)",
+                    quoted_output(*status)));
+  const std::optional<std::string> cost_text = aclib_value(text, "cost", false);
+  const std::optional<std::string> time_text = aclib_value(text, "runtime", false);
+  const std::optional<double> cost = cost_text ? parse_r_number(*cost_text) : std::nullopt;
+  const std::optional<double> time = time_text ? parse_r_number(*time_text) : std::nullopt;
+  if (!cost && !time)
+    throw RaceError(
+        fmt::format("not valid cost or runtime in AClib output: {}", quoted_output(text)));
+  if (!cost)
+    throw RaceError(
+        fmt::format("the AClib cost is not a number: {}",
+                    cost_text ? escape_control_characters(*cost_text) : std::string("missing")));
+  if (!time)
+    throw RaceError(
+        fmt::format("the AClib runtime is not a number: {}",
+                    time_text ? escape_control_characters(*time_text) : std::string("missing")));
+  if (std::isinf(*time))
+    throw RaceError(
+        fmt::format("the AClib runtime is not finite: {}", escape_control_characters(*time_text)));
+  if (*time < 0)
+    throw RaceError(
+        fmt::format("the AClib runtime is negative: {}", escape_control_characters(*time_text)));
+  Result result;
+  result.cost = *cost;
+  result.time = std::max(*time, min_measurable_time);
+  return result;
+}
+
 ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout_seconds) {
   ProcessEvaluatorOptions options;
   options.target_runner = scenario.target_runner;
@@ -323,6 +409,9 @@ ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout
   options.retries = scenario.target_runner_retries;
   options.parallel = std::max(1, scenario.parallel);
   options.bound_max = scenario.bound_max;
+  options.launcher = scenario.target_runner_launcher;
+  options.launcher_args = scenario.target_runner_args;
+  options.aclib = scenario.aclib;
   options.timeout_seconds = timeout_seconds;
   options.require_time = scenario.max_time > 0;
   options.min_measurable_time = scenario.min_measurable_time;
@@ -332,16 +421,31 @@ ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout
 ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options) : options_(std::move(options)) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  // An executable file, made absolute; `name` is the scenario option it comes from.
+  const auto program = [&](const std::string& path, const char* name) {
+    const fs::path absolute = fs::absolute(path, ec);
+    if (ec || !fs::is_regular_file(absolute, ec))
+      throw RaceError(fmt::format("{} '{}' is not a file", name, path));
+    if (::access(absolute.c_str(), X_OK) != 0)
+      throw RaceError(
+          fmt::format("{} '{}' is not executable (chmod +x it)", name, absolute.string()));
+    return absolute.lexically_normal().string();
+  };
   if (options_.target_runner.empty()) throw RaceError("targetRunner is empty");
-  const fs::path runner = fs::absolute(options_.target_runner, ec);
-  if (ec || !fs::is_regular_file(runner, ec)) {
-    throw RaceError(fmt::format("targetRunner '{}' is not a file", options_.target_runner));
+  if (options_.aclib && options_.aclib_space == nullptr)
+    throw RaceError("aclib = 1 needs the parameter space (its switches make the call)");
+  if (options_.launcher.empty()) {
+    options_.target_runner = program(options_.target_runner, "targetRunner");
+  } else {
+    // As irace: the launcher must be executable; the runner is only its argument.
+    options_.launcher = program(options_.launcher, "targetRunnerLauncher");
+    options_.target_runner = fs::absolute(options_.target_runner, ec).lexically_normal().string();
+    for (const char* placeholder : {"{targetRunner}", "{targetRunnerArgs}"})
+      if (options_.launcher_args.find(placeholder) == std::string::npos)
+        throw RaceError(fmt::format("targetRunnerLauncherArgs '{}' must contain '{}'",
+                                    escape_control_characters(options_.launcher_args),
+                                    placeholder));
   }
-  if (::access(runner.c_str(), X_OK) != 0) {
-    throw RaceError(
-        fmt::format("targetRunner '{}' is not executable (chmod +x it)", runner.string()));
-  }
-  options_.target_runner = runner.lexically_normal().string();
   const fs::path dir = fs::absolute(options_.exec_dir.empty() ? "." : options_.exec_dir, ec);
   if (ec || !fs::is_directory(dir, ec)) {
     throw RaceError(fmt::format("execDir '{}' is not a directory", options_.exec_dir));
@@ -367,11 +471,49 @@ double ProcessEvaluator::long_call_seconds() {
 }
 
 std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const {
-  std::vector<std::string> argv{options_.target_runner, id_of(e), iid_of(e),
-                                std::to_string(e.seed)};
-  for (auto& word : split_words(e.instance)) argv.push_back(std::move(word));
-  if (options_.bound_max > 0) argv.push_back(std::to_string(options_.bound_max));
-  for (auto& word : split_words(e.command_line)) argv.push_back(std::move(word));
+  std::vector<std::string> args;  // the runner's, after its name
+  const auto add_words = [&](std::string_view text) {
+    for (auto& word : split_words(text)) args.push_back(std::move(word));
+  };
+  if (options_.aclib) {
+    if (e.configuration == nullptr)
+      throw RaceError(fmt::format("aclib = 1: configuration {} has no values to pass", id_of(e)));
+    // irace's AClib call: [--cutoff BOUND] --instance I --seed S --config -SWITCH VALUE ...
+    if (options_.bound_max > 0)
+      args.insert(args.end(), {"--cutoff", std::to_string(options_.bound_max)});
+    args.push_back("--instance");
+    add_words(e.instance);
+    args.insert(args.end(), {"--seed", std::to_string(e.seed), "--config"});
+    const ParameterSpace& space = *options_.aclib_space;
+    for (std::size_t p = 0; p < space.size(); ++p) {
+      if ((*e.configuration)[p].na) continue;
+      add_words(fmt::format("-{} {}", space[p].label, space.format_value(*e.configuration, p)));
+    }
+  } else {
+    args = {id_of(e), iid_of(e), std::to_string(e.seed)};
+    add_words(e.instance);
+    if (options_.bound_max > 0) args.push_back(std::to_string(options_.bound_max));
+    add_words(e.command_line);
+  }
+  if (options_.launcher.empty()) {
+    args.insert(args.begin(), options_.target_runner);
+    return args;
+  }
+  // irace replaces {targetRunner}, then {targetRunnerArgs} (the arguments joined by spaces),
+  // and the shell splits the result.
+  std::string joined;
+  for (const std::string& a : args) joined += joined.empty() ? a : " " + a;
+  const auto replace_all = [](std::string text, std::string_view from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos;
+         at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+    return text;
+  };
+  const std::string line =
+      replace_all(replace_all(options_.launcher_args, "{targetRunner}", options_.target_runner),
+                  "{targetRunnerArgs}", joined);
+  std::vector<std::string> argv{options_.launcher};
+  for (auto& word : split_words(line)) argv.push_back(std::move(word));
   return argv;
 }
 
@@ -451,12 +593,13 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
     for (int sig : {SIGINT, SIGTERM, SIGQUIT, SIGHUP, SIGPIPE}) sigaddset(&defaults, sig);
     posix_spawnattr_setsigdefault(&attr, &defaults);
 
+    if (options_.trace) options_.trace(shell_quote(argvs[index]));
     std::vector<char*> argv;
     for (auto& word : argvs[index]) argv.push_back(const_cast<char*>(word.c_str()));
     argv.push_back(nullptr);
     pid_t pid = -1;
     const int rc =
-        ::posix_spawn(&pid, options_.target_runner.c_str(), &actions, &attr, argv.data(), environ);
+        ::posix_spawn(&pid, argvs[index][0].c_str(), &actions, &attr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attr);
     ::close(out_pipe[1]);
@@ -530,8 +673,9 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
       what = fmt::format("more than {} bytes on stdout", options_.stdout_limit);
     } else {
       try {
-        result =
-            parse_runner_output(c.out_text, options_.require_time, options_.min_measurable_time);
+        result = options_.aclib ? parse_aclib_output(c.out_text, options_.min_measurable_time)
+                                : parse_runner_output(c.out_text, options_.require_time,
+                                                      options_.min_measurable_time);
       } catch (const RaceError& error) {
         what = error.what();
       }

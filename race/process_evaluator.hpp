@@ -53,6 +53,16 @@ struct ProcessEvaluatorOptions {
   int retries = 0;             // extra attempts after a failed call (targetRunnerRetries)
   int parallel = 1;            // runs at once (<= 1: one at a time)
   std::int64_t bound_max = 0;  // > 0: passed as BOUND after the instance
+  // irace's targetRunnerLauncher: when set, this program runs instead of the runner, with
+  // launcher_args split into words after {targetRunner} is replaced by the runner and
+  // {targetRunnerArgs} by the runner's arguments (targetRunnerLauncherArgs).
+  std::string launcher;
+  std::string launcher_args = "{targetRunner} {targetRunnerArgs}";
+  // irace's aclib = 1 (GenericWrapper4AC runners): the call is `targetRunner [--cutoff BOUND]
+  // --instance INSTANCE --seed SEED --config -SWITCH VALUE ...`, with the switches of
+  // aclib_space (required then), and the output is read by parse_aclib_output.
+  bool aclib = false;
+  const ParameterSpace* aclib_space = nullptr;
   // Seconds per attempt; 0 = none. On timeout the runner's process group is killed.
   double timeout_seconds = 0.0;
   bool require_time = false;               // maxTime > 0: the runner must print cost and time
@@ -66,6 +76,9 @@ struct ProcessEvaluatorOptions {
   // Where the evaluator says what the user should know while it runs: heartbeats, retries,
   // the cap on calls at once. One line each, without the newline; empty = silent.
   std::function<void(const std::string&)> log;
+  // Called with each call's command line (shell-quoted, as a shell would run it) before it
+  // starts, retries included; empty = not called.
+  std::function<void(const std::string&)> trace;
 };
 
 // A running call is "long" once it has run this many times the median successful call.
@@ -83,7 +96,8 @@ int calls_within_open_file_limit(int requested, std::uint64_t limit, std::uint64
 std::uint64_t open_files_needed(int calls, std::uint64_t open);
 
 // The options a scenario implies (targetRunner, execDir, targetRunnerRetries, parallel,
-// boundMax, maxTime > 0, minMeasurableTime); the timeout is automode's own (`--timeout`, else
+// boundMax, targetRunnerLauncher and its arguments, aclib, maxTime > 0, minMeasurableTime;
+// with aclib the caller sets aclib_space); the timeout is automode's own (`--timeout`, else
 // the scenario's `.automode_timeout`: the caller resolves which), as is the heartbeat.
 ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout_seconds = 0.0);
 
@@ -134,6 +148,13 @@ std::optional<double> parse_r_number(std::string_view token);
 // 3", "'abc' is not a number"), the text shown with its control characters escaped.
 Result parse_runner_output(std::string_view output, bool require_time = false,
                            double min_measurable_time = 0.01);
+
+// An AClib runner's stdout, as irace 3.5 reads it: the line `Result of this algorithm run:
+// {"status": "SUCCESS", "cost": C, "runtime": T, ...}`; status SUCCESS or TIMEOUT gives cost C
+// and time T (both R numbers, unquoted; T raised to min_measurable_time); CRASHED, ABORT,
+// another status, no such line, a cost or runtime missing or not a number, or a negative or
+// infinite runtime throw RaceError saying which.
+Result parse_aclib_output(std::string_view output, double min_measurable_time = 0.01);
 
 // Splits on spaces, tabs and newlines as sh does for an unquoted string (no quoting rules).
 std::vector<std::string> split_words(std::string_view text);

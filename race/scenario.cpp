@@ -579,27 +579,14 @@ void check_race_support(const Scenario& s) {
     refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
                                     "use --parallel N on one machine",
                                     s.batchmode));
-  if (!s.target_runner_launcher.empty())
-    refuse("targetRunnerLauncher",
-           "is set, but automode race does not run launchers yet: "
-           "make targetRunner a script that calls the launcher");
   if (!s.target_evaluator.empty())
     refuse("targetEvaluator",
            "is set, but automode race does not run target evaluators yet: "
            "make targetRunner print the cost");
-  if (s.debug_level > 0)
-    refuse("debugLevel", fmt::format("is {}, but automode race has no debug levels: use "
-                                     "--verbose for the race table (debugLevel = 0 silences "
-                                     "this)",
-                                     s.debug_level));
   if (s.capping)
     refuse("capping",
            "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "
            "still reaches the target-runner as its bound)");
-  if (s.aclib)
-    refuse("aclib",
-           "is 1, but automode race does not read AClib output yet: make the "
-           "target-runner print the cost alone");
 }
 
 std::vector<ScenarioFlag> scenario_flag_table() {
@@ -622,6 +609,7 @@ void Scenario::validate() {
   if (first_test % each_test != 0) {
     fail(fmt::format("firstTest ({}) must be a multiple of eachTest ({})", first_test, each_test));
   }
+  if (aclib) digits = 15;  // as irace, before its check: AClib benchmarks use 15 digits
   if (digits < 1 || digits > 15) fail(fmt::format("digits must be in 1..15, not {}", digits));
   if (!(confidence > 0.0 && confidence < 1.0)) {
     fail(fmt::format("confidence must be in (0, 1), not {}", r_as_character(confidence)));

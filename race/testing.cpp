@@ -59,18 +59,12 @@ TestingResult test_configurations(const IteratedRaceResult& result, const Parame
   return t;
 }
 
-std::string testing_report(const TestingResult& testing, const ParameterSpace& space,
-                           const IteratedRaceResult& result, int test_nb_elites,
-                           bool iteration_elites, bool quiet) {
-  // irace: cat("\n\n# Testing of elite configurations:", n, "\n# Testing iteration
-  // configurations:", b, "\n"), hence the blanks before the line ends.
-  std::string out = fmt::format(
-      "\n\n# Testing of elite configurations: {} \n# Testing iteration configurations: {} \n",
-      test_nb_elites, iteration_elites ? "TRUE" : "FALSE");
-  if (testing.ids.empty()) return out;
-  std::string ids;
-  for (int id : testing.ids) ids += fmt::format("{}{}", ids.empty() ? "" : " ", id);
-  out += fmt::format("# Testing configurations (in no particular order): {}\n", ids);
+namespace {
+
+// The tested configurations' table, then the matrix of costs (rows "1t", "2t", ...).
+std::string tables(const TestingResult& testing, const ParameterSpace& space,
+                   const IteratedRaceResult& result, bool quiet) {
+  std::string out;
   std::vector<Configuration> configurations;
   for (int id : testing.ids)
     configurations.push_back(result.configurations[static_cast<std::size_t>(id - 1)].configuration);
@@ -90,6 +84,30 @@ std::string testing_report(const TestingResult& testing, const ParameterSpace& s
   }
   out += "# Finished testing\n";
   return out;
+}
+
+}  // namespace
+
+std::string testing_report(const TestingResult& testing, const ParameterSpace& space,
+                           const IteratedRaceResult& result, int test_nb_elites,
+                           bool iteration_elites, bool quiet) {
+  // irace: cat("\n\n# Testing of elite configurations:", n, "\n# Testing iteration
+  // configurations:", b, "\n"), hence the blanks before the line ends.
+  std::string out = fmt::format(
+      "\n\n# Testing of elite configurations: {} \n# Testing iteration configurations: {} \n",
+      test_nb_elites, iteration_elites ? "TRUE" : "FALSE");
+  if (testing.ids.empty()) return out;
+  std::string ids;
+  for (int id : testing.ids) ids += fmt::format("{}{}", ids.empty() ? "" : " ", id);
+  out += fmt::format("# Testing configurations (in no particular order): {}\n", ids);
+  return out + tables(testing, space, result, quiet);
+}
+
+std::string only_test_report(const TestingResult& testing, const ParameterSpace& space,
+                             const IteratedRaceResult& result, bool quiet) {
+  // irace.note("Testing configurations (in the order given as input): \n").
+  return "# Testing configurations (in the order given as input): \n" +
+         tables(testing, space, result, quiet);
 }
 
 }  // namespace automode::race

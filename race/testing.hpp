@@ -39,4 +39,10 @@ std::string testing_report(const TestingResult& testing, const ParameterSpace& s
                            const IteratedRaceResult& result, int test_nb_elites,
                            bool iteration_elites, bool quiet);
 
+// What irace's --only-test prints (its testing_fromfile), without time stamps: "# Testing
+// configurations (in the order given as input): ", the table of the configurations, then the
+// matrix of costs as testing_report prints it; `result.configurations` holds the file's rows.
+std::string only_test_report(const TestingResult& testing, const ParameterSpace& space,
+                             const IteratedRaceResult& result, bool quiet);
+
 }  // namespace automode::race

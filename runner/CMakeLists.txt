@@ -7,14 +7,14 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
   COMMENT "" VERBATIM)
 
-add_library(automode_runner_lib console.cpp evaluate.cpp numbers.cpp probes.cpp svg.cpp trace.cpp viewer.cpp
+add_library(automode_runner_lib console.cpp evaluate.cpp log.cpp numbers.cpp probes.cpp svg.cpp trace.cpp viewer.cpp
             ${AUTOMODE_VIEWER_CPP})
-target_link_libraries(automode_runner_lib PUBLIC automode_grammar nlohmann_json::nlohmann_json
+target_link_libraries(automode_runner_lib PUBLIC automode_grammar nlohmann_json::nlohmann_json spdlog::spdlog
                       PRIVATE automode_base fmt::fmt)
 # EvoStick's end-to-end tests (tests/runner/evostick_cli_test.cpp) also simulate genomes in-process.
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)
 
-add_executable(automode main.cpp cli_support.cpp race_command.cpp race_options.cpp race_setup.cpp
+add_executable(automode main.cpp cli_support.cpp race_command.cpp race_init.cpp race_options.cpp race_setup.cpp
                race_report.cpp builtin_evaluator.cpp evostick_command.cpp stop_signals.cpp view_command.cpp
                version.cpp)
 target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar automode_race automode_evostick

@@ -30,6 +30,7 @@
 #include "runner/cli_support.hpp"
 #include "runner/console.hpp"
 #include "runner/evaluate.hpp"
+#include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/stop_signals.hpp"
 #include "runner/view_command.hpp"
@@ -132,6 +133,7 @@ int cmd_design(const Args& args) {
       "(exit status 130) leaving the best genome so far in --out.",
       "automode evostick design");
   std::string mission_path, model_path, budget_text, seed_text, out_path, parallel_text, log_path;
+  std::string log_level;
   bool quiet = false;
   app.add_option("--mission", mission_path, "mission file (TOML)")->required();
   app.add_option("--model", model_path, "robot model file (default: the reference model)");
@@ -141,10 +143,15 @@ int cmd_design(const Args& args) {
   app.add_option("--parallel", parallel_text, "threads (default: all hardware threads)");
   app.add_option("--log", log_path, "write one JSON line per generation to this file");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_option("--log-level", log_level,
+                 "what stderr shows: error, warn, info (the default: the plan and progress), "
+                 "debug (each generation's fitnesses too) or trace; above AUTOMODE_LOG_LEVEL")
+      ->type_name("LEVEL");
   app.footer(
       "Example: automode evostick design --mission irace_scenarios/missions/"
       "aggregation.toml --budget 10000 --seed 1 --out genome.txt\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
+  if (app.count("--log-level") > 0) set_log_level(parse_log_level(log_level, "--log-level"));
   const std::uint32_t seed = parse_seed(seed_text, "--seed");
   const std::int64_t budget = parse_budget(budget_text);
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -169,7 +176,7 @@ int cmd_design(const Args& args) {
   });
   const evostick::BudgetSplit split = evolution.split();
   auto say = [&](const std::string& line) {
-    if (!quiet) Console::err().print(line);
+    if (!quiet) log_info(line);
   };
   say(
       fmt::format("# automode evostick design: budget {} runs = {} generations x 100 genomes x "
@@ -188,7 +195,14 @@ int cmd_design(const Args& args) {
     const double t = elapsed();
     const double eta = t * static_cast<double>(r.budget - r.runs) /
                        static_cast<double>(std::max<std::int64_t>(r.runs, 1));
-    if (!quiet)
+    if (log_enabled(spdlog::level::debug) && !r.fitness.empty()) {
+      std::string fitness;
+      for (std::size_t k = 0; k < r.fitness.size(); ++k)
+        fitness += fmt::format("{}{}", k == 0 ? "" : " ", human_number(r.fitness[k]));
+      log_debug(fmt::format("generation {}: fitness of genomes 0-{}: {}", r.generation,
+                            r.fitness.size() - 1, fitness));
+    }
+    if (!quiet && log_enabled(spdlog::level::info))
       Console::err().progress(
           fmt::format("generation {}/{}: best {} (genome {}), mean {}, budget {}/{} runs, "
                       "elapsed {}, ETA {}",
@@ -216,17 +230,15 @@ int cmd_design(const Args& args) {
   if (outcome.interrupted) {
     if (log) log->write({{"interrupted", true}, {"generations_done", outcome.generations_done}});
     if (outcome.has_best)
-      std::fputs(fmt::format("automode evostick design: interrupted after {} of {} generations; "
-                             "the best genome of generation {} (mean {}) is in {}\n",
-                             outcome.generations_done, split.generations, outcome.generations_done,
-                             human_number(outcome.best_fitness), out_path)
-                     .c_str(),
-                 stderr);
+      log_error(
+          fmt::format("automode evostick design: interrupted after {} of {} generations; "
+                      "the best genome of generation {} (mean {}) is in {}",
+                      outcome.generations_done, split.generations, outcome.generations_done,
+                      human_number(outcome.best_fitness), out_path));
     else
-      std::fputs(
+      log_error(
           "automode evostick design: interrupted before the first generation finished; "
-          "no genome written\n",
-          stderr);
+          "no genome written");
     const int signal = StopSignals::received();
     return StopSignals::exit_status(signal != 0 ? signal : SIGINT);
   }
@@ -302,7 +314,7 @@ int cmd_run(const Args& args) {
     std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
     std::fflush(stdout);
   }
-  if (runs > 1) std::fputs(summary_line(scores).c_str(), stderr);
+  if (runs > 1) log_info(summary_line(scores));
   return 0;
 }
 
@@ -388,7 +400,7 @@ int cmd_random_genome(const Args& args) {
 
 int cmd_evostick(const Args& args) {
   if (args.empty()) {
-    std::fputs(kUsage, stderr);
+    log_error(kUsage);  // no subcommand: an error, with the usage
     return 1;
   }
   const std::string& cmd = args[0];

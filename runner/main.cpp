@@ -20,6 +20,7 @@
 #include "runner/console.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/evostick_command.hpp"
+#include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/probes.hpp"
 #include "runner/race_command.hpp"
@@ -60,6 +61,8 @@ constexpr const char* kUsage =
     "\n"
     "Run 'automode <command> --help' for the options of a command; 'automode --version'\n"
     "(or -v, as in irace) prints the version; docs/flags.md lists every flag of every command.\n"
+    "Messages on stderr: AUTOMODE_LOG_LEVEL=error|warn|info|debug|trace (default info), or\n"
+    "--log-level on race and evostick design: docs/outputs.md, Log levels.\n"
     "Numbers: automode's flags and PFSMs strict decimal, what irace reads R's: docs/numbers.md\n";
 
 struct Summary {
@@ -160,7 +163,7 @@ int cmd_run(const Args& all) {
     std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
     std::fflush(stdout);
   }
-  if (runs > 1) std::fputs(summary_line(scores).c_str(), stderr);
+  if (runs > 1) log_info(summary_line(scores));
   return 0;
 }
 
@@ -324,7 +327,7 @@ int cmd_bench(const Args& args) {
 
 int dispatch(const Args& args) {
   if (args.empty()) {
-    std::fputs(kUsage, stderr);
+    log_error(kUsage);  // no command: an error, with the usage
     return 1;
   }
   const std::string& cmd = args[0];
@@ -352,17 +355,19 @@ int dispatch(const Args& args) {
 }  // namespace automode::runner
 
 int main(int argc, char** argv) {
+  using automode::runner::log_error;
   try {
+    automode::runner::init_log();
     return automode::runner::dispatch(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const automode::Error& e) {
     automode::runner::Console::err().end_progress();  // the error starts a line of its own
-    std::fprintf(stderr, "automode: %s\n", e.what());
+    log_error(fmt::format("automode: {}", e.what()));
   } catch (const automode::race::RaceError& e) {
     automode::runner::Console::err().end_progress();
-    std::fprintf(stderr, "automode: %s\n", e.what());
+    log_error(fmt::format("automode: {}", e.what()));
   } catch (const std::exception& e) {
     automode::runner::Console::err().end_progress();
-    std::fprintf(stderr, "automode: internal error: %s\n", e.what());
+    log_error(fmt::format("automode: internal error: {}", e.what()));
   }
   return 1;
 }

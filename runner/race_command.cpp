@@ -15,6 +15,7 @@
 #include "race/sampler.hpp"
 #include "race/testing.hpp"
 #include "runner/numbers.hpp"
+#include "runner/race_init.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_report.hpp"
 #include "runner/race_setup.hpp"
@@ -64,11 +65,9 @@ int run_check(const RaceSetup& setup, race::Evaluator& evaluator) {
   std::string out = checking + "# ID  cost  time  command line\n";
   for (std::size_t k = 0; k < batch.size(); ++k) {
     const race::Experiment& e = batch[k];
-    out += fmt::format(
-        "{}  {}  {}  {}\n",
-        e.configuration_label.empty() ? std::to_string(e.configuration_id) : e.configuration_label,
-        format_number(results[k].cost),
-        results[k].time ? format_number(*results[k].time) : std::string("NA"), e.command_line);
+    out += fmt::format("{}  {}  {}  {}\n", race::id_of(e), format_number(results[k].cost),
+                       results[k].time ? format_number(*results[k].time) : std::string("NA"),
+                       e.command_line);
   }
   out += "# Check successful.\n";
   std::fputs(out.c_str(), stdout);
@@ -79,15 +78,32 @@ int run_check(const RaceSetup& setup, race::Evaluator& evaluator) {
 // random stream, which irace draws them from, cannot be reproduced; docs/race.md, "Testing").
 std::uint64_t testing_seed(std::uint64_t race_seed) { return race_seed ^ 0x74657374ULL; }
 
+// irace's --only-test (its testing_fromfile): the file's configurations, IDs 1, 2, ... in file
+// order, each run once on every test instance; the report on stdout.
+int run_only_test(const RaceSetup& setup, race::Evaluator& evaluator) {
+  race::IteratedRaceResult rows;
+  for (std::size_t k = 0; k < setup.only_test.size(); ++k)
+    rows.configurations.push_back({static_cast<int>(k) + 1, 0, setup.only_test[k]});
+  const race::TestingResult testing =
+      race::test_configurations(rows, setup.space, setup.test_instances, setup.only_test_ids,
+                                evaluator, testing_seed(setup.options.seed));
+  std::fputs(race::only_test_report(testing, setup.space, rows, setup.scenario.quiet).c_str(),
+             stdout);
+  std::fflush(stdout);
+  return 0;
+}
+
 }  // namespace
 
 int cmd_race(const std::vector<std::string>& args) {
   const std::optional<RaceCommandOptions> options = parse_race_options(args);
   if (!options) return 0;  // --help or --version
+  if (options->init) return init_race_folder(".");
   const RaceSetup setup = set_up_race(*options);
   StopSignals stop_signals;
   RaceEvaluators evaluators = make_race_evaluators(setup);
   if (options->check) return run_check(setup, evaluators.used());
+  if (options->only_test_given) return run_only_test(setup, evaluators.used());
   RaceReporter reporter(*options, setup, evaluators.journaled.get());
   reporter.plan();
   race::IteratedRaceResult result;

@@ -11,6 +11,7 @@
 #include "race/error.hpp"
 #include "race/process_evaluator.hpp"
 #include "race/scenario.hpp"
+#include "runner/log.hpp"
 #include "runner/version.hpp"
 
 namespace automode::runner {
@@ -37,25 +38,6 @@ constexpr const char* kFooter =
     "Numbers: the files, irace options and target-runner output follow R's grammar,\n"
     "--timeout and --heartbeat automode's strict decimal one: docs/numbers.md\n";
 
-// irace 3.5's flags that are not scenario options: what automode says instead.
-struct Refused {
-  const char* names;
-  bool takes_value;
-  const char* why;
-};
-const Refused kRefused[] = {
-    {"-i,--init", false,
-     "irace's copy of its scenario templates is not offered: start from a scenario of "
-     "irace_scenarios/"},
-    {"--only-test", true, "testing given configurations is not offered by automode race yet"},
-};
-
-// The first name of a CLI11 name list ("-c,--check" -> "--check", the long one).
-std::string long_name(const std::string& names) {
-  const std::size_t comma = names.rfind(',');
-  return comma == std::string::npos ? names : names.substr(comma + 1);
-}
-
 }  // namespace
 
 std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::string>& args) {
@@ -69,7 +51,7 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.set_help_flag("-h,--help", "print this help and exit");
   bool version = false;
-  std::string timeout_text, heartbeat_text;
+  std::string timeout_text, heartbeat_text, log_level_text;
   app.add_option("-s,--scenario", o.scenario,
                  "irace scenario file (default, as irace: ./scenario.txt)")
       ->type_name("FILE");
@@ -82,6 +64,11 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
       ->type_name("builtin|process");
   app.add_flag("--no-cap", o.no_cap, "lift irace's cap of 1024 configurations per iteration");
   app.add_flag("--verbose", o.verbose, "print irace's race table (one row per step) on stderr");
+  app.add_option("--log-level", log_level_text,
+                 "what stderr shows: error, warn, info (the default: plans, progress), debug "
+                 "(one line per experiment) or trace (and each target-runner command); "
+                 "above the scenario's debugLevel and AUTOMODE_LOG_LEVEL")
+      ->type_name("LEVEL");
   app.add_option("--summary", o.summary,
                  "write a JSON summary (elites, mean costs, stop reason, budget)")
       ->type_name("FILE.json");
@@ -105,6 +92,14 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
                  ".automode_heartbeat, else 60; 0 = none)")
       ->type_name("SECONDS");
   app.add_flag("-v,--version", version, "print automode's version and exit (as irace -v)");
+  app.add_option("--only-test", o.only_test,
+                 "as irace --only-test: run the configurations of FILE (configurationsFile's "
+                 "format) once on every test instance and print irace's testing report; no race")
+      ->type_name("FILE");
+  app.add_flag("-i,--init", o.init,
+               "as irace --init: write a scenario ready to run into this folder (Vanilla's "
+               "F-Race on the aggregation mission: scenario.txt, parameters.txt, instances.txt, "
+               "aggregation.toml, target-runner), keeping files already there; then exit");
   app.add_flag("-c,--check", o.check,
                "as irace --check: read and check the scenario and its files, run the "
                "target-runner (or the builtin evaluator) once for two uniformly sampled "
@@ -122,15 +117,6 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   }
-  std::vector<std::string> refused_values(std::size(kRefused));
-  std::vector<CLI::Option*> refused;
-  for (std::size_t k = 0; k < std::size(kRefused); ++k) {
-    CLI::Option* opt = kRefused[k].takes_value
-                           ? app.add_option(kRefused[k].names, refused_values[k])
-                           : app.add_flag(kRefused[k].names);
-    refused.push_back(opt->group(""));  // not in the help: refused when given
-  }
-
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
@@ -144,10 +130,6 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
     std::fputs(version_line().c_str(), stdout);
     return std::nullopt;
   }
-  for (std::size_t k = 0; k < refused.size(); ++k)
-    if (refused[k]->count() > 0)
-      throw race::RaceError(
-          fmt::format("race: {}: {}", long_name(kRefused[k].names), kRefused[k].why));
   if (const std::vector<std::string> rest = app.remaining(); !rest.empty()) {
     const std::string& a = rest.front();
     if (a.starts_with("-"))
@@ -160,6 +142,10 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
                     base::quoted(a)));
   }
   o.summary_given = app.count("--summary") > 0;
+  o.only_test_given = app.count("--only-test") > 0;
+  if (o.init && args.size() > 1)
+    throw race::RaceError(
+        "race: --init takes no other option (it writes a scenario into the current folder)");
   o.journal_given = app.count("--journal") > 0;
   o.resume_given = app.count("--resume") > 0;
   // automode's own flags: our grammar (docs/numbers.md), seconds in [0, 1e9].
@@ -171,6 +157,10 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
     out = s.value;
   };
   seconds("--timeout", timeout_text, o.timeout);
+  if (app.count("--log-level") > 0) {
+    if (log_level_text.empty()) throw race::RaceError("race: --log-level: empty level");
+    o.log_level = parse_log_level(log_level_text, "race: --log-level");  // set by set_up_race
+  }
   seconds("--heartbeat", heartbeat_text, o.heartbeat);
   for (std::size_t k = 0; k < table.size(); ++k)
     for (const std::string& v : values[k]) {

@@ -1,8 +1,10 @@
 #pragma once
 // `automode race`'s command line, parsed with CLI11: automode's own flags, irace 3.5's
-// scenario flags (they override the scenario file, with irace's names), and irace's
-// command-only flags that automode does not offer, refused by name (docs/race.md, "The
-// command line").
+// scenario flags (they override the scenario file, with irace's names) and irace's
+// command-only flags (--check, --init, --only-test, --version; docs/race.md, "The command
+// line").
+#include <spdlog/common.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +17,13 @@ struct RaceCommandOptions {
   bool summary_given = false, journal_given = false, resume_given = false;
   std::optional<double> timeout, heartbeat;  // seconds, automode's grammar
   bool verbose = false, no_cap = false;
+  // --log-level (runner/log.hpp), when given.
+  std::optional<spdlog::level::level_enum> log_level;
   bool check = false;  // irace's --check: run the target-runner on sample configurations, no race
+  bool init = false;   // irace's --init: write a scenario into the current folder, no race
+  // irace's --only-test FILE: test the configurations of FILE on the test instances, no race.
+  std::string only_test;
+  bool only_test_given = false;
   // irace scenario overrides as race::apply_overrides takes them: "--flag", "value", ...
   std::vector<std::string> overrides;
   // The arguments as given, for the "resume with" line.

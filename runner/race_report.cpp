@@ -13,6 +13,7 @@
 #include "race/r_print.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/console.hpp"
+#include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/stop_signals.hpp"
 
@@ -21,8 +22,13 @@ namespace {
 
 using race::duration_text;
 
-// Everything on stderr goes above the progress line (runner/console.hpp).
-void say(const std::string& text) { Console::err().print(text); }
+// Plans and summaries: the info level (runner/log.hpp), above the progress line.
+void say(const std::string& text) { log_info(text); }
+
+// The progress line, at the info level.
+void progress(const std::string& line, std::int64_t used, std::int64_t total) {
+  if (log_enabled(spdlog::level::info)) Console::err().progress(line, used, total);
+}
 
 // The arguments again, for the "resume with" line (shell-quoted).
 std::string resume_command(const std::vector<std::string>& args, const std::string& journal) {
@@ -92,7 +98,7 @@ void RaceReporter::plan() const {
 void RaceReporter::step(const race::RaceProgress& p) {
   current_iteration_ = p.iteration;
   for (const race::Rejection& r : p.step.rejected)
-    say(
+    log_warn(
         fmt::format("automode race: warning: configuration {} rejected: cost {} on "
                     "instance {} ({}, seed {}); as in irace, it leaves the race and is "
                     "never sampled again\n",
@@ -107,7 +113,7 @@ void RaceReporter::step(const race::RaceProgress& p) {
     say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|\n", p.iteration, p.step.step,
                     p.step.marker, p.step.alive, p.step.best_id, human_number(p.step.best_mean),
                     p.step.experiments, duration_text(p.elapsed)));
-  Console::err().progress(
+  progress(
       fmt::format("iteration {} step {}: budget {}/{}, alive {}, best {} (mean {}), "
                   "elapsed {}, ETA {}",
                   p.iteration, p.step.step, p.used, p.budget, p.step.alive, p.step.best_id,
@@ -144,17 +150,19 @@ int RaceReporter::interrupted(const std::exception& error) const {
   Console::err().end_progress();
   const int signal = StopSignals::received();
   std::fflush(stdout);
-  say(fmt::format("automode race: {} received: {}\n", StopSignals::name(signal), error.what()));
+  log_warn(
+      fmt::format("automode race: {} received: {}\n", StopSignals::name(signal), error.what()));
   if (journaled_) {
     const std::size_t finished =
         (setup_.journal ? setup_.journal->experiments.size() : 0) + journaled_->run();
-    say(
+    // At the error level too: the line the job ends with, and how to go on.
+    log_error(
         fmt::format("automode race: interrupted in iteration {}; {} finished experiments "
                     "are in {}; resume with: {}\n",
                     current_iteration_, finished, setup_.journal_path,
                     resume_command(options_.args, setup_.journal_path)));
   } else {
-    say("automode race: interrupted (no --journal was given: nothing to resume)\n");
+    log_error("automode race: interrupted (no --journal was given: nothing to resume)\n");
   }
   return StopSignals::exit_status(signal);
 }
@@ -177,7 +185,7 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
                       setup_.journal_path, from_journal, run_now, confirmed,
                       setup_.table ? setup_.table->path() : std::string("-")));
     if (setup_.journal && iterations_confirmed_ < setup_.journal->iterations.size())
-      say(fmt::format(
+      log_warn(fmt::format(
           "automode race: warning: {} records {} iterations but the replay "
           "ended after {}\n",
           setup_.journal_path, setup_.journal->iterations.size(), result.iterations.size()));
@@ -235,7 +243,7 @@ void RaceReporter::testing(const race::TestingResult& testing,
 
 void RaceReporter::postselection_step(const race::RaceStep& step, std::int64_t budget) const {
   if (setup_.scenario.quiet) return;
-  Console::err().progress(
+  progress(
       fmt::format("post-selection step {}: budget {}/{}, alive {}, best {} (mean {})", step.step,
                   step.experiments, budget, step.alive, step.best_id, human_number(step.best_mean)),
       step.experiments, budget);

@@ -11,7 +11,8 @@
 #include "race/error.hpp"
 #include "race/process_evaluator.hpp"
 #include "runner/builtin_evaluator.hpp"
-#include "runner/console.hpp"
+#include "runner/log.hpp"
+#include "runner/numbers.hpp"
 #include "runner/stop_signals.hpp"
 
 namespace automode::runner {
@@ -94,10 +95,8 @@ std::vector<race::Configuration> initial_configurations(const race::Scenario& sc
       race::read_configurations(scenario.configurations_file, space, forbidden);
   for (std::size_t k = 0; k < file.configurations.size(); ++k) {
     if (std::find(file.forbidden.begin(), file.forbidden.end(), k) != file.forbidden.end()) {
-      std::fputs(fmt::format("automode race: warning: {}:{}: forbidden configuration dropped\n",
-                             scenario.configurations_file, file.lines[k])
-                     .c_str(),
-                 stderr);
+      log_warn(fmt::format("automode race: warning: {}:{}: forbidden configuration dropped",
+                           scenario.configurations_file, file.lines[k]));
       continue;
     }
     initial.push_back(file.configurations[k]);
@@ -119,6 +118,13 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   if (o.check && (o.journal_given || o.resume_given || o.summary_given))
     throw race::RaceError(
         "race: --check runs no race: give it without --journal, --resume and --summary");
+  if (o.only_test_given && o.check)
+    throw race::RaceError("race: give --check or --only-test, not both");
+  if (o.only_test_given && (o.journal_given || o.resume_given || o.summary_given))
+    throw race::RaceError(
+        "race: --only-test runs no race: give it without --journal, --resume and --summary");
+  if (o.only_test_given && o.only_test.empty())
+    throw race::RaceError("race: --only-test: empty path");
   if (!o.journal.empty() && !o.resume.empty() && o.journal != o.resume)
     throw race::RaceError("race: --resume appends to its journal; do not give --journal too");
   check_output_paths(o);
@@ -127,6 +133,19 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   race::apply_overrides(s.scenario, o.overrides);
   s.scenario.validate();
   race::check_race_support(s.scenario);
+  // The level of stderr: --log-level, else irace's debugLevel (1: debug, 2 and above: trace)
+  // when it asks for more than the level already set (AUTOMODE_LOG_LEVEL, default info).
+  if (o.log_level)
+    set_log_level(*o.log_level);
+  else if (s.scenario.debug_level > 0) {
+    const auto wanted = s.scenario.debug_level == 1 ? spdlog::level::debug : spdlog::level::trace;
+    if (wanted < log_level()) set_log_level(wanted);
+  }
+  if (s.evaluator_name == "builtin" &&
+      (s.scenario.aclib || !s.scenario.target_runner_launcher.empty()))
+    log_warn(
+        "automode race: warning: targetRunnerLauncher and aclib change how the target-runner "
+        "is called; the builtin evaluator calls none (--evaluator process does)");
   s.options.mode = mode_of(o, s.scenario);
   s.options.lift_cap = o.no_cap;
   s.evaluator_name = evaluator_of(o, s.scenario);
@@ -137,16 +156,36 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   s.initial = initial_configurations(s.scenario, s.space, s.forbidden);
   s.instances = race::train_instances(s.scenario);
   s.test_instances = race::test_instances(s.scenario);
+  if (o.only_test_given) {
+    if (s.test_instances.empty())
+      throw race::RaceError(fmt::format(
+          "race: --only-test {}: the scenario has no test instances (set testInstancesDir or "
+          "testInstancesFile)",
+          o.only_test));
+    const race::ConfigurationsFile file =
+        race::read_configurations(o.only_test, s.space, s.forbidden);
+    s.only_test = file.configurations;
+    for (std::size_t k = 0; k < file.configurations.size(); ++k) {
+      if (std::find(file.forbidden.begin(), file.forbidden.end(), k) != file.forbidden.end()) {
+        log_warn(fmt::format("automode race: warning: {}:{}: forbidden configuration dropped",
+                             o.only_test, file.lines[k]));
+        continue;
+      }
+      s.only_test_ids.push_back(static_cast<int>(k) + 1);
+    }
+    if (s.only_test_ids.empty())
+      throw race::RaceError(
+          fmt::format("race: --only-test {}: no configuration to test", o.only_test));
+  }
 
   // Resuming: read the journal first (a seed drawn at random is taken from its header).
   if (!o.resume.empty()) {
     s.journal = race::read_journal(o.resume);
     if (!s.journal->checksums)
-      std::fputs(fmt::format("automode race: warning: {} has no checksums (written before "
-                             "automode checked its lines): resuming without checking them\n",
-                             o.resume)
-                     .c_str(),
-                 stderr);
+      log_warn(
+          fmt::format("automode race: warning: {} has no checksums (written before "
+                      "automode checked its lines): resuming without checking them",
+                      o.resume));
     if (!s.scenario.seed && s.journal->header && s.journal->header->seed)
       s.scenario.seed = s.journal->header->seed;
     race::check_journal_iterations(*s.journal, o.resume);
@@ -193,6 +232,37 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   return s;
 }
 
+namespace {
+
+// The debug level's line per experiment, as each result arrives: a streaming evaluator like
+// the one it wraps, so the journal behind it still records every experiment as it finishes.
+class LoggingEvaluator final : public race::StreamingEvaluator {
+ public:
+  explicit LoggingEvaluator(std::unique_ptr<race::Evaluator> inner) : inner_(std::move(inner)) {}
+  using race::StreamingEvaluator::evaluate;
+  std::vector<race::Result> evaluate(const std::vector<race::Experiment>& batch,
+                                     const Listener& on_result) override {
+    const auto report = [&](std::size_t k, const race::Result& r) {
+      log_debug(fmt::format("experiment: configuration {} on instance {} ({}, seed {}): cost {}{}",
+                            race::id_of(batch[k]), race::iid_of(batch[k]),
+                            race::escape_control_characters(batch[k].instance), batch[k].seed,
+                            format_number(r.cost),
+                            r.time ? fmt::format(", time {}", format_number(*r.time)) : ""));
+      if (on_result) on_result(k, r);
+    };
+    if (auto* streaming = dynamic_cast<race::StreamingEvaluator*>(inner_.get()))
+      return streaming->evaluate(batch, report);
+    std::vector<race::Result> results = inner_->evaluate(batch);
+    for (std::size_t k = 0; k < batch.size() && k < results.size(); ++k) report(k, results[k]);
+    return results;
+  }
+
+ private:
+  std::unique_ptr<race::Evaluator> inner_;
+};
+
+}  // namespace
+
 RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
   RaceEvaluators e;
   if (setup.evaluator_name == "builtin") {
@@ -203,13 +273,20 @@ RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
     race::ProcessEvaluatorOptions process_options =
         race::process_options(setup.scenario, setup.timeout);
     process_options.heartbeat_seconds = setup.heartbeat;
+    if (setup.scenario.aclib) process_options.aclib_space = &setup.space;
     process_options.log = [](const std::string& line) {
-      Console::err().print(fmt::format("automode race: {}\n", line));
+      log_warn(fmt::format("automode race: {}", line));
     };
+    if (log_enabled(spdlog::level::trace))
+      process_options.trace = [](const std::string& command) {
+        log_trace(fmt::format("target-runner: {}", command));
+      };
     auto process = std::make_unique<race::ProcessEvaluator>(std::move(process_options));
     process->set_stop_flag(&StopSignals::stop_flag());
     e.evaluator = std::move(process);
   }
+  if (log_enabled(spdlog::level::debug))
+    e.evaluator = std::make_unique<LoggingEvaluator>(std::move(e.evaluator));
   if (setup.writer) {
     static const std::vector<race::JournalExperiment> kNone;
     e.journaled = std::make_unique<race::JournalEvaluator>(

@@ -25,6 +25,10 @@ struct RaceSetup {
   std::vector<race::Configuration> initial;  // the configurations file, forbidden rows dropped
   std::vector<std::string> instances;
   std::vector<std::string> test_instances;  // testInstancesDir / testInstancesFile, or none
+  // --only-test: every row of its file (ID = row + 1) and the IDs to test (forbidden rows
+  // dropped, with a warning each).
+  std::vector<race::Configuration> only_test;
+  std::vector<int> only_test_ids;
   std::optional<race::Journal> journal;     // the journal --resume read
   std::string journal_path;                 // --resume's or --journal's path; "" for none
   std::unique_ptr<race::JournalWriter> writer;

@@ -12,6 +12,7 @@
 #include "grammar/codec.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/evaluate.hpp"
+#include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/trace.hpp"
 #include "runner/viewer.hpp"
@@ -116,9 +117,9 @@ int cmd_view(const std::vector<std::string>& all) {
                      : simulate_genome(genome_path, mission_path, model_path, seed).trace;
   }
   write_file_atomically(output, viewer_page(trace));
-  std::fprintf(stderr, "view: wrote %s (%d steps, %d robots, score %s)\n", output.c_str(),
-               trace["steps"].get<int>(), trace["robots"].get<int>(),
-               format_number(trace["score"].get<double>()).c_str());
+  log_info(fmt::format("view: wrote {} ({} steps, {} robots, score {})", output,
+                       trace["steps"].get<int>(), trace["robots"].get<int>(),
+                       format_number(trace["score"].get<double>())));
   return 0;
 }
 

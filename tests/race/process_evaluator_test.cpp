@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "race/error.hpp"
+#include "race/parameters.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace automode::race {
@@ -217,6 +218,148 @@ TEST(ProcessEvaluator, PassesBoundWhenBoundMaxIsPositive) {
   EXPECT_EQ(results[0].cost, 1.0);
   EXPECT_EQ(results[0].time, 2.0);
   EXPECT_EQ(read(dir / "args"), "1\n2\n3\ninst\na\n10\n--x\n1\n");
+}
+
+// targetRunnerLauncher: the launcher runs with targetRunnerLauncherArgs, {targetRunner} and
+// {targetRunnerArgs} replaced, split into words as irace's shell splits them.
+TEST(ProcessEvaluator, LauncherRunsTheRunnerAsItsArgument) {
+  const fs::path dir = temp_dir();
+  const std::string launcher =
+      script(dir / "launcher", "printf '%s\\n' \"$@\" > launched\nshift 2\nexec \"$@\"");
+  const std::string runner = script(dir / "runner", "printf '%s\\n' \"$@\" > args\necho $1");
+  // Not executable: with a launcher only the launcher must be (as irace).
+  std::ofstream(dir / "plain") << "print(1)\n";
+  auto options = options_for(runner, dir);
+  options.launcher = launcher;
+  options.launcher_args = "-m  module {targetRunner} {targetRunnerArgs}";
+  options.bound_max = 7;
+  ProcessEvaluator evaluator(options);
+  const auto results = evaluator.evaluate({experiment(4, 2, 99, "inst a", "--x 1")});
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].cost, 4.0);
+  EXPECT_EQ(read(dir / "launched"), "-m\nmodule\n" + runner + "\n4\n2\n99\ninst\na\n7\n--x\n1\n");
+  EXPECT_EQ(read(dir / "args"), "4\n2\n99\ninst\na\n7\n--x\n1\n");
+  EXPECT_EQ(evaluator.arguments(experiment(1, 2, 3, "i", ""))[0], launcher);
+  // Every placeholder is replaced, inside a word too (irace's gsub), then split into words.
+  options.launcher_args = "--exe={targetRunner} {targetRunnerArgs} -- {targetRunnerArgs}";
+  EXPECT_EQ(ProcessEvaluator(options).arguments(experiment(1, 2, 3, "i j", "--x 1")),
+            (std::vector<std::string>{launcher, "--exe=" + runner, "1", "2", "3", "i", "j", "7",
+                                      "--x", "1", "--", "1", "2", "3", "i", "j", "7", "--x", "1"}));
+
+  options.target_runner = (dir / "plain").string();
+  EXPECT_NO_THROW(ProcessEvaluator{options});
+  // Both placeholders are required; the launcher must be an executable file.
+  for (const auto& [args, missing] :
+       {std::pair<std::string, std::string>{"{targetRunnerArgs}", "{targetRunner}"},
+        {"{targetRunner} --", "{targetRunnerArgs}"}}) {
+    options.launcher_args = args;
+    try {
+      ProcessEvaluator bad(options);
+      ADD_FAILURE() << "accepted " << args;
+    } catch (const RaceError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "targetRunnerLauncherArgs '" + args + "' must contain '" + missing + "'");
+    }
+  }
+  options.launcher_args = "{targetRunner} {targetRunnerArgs}";
+  options.launcher = (dir / "plain").string();
+  try {
+    ProcessEvaluator bad(options);
+    ADD_FAILURE() << "accepted a launcher that is not executable";
+  } catch (const RaceError& e) {
+    EXPECT_NE(std::string(e.what()).find("targetRunnerLauncher '"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is not executable"), std::string::npos) << e.what();
+  }
+  expect_no_children();
+}
+
+// aclib = 1: GenericWrapper4AC's call (the parameters' switches after one dash each, inactive
+// ones left out, --cutoff with boundMax) and its "Result of this algorithm run" line.
+TEST(ProcessEvaluator, AclibCallAndOutput) {
+  const fs::path dir = temp_dir();
+  const std::string runner =
+      script(dir / "runner",
+             "printf '%s\\n' \"$@\" > args\necho 'some log'\n"
+             "echo 'Result of this algorithm run: {\"status\": \"SUCCESS\", \"cost\": 0.25, "
+             "\"runtime\": 0.001, \"misc\": \"\"}'");
+  const ParameterSpace space = parse_parameters(
+      "alpha \"alpha\" r (0, 5)\nants \"ants\" i (5, 100)\nmode \"mode\" c (as, acs)\n"
+      "q \"q\" r (0, 1) | mode == \"acs\"\n",
+      "aclib.txt", 15);
+  Configuration config = space.empty_configuration();
+  config[0] = Scalar{false, 1.5, ""};
+  config[1] = Scalar{false, 20, ""};
+  config[2] = Scalar{false, 0, "as"};
+  Experiment e = experiment(3, 1, 42, "/i/x.cnf", space.command_line(config));
+  e.configuration = &config;
+  auto options = options_for(runner, dir);
+  options.aclib = true;
+  options.aclib_space = &space;
+  options.bound_max = 60;
+  ProcessEvaluator evaluator(options);
+  const auto results = evaluator.evaluate({e});
+  EXPECT_EQ(results[0].cost, 0.25);
+  EXPECT_EQ(results[0].time, 0.01);  // raised to minMeasurableTime
+  EXPECT_EQ(read(dir / "args"),
+            "--cutoff\n60\n--instance\n/i/x.cnf\n--seed\n42\n--config\n-alpha\n1.5\n-ants\n20\n"
+            "-mode\nas\n");
+  expect_no_children();
+}
+
+TEST(AclibOutput, AsIraceReadsIt) {
+  const Result timeout = parse_aclib_output(
+      "x\nResult of this algorithm run:  {\"status\": \"TIMEOUT\", \"cost\": 1e3, "
+      "\"runtime\": 60}  \n");
+  EXPECT_EQ(timeout.cost, 1000.0);
+  EXPECT_EQ(timeout.time, 60.0);
+  // The text runs to the last '}' followed by a newline; keys may come in any order.
+  const Result spaced = parse_aclib_output(
+      "Result of this algorithm run: {\"runtime\": 2, \"misc\": {\"a\": 1}, \"cost\": -3, "
+      "\"status\": \"SUCCESS\"}\r\n");
+  EXPECT_EQ(spaced.cost, -3.0);
+  EXPECT_EQ(spaced.time, 2.0);
+  // The line may end the output; a marker without '{' is skipped for a later one.
+  const Result last = parse_aclib_output(
+      "Result of this algorithm run: none\nResult of this algorithm run: {\"status\": "
+      "\"SUCCESS\", \"cost\": 7, \"runtime\": 1}");
+  EXPECT_EQ(last.cost, 7.0);
+  const struct {
+    const char* output;
+    const char* message;
+  } bad[] = {
+      {"0.5\n",
+       "not valid AClib output (aclib = 1): no line 'Result of this algorithm run: {...}'"},
+      {"Result of this algorithm run: {\"status\": \"SUCCESS\", \"cost\": 1, \"runtime\": 1} x\n",
+       "not valid AClib output (aclib = 1): no line"},  // text after the '}'
+      {"Result of this algorithm run: {}\n", "not valid AClib output (aclib = 1): no line"},
+      {"Result of this algorithm run: {\"cost\": 1}\n",
+       "not valid AClib output (aclib = 1): no \"status\""},
+      {"Result of this algorithm run: {\"status\": \"CRASHED\"}\n",
+       "the target runner returned AClib status CRASHED"},
+      {"Result of this algorithm run: {\"status\": \"ABORT\"}\n",
+       "the target runner returned AClib status ABORT"},
+      {"Result of this algorithm run: {\"status\": \"SAT\", \"cost\": 1}\n",
+       "not valid AClib output status \"SAT\""},
+      {"Result of this algorithm run: {\"status\": \"SUCCESS\"}\n",
+       "not valid cost or runtime in AClib output"},
+      {"Result of this algorithm run: {\"status\": \"SUCCESS\", \"cost\": \"0.1\", \"runtime\": "
+       "1}\n",
+       "the AClib cost is not a number: \"0.1\""},
+      {"Result of this algorithm run: {\"status\": \"SUCCESS\", \"cost\": 1}\n",
+       "the AClib runtime is not a number: missing"},
+      {"Result of this algorithm run: {\"status\": \"SUCCESS\", \"cost\": 1, \"runtime\": Inf}\n",
+       "the AClib runtime is not finite: Inf"},
+      {"Result of this algorithm run: {\"status\": \"SUCCESS\", \"cost\": 1, \"runtime\": -1}\n",
+       "the AClib runtime is negative: -1"},
+  };
+  for (const auto& c : bad) {
+    try {
+      parse_aclib_output(c.output);
+      ADD_FAILURE() << "accepted " << c.output;
+    } catch (const RaceError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(c.message, 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(ProcessEvaluator, WarningOnStderrIsNotParsed) {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -309,6 +310,35 @@ TEST(EvostickCli, DesignOutputPathsAreCheckedBeforeTheFirstGeneration) {
   }
   EXPECT_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(dir);
+}
+
+// The debug level adds each generation's fitnesses (4 digits), those of the --log line; warn
+// hides the plan and the progress (docs/outputs.md, "Log levels").
+TEST(EvostickCli, DesignLogLevels) {
+  const std::string mission = short_mission(1.0);
+  const std::string out = temp_path("levels.txt"), log = temp_path("levels.jsonl");
+  const CliResult debug =
+      run_cli({"evostick", "design", "--mission", mission, "--budget", "1100", "--seed", "4",
+               "--out", out, "--parallel", "2", "--log", log, "--log-level", "debug"});
+  ASSERT_EQ(debug.status, 0) << debug.err;
+  const std::string first_line = read_all(log).substr(0, read_all(log).find('\n'));
+  const nlohmann::json generation = nlohmann::json::parse(first_line);
+  std::string expected = "generation 1: fitness of genomes 0-99:";
+  ASSERT_EQ(generation["fitness"].size(), 100u);
+  for (const auto& f : generation["fitness"])
+    expected += " " + runner::human_number(f.get<double>());
+  EXPECT_NE(debug.err.find(expected + "\n"), std::string::npos) << debug.err;
+  EXPECT_NE(debug.err.find("generation 1/1: best "), std::string::npos) << debug.err;
+
+  const CliResult warn =
+      run_cli({"evostick", "design", "--mission", mission, "--budget", "1100", "--seed", "4",
+               "--out", temp_path("levels-warn.txt"), "--parallel", "2", "--log-level", "warn"});
+  ASSERT_EQ(warn.status, 0) << warn.err;
+  EXPECT_EQ(warn.err, "");
+  EXPECT_EQ(read_all(temp_path("levels-warn.txt")), read_all(out));
+  expect_one_line_error(run_cli({"evostick", "design", "--mission", mission, "--budget", "1100",
+                                 "--seed", "4", "--out", out, "--log-level", "verbose"}),
+                        "--log-level: unknown log level \"verbose\"");
 }
 
 TEST(EvostickCli, DesignWritesTheWinnerAndIsTheSameOnAnyThreadCount) {

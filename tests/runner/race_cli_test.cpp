@@ -17,8 +17,10 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "tests/support/cli.hpp"
@@ -81,15 +83,12 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {{"--recovery-file", "x.Rdata"},
        "irace option recoveryFile (--recovery-file) is set: "
        "automode resumes from its journal instead"},
-      {{"--target-runner-launcher", "/bin/sh"}, "irace option targetRunnerLauncher"},
       {{"--target-evaluator", "./eval"}, "irace option targetEvaluator"},
       {{"--mpi", "1"}, "irace option mpi (--mpi) is 1, but this automode has no MPI"},
       {{"--batchmode", "slurm", "--target-evaluator", "./eval"},
        "irace option batchmode (--batchmode) is \"slurm\""},
-      {{"--debug-level", "2"}, "irace option debugLevel (--debug-level) is 2"},
       {{"--capping", "1", "--elitist", "1", "--bound-max", "10"},
        "irace option capping (--capping) is 1"},
-      {{"--aclib", "1"}, "irace option aclib (--aclib) is 1"},
   };
   for (const auto& [args, error] : refused) {
     std::vector<std::string> all = {"race", "--scenario", kScenario};
@@ -104,6 +103,9 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {"--load-balancing", "0"},
       {"--bound-type", "instance"},
       {"--debug-level", "0"},
+      {"--debug-level", "2"},
+      {"--target-runner-launcher", "/bin/sh"},
+      {"--aclib", "1"},
       {"--quiet", "1"},
       {"--bound-max", "10"},
       {"--budget-estimation", "0.5"},
@@ -161,7 +163,7 @@ TEST(RaceCli, Help) {
 }
 
 // The command line (runner/race_options.cpp, docs/race.md "The command line"): irace's -v is
-// the version, unknown and stray arguments and irace's command-only flags are refused by name.
+// the version; unknown and stray arguments are refused by name.
 TEST(RaceCli, CommandLineAsIraceUsersTypeIt) {
   for (const char* v : {"-v", "--version"}) {
     const CliResult r = run_cli({"race", v});
@@ -178,12 +180,7 @@ TEST(RaceCli, CommandLineAsIraceUsersTypeIt) {
       {{"stray"}, "automode: race: unexpected argument \"stray\""},
       {{"--seed"}, "automode: race: --seed: 1 required VALUE missing"},
       {{"--scenario"}, "automode: race: --scenario: 1 required FILE missing"},
-      {{"--init"},
-       "automode: race: --init: irace's copy of its scenario templates is not "
-       "offered"},
-      {{"--only-test", "c.txt"},
-       "automode: race: --only-test: testing given configurations "
-       "is not offered"},
+      {{"--init"}, "automode: race: --init takes no other option"},
       {{"--timeout", "1e3x"}, "automode: race: --timeout: \"1e3x\" is not a number"},
   };
   for (const auto& [args, error] : refused) {
@@ -1227,6 +1224,334 @@ TEST(RaceCli, PostselectionRacesTheIterationElites) {
   EXPECT_EQ(lines_of(one.err).back(),
             "automode: postselection: the number of configurations should be > 1, but the "
             "iterations had 1 elite in all (as irace 3.5, which stops with this error)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Log levels (docs/outputs.md, "Log levels").
+
+// The number N of "# Experiments used: N of B".
+long experiments_used(const std::string& err) {
+  const std::string key = "# Experiments used: ";
+  const std::size_t at = err.find(key);
+  return at == std::string::npos ? -1 : std::strtol(err.c_str() + at + key.size(), nullptr, 10);
+}
+
+std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
+  std::vector<std::string> found;
+  for (const std::string& line : lines_of(text))
+    if (line.rfind(prefix, 0) == 0) found.push_back(line);
+  return found;
+}
+
+// debug: one line per experiment run, each cost the one the journal records; the result on
+// stdout is the same at every level.
+TEST(RaceCli, DebugLevelPrintsOneLinePerExperiment) {
+  const std::string journal = test_dir().file("debug.jsonl");
+  const std::vector<std::string> base = {
+      "race", "--scenario", kScenario, "--max-experiments", "60", "--seed", "5", "--parallel", "2"};
+  std::vector<std::string> args = base;
+  args.insert(args.end(), {"--log-level", "debug", "--journal", journal});
+  const CliResult debug = run_cli(args);
+  ASSERT_EQ(debug.status, 0) << debug.err;
+  const std::vector<std::string> lines = lines_starting(debug.err, "experiment: configuration ");
+  EXPECT_EQ(static_cast<long>(lines.size()), experiments_used(debug.err)) << debug.err;
+  const std::vector<JournalRow> rows = journal_experiments(read_all(journal));
+  ASSERT_EQ(rows.size(), lines.size());
+  // Each line as (configuration, instance, seed, cost), against the journal's rows.
+  std::multiset<std::tuple<long, long, long, double>> expected, printed;
+  for (const JournalRow& row : rows) expected.emplace(row.id, row.instance, row.seed, row.cost);
+  for (const std::string& line : lines) {
+    long id = 0, instance = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "experiment: configuration %ld on instance %ld (", &id,
+                          &instance),
+              2)
+        << line;
+    const std::size_t seed_at = line.rfind(", seed "), cost_at = line.rfind("): cost ");
+    ASSERT_TRUE(seed_at != std::string::npos && cost_at != std::string::npos) << line;
+    printed.emplace(id, instance, std::strtol(line.c_str() + seed_at + 7, nullptr, 10),
+                    std::strtod(line.c_str() + cost_at + 8, nullptr));
+  }
+  EXPECT_EQ(printed, expected);
+  EXPECT_NE(debug.err.find("# plan:"), std::string::npos);
+
+  // warn: nothing on stderr for a race without warnings; the same result.
+  args = base;
+  args.insert(args.end(), {"--log-level", "warn"});
+  const CliResult warn = run_cli(args);
+  ASSERT_EQ(warn.status, 0) << warn.err;
+  EXPECT_EQ(warn.err, "");
+  EXPECT_EQ(warn.out, debug.out);
+  // info, the default: no experiment lines.
+  const CliResult info = run_cli(base);
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_TRUE(lines_starting(info.err, "experiment: ").empty()) << info.err;
+  EXPECT_EQ(info.out, debug.out);
+}
+
+// trace adds each target-runner command line; irace's debugLevel picks the level unless
+// --log-level is given; AUTOMODE_LOG_LEVEL sets it for every command.
+TEST(RaceCli, TraceLevelPrintsTheTargetRunnerCommands) {
+  const CliResult trace = run_cli(synthetic_race(200, 2, 2, {"--log-level", "trace"}));
+  ASSERT_EQ(trace.status, 0) << trace.err;
+  const long used = experiments_used(trace.err);
+  ASSERT_GT(used, 0) << trace.err;
+  const std::vector<std::string> commands = lines_starting(trace.err, "target-runner: ");
+  ASSERT_EQ(static_cast<long>(commands.size()), used);
+  for (const std::string& c : commands)
+    EXPECT_EQ(c.rfind("target-runner: " + kSynthetic + "/target-runner ", 0), 0u) << c;
+  EXPECT_EQ(static_cast<long>(lines_starting(trace.err, "experiment: ").size()), used);
+
+  const CliResult level1 = run_cli(synthetic_race(200, 2, 2, {"--debug-level", "1"}));
+  ASSERT_EQ(level1.status, 0) << level1.err;
+  EXPECT_EQ(static_cast<long>(lines_starting(level1.err, "experiment: ").size()), used);
+  EXPECT_TRUE(lines_starting(level1.err, "target-runner: ").empty());
+  const CliResult level2 = run_cli(synthetic_race(200, 2, 2, {"--debug-level", "2"}));
+  ASSERT_EQ(level2.status, 0) << level2.err;
+  EXPECT_EQ(static_cast<long>(lines_starting(level2.err, "target-runner: ").size()), used);
+  const CliResult given =
+      run_cli(synthetic_race(200, 2, 2, {"--debug-level", "2", "--log-level", "info"}));
+  ASSERT_EQ(given.status, 0) << given.err;
+  EXPECT_TRUE(lines_starting(given.err, "experiment: ").empty()) << given.err;
+  EXPECT_EQ(given.out, trace.out);
+
+  RunOptions env;
+  env.env = {{"AUTOMODE_LOG_LEVEL", "debug"}};
+  const CliResult from_env = run_program(AUTOMODE_BINARY, synthetic_race(200, 2, 2), env);
+  ASSERT_EQ(from_env.status, 0) << from_env.err;
+  EXPECT_EQ(static_cast<long>(lines_starting(from_env.err, "experiment: ").size()), used);
+  env.env = {{"AUTOMODE_LOG_LEVEL", "error"}};
+  const CliResult quiet = run_program(AUTOMODE_BINARY, synthetic_race(200, 2, 2), env);
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(quiet.out, trace.out);
+}
+
+TEST(RaceCli, BadLogLevelsAreOneLineErrors) {
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", kScenario, "--log-level", "loud"}),
+      "automode: race: --log-level: unknown log level \"loud\" (error, warn, info, debug or "
+      "trace)"));
+  EXPECT_TRUE(is_one_line_error(run_cli({"race", "--scenario", kScenario, "--log-level", ""}),
+                                "automode: race: --log-level: empty level"));
+  EXPECT_TRUE(
+      is_one_line_error(run_cli({"race", "--scenario", kScenario, "--log-level"}), "--log-level"));
+  RunOptions env;
+  env.env = {{"AUTOMODE_LOG_LEVEL", "Info"}};
+  EXPECT_TRUE(is_one_line_error(
+      run_program(AUTOMODE_BINARY, {"grammar"}, env),
+      "automode: AUTOMODE_LOG_LEVEL: unknown log level \"Info\" (error, warn, info, debug or "
+      "trace)"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// targetRunnerLauncher and aclib (docs/target-runners.md).
+
+// The part of the output before the command lines: the final table of the elites' values.
+std::string final_table(const std::string& out) {
+  return out.substr(0, out.find("# Best configurations as commandlines"));
+}
+
+TEST(RaceCli, LauncherRunsTheTargetRunnerWithTheSameResult) {
+  const CliResult plain = run_cli(synthetic_race(200, 6, 2));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const std::string launcher = temp_path("launcher");
+  {
+    std::ofstream(launcher) << "#!/bin/bash\necho \"$@\" >> \"" << launcher
+                            << ".calls\"\nshift\nexec \"$@\"\n";
+  }
+  std::filesystem::permissions(launcher, std::filesystem::perms::owner_all);
+  const CliResult launched = run_cli(
+      synthetic_race(200, 6, 2,
+                     {"--target-runner-launcher", launcher, "--target-runner-args",
+                      "--through {targetRunner} {targetRunnerArgs}", "--log-level", "trace"}));
+  ASSERT_EQ(launched.status, 0) << launched.err;
+  EXPECT_EQ(launched.out, plain.out);
+  const std::vector<std::string> calls = lines_of(read_all(launcher + ".calls"));
+  EXPECT_EQ(static_cast<long>(calls.size()), experiments_used(launched.err));
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls[0].rfind("--through " + kSynthetic + "/target-runner ", 0), 0u) << calls[0];
+  EXPECT_EQ(lines_starting(launched.err, "target-runner: " + launcher + " --through ").size(),
+            calls.size());
+  // Both placeholders are required, as irace requires them.
+  EXPECT_TRUE(is_one_line_error(
+      run_cli(synthetic_race(
+          200, 6, 2,
+          {"--target-runner-launcher", launcher, "--target-runner-args", "{targetRunner}"})),
+      "targetRunnerLauncherArgs '{targetRunner}' must contain '{targetRunnerArgs}'"));
+}
+
+TEST(RaceCli, AclibRaceIsTheSyntheticRaceWith15Digits) {
+  const std::vector<std::string> limits = {"--max-experiments", "200", "--seed", "8",
+                                           "--parallel",        "2"};
+  std::vector<std::string> args = synthetic_race(200, 8, 2, {"--digits", "15"});
+  const CliResult plain = run_cli(args);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  args = {"race", "--scenario",
+          std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/aclib/scenario.txt"};
+  args.insert(args.end(), limits.begin(), limits.end());
+  const std::string journal = test_dir().file("aclib.jsonl");
+  args.insert(args.end(), {"--journal", journal});
+  const CliResult aclib = run_cli(args);
+  ASSERT_EQ(aclib.status, 0) << aclib.err;
+  EXPECT_EQ(final_table(aclib.out), final_table(plain.out));
+  // The runner's "runtime" reaches the journal as the time.
+  const std::string text = read_all(journal);
+  EXPECT_NE(text.find("\"time\":0.5"), std::string::npos) << text.substr(0, 400);
+}
+
+// irace's --only-test: the file's configurations (IDs 1, 2, ... in file order, forbidden ones
+// dropped with a warning) once on every test instance, irace's report on stdout, no race.
+TEST(RaceCli, OnlyTestRunsTheFilesConfigurationsOnTheTestInstances) {
+  const std::string calls = temp_path("only-test-calls.txt");
+  const std::string runner = temp_path("only-test-runner.sh");
+  std::ofstream(runner) << "#!/bin/sh\necho \"$@\" >> " << calls << "\nexec " << kSynthetic
+                        << "/target-runner \"$@\"\n";
+  std::filesystem::permissions(runner, std::filesystem::perms::owner_all);
+  const std::string tests = temp_path("only-test-instances.txt");
+  std::ofstream(tests) << "t1\nt2\n";
+  const std::string forbidden = temp_path("only-test-forbidden.txt");
+  std::ofstream(forbidden) << "x > 4\n";
+  const std::string scenario = synthetic_scenario_file(
+      "only-test", runner,
+      "testInstancesFile = \"" + tests + "\"\nforbiddenFile = \"" + forbidden + "\"\n");
+  const std::string file = temp_path("only-test-configurations.txt");
+  std::ofstream(file) << "x y algo z\n1 -2 c 0.1\n4.5 0 a NA\n-1 1 b NA\n";
+  const CliResult r = run_cli({"race", "--scenario", scenario, "--seed", "5", "--only-test", file});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "automode race: warning: " + file + ":3: forbidden configuration dropped\n");
+  const std::vector<std::string> out = lines_of(r.out);
+  ASSERT_EQ(out.size(), 1u + 3u + 1u + 3u + 1u) << r.out;
+  EXPECT_EQ(out[0], "# Testing configurations (in the order given as input): ");
+  EXPECT_EQ(words(out[1]), (std::vector<std::string>{"x", "y", "algo", "z"}));
+  EXPECT_EQ(words(out[2]), (std::vector<std::string>{"1", "1", "-2", "c", "0.1"}));
+  EXPECT_EQ(words(out[3]), (std::vector<std::string>{"3", "-1", "1", "b", "NA"}));
+  EXPECT_EQ(out[4],
+            "# Testing results (column number is configuration ID in no particular order):");
+  EXPECT_EQ(words(out[5]), (std::vector<std::string>{"1", "3"}));
+  EXPECT_EQ(out.back(), "# Finished testing");
+
+  // Every call once: IDs 1 and 3 on "1t" and "2t", one seed per instance; the matrix holds the
+  // costs the target-runner prints for them.
+  const std::vector<std::string> made = lines_of(read_all(calls));
+  ASSERT_EQ(made.size(), 4u);
+  std::map<std::string, std::string> seed_of;  // "1t" -> seed
+  std::map<std::pair<std::string, std::string>, double> cost;
+  for (const std::string& call : made) {
+    const std::vector<std::string> w = words(call);
+    ASSERT_GE(w.size(), 4u);
+    EXPECT_TRUE(seed_of.emplace(w[1], w[2]).second || seed_of[w[1]] == w[2]) << call;
+    const CliResult c = run_program(kSynthetic + "/target-runner", w);
+    ASSERT_EQ(c.status, 0) << c.err;
+    cost[{w[1], w[0]}] = std::stod(c.out);
+  }
+  EXPECT_EQ(seed_of.size(), 2u);
+  EXPECT_NE(seed_of["1t"], seed_of["2t"]);
+  for (int i = 0; i < 2; ++i) {
+    const std::vector<std::string> row = words(out[6 + static_cast<std::size_t>(i)]);
+    const std::string iid = std::to_string(i + 1) + "t";
+    ASSERT_EQ(row.size(), 3u) << out[6 + static_cast<std::size_t>(i)];
+    EXPECT_EQ(row[0], iid);
+    for (int j = 0; j < 2; ++j) {
+      const double expected = cost.at({iid, j == 0 ? "1" : "3"});
+      EXPECT_NEAR(std::stod(row[1 + static_cast<std::size_t>(j)]), expected,
+                  1e-6 * std::abs(expected))
+          << out[6 + static_cast<std::size_t>(i)];
+    }
+  }
+  // Same seed, same test: the instances' seeds come from the race seed.
+  std::remove(calls.c_str());
+  const CliResult again =
+      run_cli({"race", "--scenario", scenario, "--seed", "5", "--only-test", file});
+  EXPECT_EQ(again.out, r.out);
+
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", synthetic_scenario_file("only-test-none", runner, ""),
+               "--only-test", file}),
+      "race: --only-test " + file + ": the scenario has no test instances"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--only-test", file, "--journal",
+               temp_path("only-test.jsonl")}),
+      "race: --only-test runs no race: give it without --journal, --resume and --summary"));
+  EXPECT_TRUE(
+      is_one_line_error(run_cli({"race", "--scenario", scenario, "--only-test", file, "--check"}),
+                        "race: give --check or --only-test, not both"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--only-test", temp_path("absent.txt")}),
+      "absent.txt"));
+  const std::string all_forbidden = temp_path("only-test-forbidden-rows.txt");
+  std::ofstream(all_forbidden) << "x y algo z\n4.5 0 a NA\n";
+  const CliResult none = run_cli({"race", "--scenario", scenario, "--only-test", all_forbidden});
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.err.find("race: --only-test " + all_forbidden + ": no configuration to test"),
+            std::string::npos)
+      << none.err;
+}
+
+// irace's --init: a scenario ready to run in the current folder, existing files kept; the
+// race it sets up runs with automode (builtin and process evaluators) from that folder alone.
+TEST(RaceCli, InitWritesAScenarioThatRunsHere) {
+  const std::string dir = test_dir().file("init");
+  std::filesystem::create_directories(dir);
+  RunOptions here;
+  here.cwd = dir;
+  const CliResult init = run_program(AUTOMODE_BINARY, {"race", "--init"}, here);
+  ASSERT_EQ(init.status, 0) << init.err;
+  EXPECT_EQ(init.out, "");
+  EXPECT_EQ(lines_of(init.err)[0],
+            "race --init: wrote scenario.txt, parameters.txt, instances.txt, aggregation.toml, "
+            "target-runner in .");
+  for (const char* name :
+       {"scenario.txt", "parameters.txt", "instances.txt", "aggregation.toml", "target-runner"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/" + name)) << name;
+  EXPECT_EQ(::access((dir + "/target-runner").c_str(), X_OK), 0);
+  EXPECT_EQ(read_all(dir + "/parameters.txt"), run_cli({"grammar"}).out);
+  EXPECT_EQ(
+      read_all(dir + "/aggregation.toml"),
+      read_all(std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml"));
+
+  // The race reads ./scenario.txt; the process evaluator calls ./target-runner, which runs
+  // this binary: both give the same elites.
+  const CliResult builtin = run_program(
+      AUTOMODE_BINARY, {"race", "--max-experiments", "60", "--seed", "2", "--parallel", "2"}, here);
+  ASSERT_EQ(builtin.status, 0) << builtin.err;
+  const CliResult process = run_program(AUTOMODE_BINARY,
+                                        {"race", "--max-experiments", "60", "--seed", "2",
+                                         "--parallel", "2", "--evaluator", "process"},
+                                        here);
+  ASSERT_EQ(process.status, 0) << process.err;
+  EXPECT_EQ(process.out, builtin.out);
+  EXPECT_GT(best_pfsm(builtin.out).size(), 1u) << builtin.out;
+
+  // A second --init keeps what is there, edits included.
+  std::ofstream(dir + "/instances.txt") << "aggregation.toml\naggregation.toml\n";
+  std::filesystem::remove(dir + "/parameters.txt");
+  const CliResult again = run_program(AUTOMODE_BINARY, {"race", "-i"}, here);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(lines_of(again.err)[0],
+            "race --init: wrote parameters.txt in .; kept scenario.txt, instances.txt, "
+            "aggregation.toml, target-runner (already there)");
+  EXPECT_EQ(read_all(dir + "/instances.txt"), "aggregation.toml\naggregation.toml\n");
+}
+
+// The debug level's line per experiment does not hold results back: the journal still gets
+// each experiment as it finishes, so an interrupted step loses none that finished.
+TEST(RaceCli, DebugLevelStillJournalsEachExperimentAsItFinishes) {
+  const long after = 30;
+  const std::string journal = temp_path("debug-interrupted.jsonl");
+  std::remove(journal.c_str());
+  Interruption stopped;
+  ASSERT_NO_FATAL_FAILURE(interrupt_blocked_race(
+      small_race(240, 5, 2, {"--journal", journal, "--log-level", "debug"}), journal,
+      kAggregationRunner, after, {{"AUTOMODE_BIN", AUTOMODE_BINARY}}, &stopped));
+  ASSERT_TRUE(WIFEXITED(stopped.wstatus)) << stopped.err;
+  EXPECT_EQ(WEXITSTATUS(stopped.wstatus), 130) << stopped.err;
+  EXPECT_EQ(journaled_experiments(stopped.journal), after);
+  EXPECT_EQ(static_cast<long>(lines_starting(stopped.err, "experiment: configuration ").size()),
+            after)
+      << stopped.err;
+  EXPECT_NE(stopped.err.find("; 30 finished experiments are in " + journal), std::string::npos)
+      << stopped.err;
+  std::remove(journal.c_str());
 }
 
 }  // namespace

@@ -85,6 +85,8 @@ inline CliResult run_program(const std::string& program, const std::vector<std::
       _exit(127);
     }
     if (!options.cwd.empty() && chdir(options.cwd.c_str()) != 0) _exit(127);
+    // The developer's log level would change what the tests read on stderr.
+    unsetenv("AUTOMODE_LOG_LEVEL");
     for (const auto& [name, value] : options.env) setenv(name.c_str(), value.c_str(), 1);
     std::vector<char*> argv;
     std::string bin = program;
@@ -126,7 +128,7 @@ inline pid_t start_cli(const std::vector<std::string>& args, const std::string& 
     const std::string entry = *e;
     bool replaced = false;
     for (const auto& [name, value] : env) replaced = replaced || entry.rfind(name + "=", 0) == 0;
-    if (!replaced) entries.push_back(entry);
+    if (!replaced && entry.rfind("AUTOMODE_LOG_LEVEL=", 0) != 0) entries.push_back(entry);
   }
   std::vector<char*> envp;
   for (auto& e : entries) envp.push_back(e.data());
