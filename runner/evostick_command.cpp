@@ -142,7 +142,7 @@ int cmd_design(const Args& args) {
   app.add_option("--out", out_path, "genome file to write")->required();
   app.add_option("--parallel", parallel_text, "threads (default: all hardware threads)");
   app.add_option("--log", log_path, "write one JSON line per generation to this file");
-  app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_flag("--quiet", quiet, "the log level warn: no plan or progress on stderr");
   app.add_option("--log-level", log_level,
                  "what stderr shows: error, warn, info (the default: the plan and progress), "
                  "debug (each generation's fitnesses too) or trace; above AUTOMODE_LOG_LEVEL")
@@ -151,7 +151,11 @@ int cmd_design(const Args& args) {
       "Example: automode evostick design --mission irace_scenarios/missions/"
       "aggregation.toml --budget 10000 --seed 1 --out genome.txt\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
-  if (app.count("--log-level") > 0) set_log_level(parse_log_level(log_level, "--log-level"));
+  // --quiet lowers the level to warn; --log-level, when given, decides.
+  if (app.count("--log-level") > 0)
+    set_log_level(parse_log_level(log_level, "--log-level"));
+  else if (quiet)
+    set_log_level(spdlog::level::warn);
   const std::uint32_t seed = parse_seed(seed_text, "--seed");
   const std::int64_t budget = parse_budget(budget_text);
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -134,12 +134,15 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   s.scenario.validate();
   race::check_race_support(s.scenario);
   // The level of stderr: --log-level, else irace's debugLevel (1: debug, 2 and above: trace)
-  // when it asks for more than the level already set (AUTOMODE_LOG_LEVEL, default info).
+  // when it asks for more than the level already set (AUTOMODE_LOG_LEVEL, default info), else
+  // warn with irace's quiet.
   if (o.log_level)
     set_log_level(*o.log_level);
   else if (s.scenario.debug_level > 0) {
     const auto wanted = s.scenario.debug_level == 1 ? spdlog::level::debug : spdlog::level::trace;
     if (wanted < log_level()) set_log_level(wanted);
+  } else if (s.scenario.quiet) {
+    set_log_level(spdlog::level::warn);  // irace's quiet: warnings and errors only
   }
   if (s.evaluator_name == "builtin" &&
       (s.scenario.aclib || !s.scenario.target_runner_launcher.empty()))

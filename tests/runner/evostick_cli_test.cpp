@@ -336,6 +336,12 @@ TEST(EvostickCli, DesignLogLevels) {
   ASSERT_EQ(warn.status, 0) << warn.err;
   EXPECT_EQ(warn.err, "");
   EXPECT_EQ(read_all(temp_path("levels-warn.txt")), read_all(out));
+  // --quiet lowers the level to warn; --log-level raises it again, without plan or progress.
+  const CliResult quiet =
+      run_cli({"evostick", "design", "--mission", mission, "--budget", "1100", "--seed", "4",
+               "--out", temp_path("levels-quiet.txt"), "--quiet", "--log-level", "debug"});
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, expected + "\n");
   expect_one_line_error(run_cli({"evostick", "design", "--mission", mission, "--budget", "1100",
                                  "--seed", "4", "--out", out, "--log-level", "verbose"}),
                         "--log-level: unknown log level \"verbose\"");

@@ -1281,6 +1281,13 @@ TEST(RaceCli, DebugLevelPrintsOneLinePerExperiment) {
   ASSERT_EQ(warn.status, 0) << warn.err;
   EXPECT_EQ(warn.err, "");
   EXPECT_EQ(warn.out, debug.out);
+  // quiet lowers the level to warn; --log-level raises it again, without the plan.
+  args = base;
+  args.insert(args.end(), {"--quiet", "1", "--log-level", "debug"});
+  const CliResult quiet_debug = run_cli(args);
+  ASSERT_EQ(quiet_debug.status, 0) << quiet_debug.err;
+  EXPECT_EQ(lines_starting(quiet_debug.err, "experiment: configuration ").size(), lines.size());
+  EXPECT_EQ(quiet_debug.err.find("# plan:"), std::string::npos) << quiet_debug.err;
   // info, the default: no experiment lines.
   const CliResult info = run_cli(base);
   ASSERT_EQ(info.status, 0) << info.err;
