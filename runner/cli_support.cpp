@@ -35,6 +35,20 @@ std::pair<std::vector<std::string>, std::vector<std::string>> split_fsm(
   return {std::vector<std::string>(args.begin(), it), std::vector<std::string>(it + 1, args.end())};
 }
 
+SeedRuns parse_seed_runs(const std::string& seed_text, const std::string& runs_text) {
+  SeedRuns r;
+  r.seed = parse_seed(seed_text, "--seed");
+  r.runs = parse_count(runs_text, "--runs", 1000000);
+  if (static_cast<std::uint64_t>(r.seed) + static_cast<std::uint64_t>(r.runs) - 1 > 4294967295ULL)
+    throw Error("--runs: seeds beyond 4294967295");
+  return r;
+}
+
+void print_score(double score, bool quiet) {
+  std::fputs(fmt::format("{}{}\n", quiet ? "" : "Score ", format_number(score)).c_str(), stdout);
+  std::fflush(stdout);
+}
+
 double mean_of(const std::vector<double>& scores) {
   return std::accumulate(scores.begin(), scores.end(), 0.0) / static_cast<double>(scores.size());
 }

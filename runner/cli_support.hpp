@@ -3,6 +3,7 @@
 // target-runner's BOUND test and atomic file writes (the signals that stop long jobs:
 // runner/stop_signals.hpp).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,17 @@ std::pair<std::vector<std::string>, std::vector<std::string>> split_fsm(
 // The summary line `automode run --runs K` prints on stderr:
 // "n K mean M sd S min A median B max C\n" (numbers for people: human_number).
 std::string summary_line(std::vector<double> scores);
+
+// `run` and `evostick run`: --seed S and --runs K (seeds S..S+K-1, all below 2^32). Throws
+// Error naming the flag.
+struct SeedRuns {
+  std::uint32_t seed = 0;
+  int runs = 1;
+};
+SeedRuns parse_seed_runs(const std::string& seed_text, const std::string& runs_text);
+
+// One score on stdout: "Score <value>", or the bare number with --quiet; flushed.
+void print_score(double score, bool quiet);
 
 // Mean of `scores` (the benchmark's figure).
 double mean_of(const std::vector<double>& scores);

@@ -294,16 +294,13 @@ int cmd_run(const Args& args) {
       "Example: automode evostick run --mission irace_scenarios/missions/aggregation.toml "
       "--genome genome.txt --seed 2147483648 --runs 30\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
-  const std::uint32_t seed = parse_seed(seed_text, "--seed");
-  const int runs = parse_count(runs_text, "--runs", 1000000);
-  if (static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(runs) - 1 > 4294967295ULL)
-    throw Error("--runs: seeds beyond 4294967295");
+  const auto [seed, runs] = parse_seed_runs(seed_text, runs_text);
   if (app.count("--trace") > 0) {
     if (!is_json_path(trace_path)) throw Error("evostick run: --trace: expected a FILE.json");
     if (runs != 1) throw Error("--trace: needs a single run (--runs 1)");
     const double score =
         write_genome_trace(genome_path, mission_path, model_path, seed, trace_path);
-    std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
+    print_score(score, quiet);
     return 0;
   }
   const evostick::Genome genome = evostick::read_genome(genome_path);
@@ -315,8 +312,7 @@ int cmd_run(const Args& args) {
     const double score =
         sim::run(mission, model, factory, seed + static_cast<std::uint32_t>(k)).score;
     scores.push_back(score);
-    std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
-    std::fflush(stdout);
+    print_score(score, quiet);
   }
   if (runs > 1) log_info(summary_line(scores));
   return 0;

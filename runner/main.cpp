@@ -128,10 +128,7 @@ int cmd_run(const Args& all) {
   if (std::find(all.begin(), all.end(), "--fsm-config") == all.end())
     throw Error("run: missing --fsm-config followed by the PFSM");
   if (tokens.empty()) throw Error("run: no PFSM after --fsm-config");
-  const std::uint32_t seed = parse_seed(seed_text, "--seed");
-  const int runs = parse_count(runs_text, "--runs", 1000000);
-  if (static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(runs) - 1 > 4294967295ULL)
-    throw Error("--runs: seeds beyond 4294967295");
+  const auto [seed, runs] = parse_seed_runs(seed_text, runs_text);
   if (!trace_path.empty() && runs != 1) throw Error("--trace: needs a single run (--runs 1)");
   if (!probes_path.empty() && runs != 1) throw Error("--probes: needs a single run (--runs 1)");
   if (!probes_path.empty() && !trace_path.empty())
@@ -139,7 +136,7 @@ int cmd_run(const Args& all) {
 
   if (is_json_path(trace_path)) {
     const double score = write_pfsm_trace(tokens, mission_path, model_path, seed, trace_path);
-    std::fputs(((quiet ? "" : "Score ") + format_number(score) + "\n").c_str(), stdout);
+    print_score(score, quiet);
     return 0;
   }
   const fsm::Spec spec = grammar::parse(tokens);
@@ -148,7 +145,7 @@ int cmd_run(const Args& all) {
   if (!probes_path.empty()) {
     const ProbedRun r = probe_run(spec, mission, model, seed);
     write_file_atomically(probes_path, r.csv);
-    std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
+    print_score(r.score, quiet);
     return 0;
   }
   std::vector<double> scores;
@@ -160,8 +157,7 @@ int cmd_run(const Args& all) {
         evaluate(spec, mission, model, seed + static_cast<std::uint32_t>(k), options);
     if (options.trace) write_file_atomically(trace_path, trace_csv(r.trace));
     scores.push_back(r.score);
-    std::fputs(((quiet ? "" : "Score ") + format_number(r.score) + "\n").c_str(), stdout);
-    std::fflush(stdout);
+    print_score(r.score, quiet);
   }
   if (runs > 1) log_info(summary_line(scores));
   return 0;

@@ -20,9 +20,7 @@ using testing::run_cli;
 using testing::words;
 
 const std::string kExplore = "--nstates 1 --s0 0 --rwm0 50";
-const std::string kPa1 =
-    "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
-    "--c1x0 5 --p1x0 0.25";
+const std::string kPa1 = testing::kPa1;
 
 std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());

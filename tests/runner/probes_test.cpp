@@ -19,9 +19,7 @@
 namespace automode::runner {
 namespace {
 
-constexpr const char* kPa1 =
-    "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
-    "--c1x0 5 --p1x0 0.25";
+using testing::kPa1;
 
 using Row = std::vector<std::string>;
 

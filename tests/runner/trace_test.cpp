@@ -22,6 +22,7 @@
 #include "sim/rng.hpp"
 #include "sim/world.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/scenes.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace automode::runner {
@@ -32,15 +33,6 @@ using testing::is_one_line_error;
 using testing::read_all;
 using testing::run_cli;
 using testing::TempDir;
-
-const std::string kMissions = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/";
-// PA1 and PF1 of `automode bench`: a PFSM that aggregates, one that forages.
-const char* kAggregationPfsm =
-    "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
-    "--c1x0 5 --p1x0 0.25";
-const char* kForagingPfsm =
-    "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
-    "--c1x0 2 --p1x0 1";
 
 double wrapped(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -55,7 +47,8 @@ class TraceOfAPfsm : public ::testing::TestWithParam<Case> {};
 TEST_P(TraceOfAPfsm, IsTheRunAndMatchesTheCsvTraceWithinTheQuantum) {
   const Case c = GetParam();
   const fsm::Spec spec = grammar::parse(std::string_view(c.pfsm));
-  const sim::Mission mission = sim::load_mission(kMissions + c.mission);
+  const sim::Mission mission =
+      sim::load_mission(testing::source_path("irace_scenarios/missions/" + std::string(c.mission)));
   const sim::Model model = sim::reference_model();
   sim::RunOptions options;
   options.trace = true;
@@ -83,8 +76,8 @@ TEST_P(TraceOfAPfsm, IsTheRunAndMatchesTheCsvTraceWithinTheQuantum) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Missions, TraceOfAPfsm,
-                         ::testing::Values(Case{"aggregation.toml", kAggregationPfsm, 7},
-                                           Case{"foraging.toml", kForagingPfsm, 11}),
+                         ::testing::Values(Case{"aggregation.toml", testing::kPa1, 7},
+                                           Case{"foraging.toml", testing::kPf1, 11}),
                          [](const auto& info) {
                            return std::string(info.param.mission).substr(0, 4) == "aggr"
                                       ? std::string("Aggregation")
@@ -92,8 +85,8 @@ INSTANTIATE_TEST_SUITE_P(Missions, TraceOfAPfsm,
                          });
 
 TEST(Trace, FramesDecodeToWhatTheWorldDid) {
-  const fsm::Spec spec = grammar::parse(std::string_view(kForagingPfsm));
-  const sim::Mission mission = sim::load_mission(kMissions + "foraging.toml");
+  const fsm::Spec spec = grammar::parse(std::string_view(testing::kPf1));
+  const sim::Mission mission = sim::load_mission(testing::mission_path("foraging"));
   const sim::Model model = sim::reference_model();
   const TracedRun traced = trace_pfsm(spec, mission, model, 3);
   const DecodedTrace d = decode_trace(traced.trace);
@@ -141,7 +134,7 @@ TEST(Trace, FramesDecodeToWhatTheWorldDid) {
 TEST(Trace, OfAGenomeHasNoStatesAndIsTheRun) {
   sim::Rng rng(5, 0);
   const evostick::Genome genome = evostick::random_genome(rng);
-  const sim::Mission mission = sim::load_mission(kMissions + "aggregation.toml");
+  const sim::Mission mission = sim::load_mission(testing::mission_path("aggregation"));
   const sim::Model model = sim::reference_model();
   const TracedRun traced = trace_genome(genome, mission, model, 9);
   EXPECT_EQ(traced.score, sim::run(mission, model, evostick::perceptron_factory(genome), 9).score);
@@ -153,8 +146,8 @@ TEST(Trace, OfAGenomeHasNoStatesAndIsTheRun) {
 }
 
 TEST(Trace, TextRoundTripsAndDescribesTheMission) {
-  const fsm::Spec spec = grammar::parse(std::string_view(kAggregationPfsm));
-  const sim::Mission mission = sim::load_mission(kMissions + "aggregation.toml");
+  const fsm::Spec spec = grammar::parse(std::string_view(testing::kPa1));
+  const sim::Mission mission = sim::load_mission(testing::mission_path("aggregation"));
   const TracedRun traced = trace_pfsm(spec, mission, sim::reference_model(), 2);
   const std::string text = trace_text(traced.trace);
   const json back = parse_trace(text, "t.json");
@@ -177,7 +170,7 @@ TEST(Trace, TextRoundTripsAndDescribesTheMission) {
 // A trace with one thing broken is refused with a line naming it.
 TEST(Trace, BrokenTracesNameWhatIsWrong) {
   const fsm::Spec spec = grammar::parse(std::string_view("--nstates 1 --s0 1"));
-  const sim::Mission mission = sim::load_mission(kMissions + "aggregation.toml");
+  const sim::Mission mission = sim::load_mission(testing::mission_path("aggregation"));
   const json good = trace_pfsm(spec, mission, sim::reference_model(), 1).trace;
   const struct {
     std::function<void(json&)> breaks;
@@ -225,7 +218,7 @@ TEST(Trace, BrokenTracesNameWhatIsWrong) {
 
 TEST(Viewer, PageInlinesTheTraceAndNeedsNoNetwork) {
   const fsm::Spec spec = grammar::parse(std::string_view("--nstates 1 --s0 1"));
-  sim::Mission mission = sim::load_mission(kMissions + "aggregation.toml");
+  sim::Mission mission = sim::load_mission(testing::mission_path("aggregation"));
   mission.name = "a</script><!--<script>";  // must neither end nor change the script element
   const json trace = trace_pfsm(spec, mission, sim::reference_model(), 1).trace;
   const std::string page = viewer_page(trace);
@@ -243,9 +236,9 @@ std::vector<std::string> words(const std::string& text) { return grammar::split(
 
 TEST(ViewCli, RunTraceJsonGivesTheSameScoreAndViewWritesThePage) {
   const TempDir dir("view");
-  const std::string mission = kMissions + "aggregation.toml";
+  const std::string mission = testing::mission_path("aggregation");
   std::vector<std::string> plain = {"run", "--mission", mission, "--seed", "4", "--fsm-config"};
-  for (const std::string& w : words(kAggregationPfsm)) plain.push_back(w);
+  for (const std::string& w : words(testing::kPa1)) plain.push_back(w);
   std::vector<std::string> traced = plain;
   traced.insert(traced.begin() + 5, {"--trace", dir.file("t.json")});
   const auto a = run_cli(plain), b = run_cli(traced);
@@ -264,7 +257,7 @@ TEST(ViewCli, RunTraceJsonGivesTheSameScoreAndViewWritesThePage) {
   // The same page straight from the run.
   std::vector<std::string> direct = {
       "view", "--mission", mission, "--seed", "4", "-o", dir.file("direct.html"), "--fsm-config"};
-  for (const std::string& w : words(kAggregationPfsm)) direct.push_back(w);
+  for (const std::string& w : words(testing::kPa1)) direct.push_back(w);
   const auto w = run_cli(direct);
   ASSERT_EQ(w.status, 0) << w.err;
   EXPECT_EQ(read_all(dir.file("direct.html")), page);
@@ -272,7 +265,7 @@ TEST(ViewCli, RunTraceJsonGivesTheSameScoreAndViewWritesThePage) {
 
 TEST(ViewCli, EvostickRunTraceAndViewGenome) {
   const TempDir dir("view-genome");
-  const std::string mission = kMissions + "aggregation.toml";
+  const std::string mission = testing::mission_path("aggregation");
   ASSERT_EQ(
       run_cli({"evostick", "random-genome", "--seed", "3", "--out", dir.file("g.txt")}).status, 0);
   const auto a = run_cli(
@@ -291,7 +284,7 @@ TEST(ViewCli, EvostickRunTraceAndViewGenome) {
 
 TEST(ViewCli, BadInvocationsAreOneLineErrors) {
   const TempDir dir("view-bad");
-  const std::string mission = kMissions + "aggregation.toml";
+  const std::string mission = testing::mission_path("aggregation");
   const std::string out = dir.file("o.html");
   std::ofstream(dir.file("bad.json")) << "{\"format\": \"automode-trace\"}";
   const struct {

@@ -16,6 +16,7 @@
 #include "runner/trace.hpp"
 #include "tests/support/browser.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/scenes.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace automode::runner {
@@ -25,11 +26,8 @@ using testing::Browser;
 using testing::read_all;
 using testing::run_cli;
 
-const std::string kMissions = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/";
 // PA1: attraction (green) until the black floor, then stop (vermillion).
-const char* kPfsm =
-    "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
-    "--c1x0 5 --p1x0 0.25";
+const char* const kPfsm = testing::kPa1;
 
 std::array<int, 3> rgb(std::string_view colour) {
   const auto hex = [&](std::size_t at) {
@@ -62,7 +60,7 @@ struct Page {
 Page make_page(const testing::TempDir& dir, std::uint32_t seed) {
   std::vector<std::string> args = {"run",
                                    "--mission",
-                                   kMissions + "aggregation.toml",
+                                   testing::mission_path("aggregation"),
                                    "--seed",
                                    std::to_string(seed),
                                    "--trace",
@@ -166,7 +164,7 @@ TEST(ViewerBrowser, AnEvostickPageColoursEveryRobotGrey) {
   const testing::TempDir dir("viewer-genome");
   ASSERT_EQ(
       run_cli({"evostick", "random-genome", "--seed", "2", "--out", dir.file("g.txt")}).status, 0);
-  const auto v = run_cli({"view", "--mission", kMissions + "aggregation.toml", "--seed", "3",
+  const auto v = run_cli({"view", "--mission", testing::mission_path("aggregation"), "--seed", "3",
                           "--genome", dir.file("g.txt"), "-o", dir.file("g.html")});
   ASSERT_EQ(v.status, 0) << v.err;
   Browser browser(chromium, 1280, 800);

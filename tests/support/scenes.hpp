@@ -29,6 +29,15 @@ inline sim::Mission mission(const std::string& name) {
 }
 inline sim::Model reference_model() { return sim::reference_model(); }
 
+// PA1 and PF1 of `automode bench`: a PFSM that aggregates (attraction until the black floor,
+// then stop) and one that forages (exploration, then phototaxis on the black floor).
+inline constexpr const char* kPa1 =
+    "--nstates 2 --s0 4 --att0 3 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 1 --n1 1 --n1x0 0 "
+    "--c1x0 5 --p1x0 0.25";
+inline constexpr const char* kPf1 =
+    "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
+    "--c1x0 2 --p1x0 1";
+
 // The same mission with `robots` robots (placement unchanged).
 inline sim::Mission with_robots(sim::Mission m, int robots) {
   m.robot_count = robots;
