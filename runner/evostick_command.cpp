@@ -154,7 +154,7 @@ int cmd_design(const Args& args) {
   // --quiet lowers the level to warn; --log-level, when given, decides.
   if (app.count("--log-level") > 0)
     set_log_level(parse_log_level(log_level, "--log-level"));
-  else if (quiet)
+  else if (quiet && runner::log_level() < spdlog::level::warn)
     set_log_level(spdlog::level::warn);
   const std::uint32_t seed = parse_seed(seed_text, "--seed");
   const std::int64_t budget = parse_budget(budget_text);

@@ -14,6 +14,7 @@
 #include "race/random.hpp"
 #include "race/sampler.hpp"
 #include "race/testing.hpp"
+#include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_init.hpp"
 #include "runner/race_options.hpp"
@@ -53,6 +54,7 @@ int run_check(const RaceSetup& setup, race::Evaluator& evaluator) {
   try {
     results = evaluator.evaluate(batch);
   } catch (const std::exception& error) {  // RaceError, or automode::Error from the simulator
+    if (StopSignals::stop_flag().load()) throw;  // interrupted: cmd_race says so
     throw race::RaceError(fmt::format("race: --check: check unsuccessful: {}", error.what()));
   }
   const std::string checking = fmt::format(
@@ -81,6 +83,9 @@ std::uint64_t testing_seed(std::uint64_t race_seed) { return race_seed ^ 0x74657
 // irace's --only-test (its testing_fromfile): the file's configurations, IDs 1, 2, ... in file
 // order, each run once on every test instance; the report on stdout.
 int run_only_test(const RaceSetup& setup, race::Evaluator& evaluator) {
+  if (!setup.scenario.seed)
+    log_info(fmt::format("# --only-test: seed {} drawn at random (--seed {} repeats these tests)",
+                         setup.options.seed, setup.options.seed));
   race::IteratedRaceResult rows;
   for (std::size_t k = 0; k < setup.only_test.size(); ++k)
     rows.configurations.push_back({static_cast<int>(k) + 1, 0, setup.only_test[k]});
@@ -102,8 +107,19 @@ int cmd_race(const std::vector<std::string>& args) {
   const RaceSetup setup = set_up_race(*options);
   StopSignals stop_signals;
   RaceEvaluators evaluators = make_race_evaluators(setup);
-  if (options->check) return run_check(setup, evaluators.used());
-  if (options->only_test_given) return run_only_test(setup, evaluators.used());
+  if (options->check || options->only_test_given) {
+    const char* what = options->check ? "--check" : "--only-test";
+    try {
+      return options->check ? run_check(setup, evaluators.used())
+                            : run_only_test(setup, evaluators.used());
+    } catch (const std::exception& error) {
+      if (!StopSignals::stop_flag().load()) throw;
+      const int signal = StopSignals::received();
+      log_error(fmt::format("automode race: {} received: {}; {} runs no race: nothing to resume",
+                            StopSignals::name(signal), error.what(), what));
+      return StopSignals::exit_status(signal);
+    }
+  }
   RaceReporter reporter(*options, setup, evaluators.journaled.get());
   reporter.plan();
   race::IteratedRaceResult result;

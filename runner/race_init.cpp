@@ -77,18 +77,25 @@ std::string single_quoted(const std::string& text) {
 }
 
 std::string target_runner(const std::string& binary) {
+  const std::string quoted = single_quoted(binary);
   return fmt::format(
       "#!/bin/sh\n"
       "# Written by `automode race --init`: irace's target-runner (ID IID SEED INSTANCE [BOUND]\n"
       "# PFSM...) through `automode target-runner`. The binary: $AUTOMODE_BIN if set, else the\n"
-      "# one that wrote this file.\n"
-      "bin=${{AUTOMODE_BIN:-{}}}\n"
-      "if [ ! -x \"$bin\" ]; then\n"
-      "  echo \"target-runner: $bin is not an executable (set AUTOMODE_BIN)\" >&2\n"
+      "# one that wrote this file, else automode on PATH.\n"
+      "if [ -n \"${{AUTOMODE_BIN:-}}\" ]; then\n"
+      "  bin=$AUTOMODE_BIN\n"
+      "elif [ -x {0} ]; then\n"
+      "  bin={0}\n"
+      "elif command -v automode >/dev/null 2>&1; then\n"
+      "  bin=automode\n"
+      "else\n"
+      "  echo \"target-runner: \"{0}\" is gone and automode is not on PATH (set AUTOMODE_BIN)\" "
+      ">&2\n"
       "  exit 1\n"
       "fi\n"
       "exec \"$bin\" target-runner \"$@\"\n",
-      single_quoted(binary));
+      quoted);
 }
 
 }  // namespace
@@ -111,10 +118,14 @@ int init_race_folder(const std::string& folder) {
   std::string written, kept;
   for (const auto& [name, content] : files) {
     const std::string path = folder + "/" + name;
-    if (base::file_kind(path) != base::FileKind::kMissing) {
+    const base::FileKind kind = base::file_kind(path);
+    if (kind == base::FileKind::kRegular) {
       kept += fmt::format("{}{}", kept.empty() ? "" : ", ", name);
       continue;
     }
+    if (kind != base::FileKind::kMissing)
+      throw Error(fmt::format("race --init: {} is {}, not a file: move it away first", path,
+                              base::file_kind_name(kind)));
     write_file_atomically(path, content);
     if (name == "target-runner" && ::chmod(path.c_str(), 0755) != 0)
       throw Error(fmt::format("race --init: {}: cannot make it executable ({})", path,

@@ -141,22 +141,23 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   else if (s.scenario.debug_level > 0) {
     const auto wanted = s.scenario.debug_level == 1 ? spdlog::level::debug : spdlog::level::trace;
     if (wanted < log_level()) set_log_level(wanted);
-  } else if (s.scenario.quiet) {
+  } else if (s.scenario.quiet && log_level() < spdlog::level::warn) {
     set_log_level(spdlog::level::warn);  // irace's quiet: warnings and errors only
   }
+  s.options.mode = mode_of(o, s.scenario);
+  s.options.lift_cap = o.no_cap;
+  s.evaluator_name = evaluator_of(o, s.scenario);
   if (s.evaluator_name == "builtin" &&
       (s.scenario.aclib || !s.scenario.target_runner_launcher.empty()))
     log_warn(
         "automode race: warning: targetRunnerLauncher and aclib change how the target-runner "
         "is called; the builtin evaluator calls none (--evaluator process does)");
-  s.options.mode = mode_of(o, s.scenario);
-  s.options.lift_cap = o.no_cap;
-  s.evaluator_name = evaluator_of(o, s.scenario);
 
   s.space = race::read_parameters(s.scenario.parameter_file, s.scenario.digits);
   if (!s.scenario.forbidden_file.empty())
     s.forbidden = race::read_forbidden(s.scenario.forbidden_file, s.space);
-  s.initial = initial_configurations(s.scenario, s.space, s.forbidden);
+  // --only-test tests its own file: the scenario's configurationsFile is not read (as irace).
+  if (!o.only_test_given) s.initial = initial_configurations(s.scenario, s.space, s.forbidden);
   s.instances = race::train_instances(s.scenario);
   s.test_instances = race::test_instances(s.scenario);
   if (o.only_test_given) {

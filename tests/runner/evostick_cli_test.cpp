@@ -342,6 +342,16 @@ TEST(EvostickCli, DesignLogLevels) {
                "--out", temp_path("levels-quiet.txt"), "--quiet", "--log-level", "debug"});
   ASSERT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err, expected + "\n");
+  // --quiet alone lowers AUTOMODE_LOG_LEVEL=debug to warn.
+  testing::RunOptions debug_env;
+  debug_env.env = {{"AUTOMODE_LOG_LEVEL", "debug"}};
+  const CliResult quiet_env =
+      testing::run_program(AUTOMODE_BINARY,
+                           {"evostick", "design", "--mission", mission, "--budget", "1100",
+                            "--seed", "4", "--out", temp_path("levels-quiet-env.txt"), "--quiet"},
+                           debug_env);
+  ASSERT_EQ(quiet_env.status, 0) << quiet_env.err;
+  EXPECT_EQ(quiet_env.err, "");
   expect_one_line_error(run_cli({"evostick", "design", "--mission", mission, "--budget", "1100",
                                  "--seed", "4", "--out", out, "--log-level", "verbose"}),
                         "--log-level: unknown log level \"verbose\"");

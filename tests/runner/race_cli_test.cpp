@@ -1288,6 +1288,14 @@ TEST(RaceCli, DebugLevelPrintsOneLinePerExperiment) {
   ASSERT_EQ(quiet_debug.status, 0) << quiet_debug.err;
   EXPECT_EQ(lines_starting(quiet_debug.err, "experiment: configuration ").size(), lines.size());
   EXPECT_EQ(quiet_debug.err.find("# plan:"), std::string::npos) << quiet_debug.err;
+  // quiet alone lowers AUTOMODE_LOG_LEVEL=debug to warn: no experiment lines.
+  args = base;
+  args.insert(args.end(), {"--quiet", "1"});
+  RunOptions debug_env;
+  debug_env.env = {{"AUTOMODE_LOG_LEVEL", "debug"}};
+  const CliResult quiet_env = run_program(AUTOMODE_BINARY, args, debug_env);
+  ASSERT_EQ(quiet_env.status, 0) << quiet_env.err;
+  EXPECT_EQ(quiet_env.err, "");
   // info, the default: no experiment lines.
   const CliResult info = run_cli(base);
   ASSERT_EQ(info.status, 0) << info.err;
@@ -1504,6 +1512,7 @@ TEST(RaceCli, InitWritesAScenarioThatRunsHere) {
   const CliResult init = run_program(AUTOMODE_BINARY, {"race", "--init"}, here);
   ASSERT_EQ(init.status, 0) << init.err;
   EXPECT_EQ(init.out, "");
+  ASSERT_FALSE(lines_of(init.err).empty());
   EXPECT_EQ(lines_of(init.err)[0],
             "race --init: wrote scenario.txt, parameters.txt, instances.txt, aggregation.toml, "
             "target-runner in .");
@@ -1534,10 +1543,21 @@ TEST(RaceCli, InitWritesAScenarioThatRunsHere) {
   std::filesystem::remove(dir + "/parameters.txt");
   const CliResult again = run_program(AUTOMODE_BINARY, {"race", "-i"}, here);
   ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_FALSE(lines_of(again.err).empty());
   EXPECT_EQ(lines_of(again.err)[0],
             "race --init: wrote parameters.txt in .; kept scenario.txt, instances.txt, "
             "aggregation.toml, target-runner (already there)");
   EXPECT_EQ(read_all(dir + "/instances.txt"), "aggregation.toml\naggregation.toml\n");
+  // A name taken by a folder is an error, not a kept file.
+  std::filesystem::remove(dir + "/parameters.txt");
+  std::filesystem::create_directory(dir + "/parameters.txt");
+  EXPECT_TRUE(is_one_line_error(run_program(AUTOMODE_BINARY, {"race", "--init"}, here),
+                                "race --init: ./parameters.txt is a directory, not a file"));
+  // The target-runner falls back to automode on PATH when the binary it names is gone.
+  const std::string script = read_all(dir + "/target-runner");
+  EXPECT_NE(script.find("command -v automode"), std::string::npos) << script;
+  const CliResult syntax = run_program("/bin/sh", {"-n", dir + "/target-runner"});
+  EXPECT_EQ(syntax.status, 0) << syntax.err;
 }
 
 // The debug level's line per experiment does not hold results back: the journal still gets
@@ -1559,6 +1579,49 @@ TEST(RaceCli, DebugLevelStillJournalsEachExperimentAsItFinishes) {
   EXPECT_NE(stopped.err.find("; 30 finished experiments are in " + journal), std::string::npos)
       << stopped.err;
   std::remove(journal.c_str());
+}
+
+// With the builtin evaluator no target-runner is called: a launcher or aclib is said to have no
+// effect, and the race runs.
+TEST(RaceCli, LauncherAndAclibWithTheBuiltinEvaluatorAreNamed) {
+  const CliResult r = run_cli({"race", "--scenario", kScenario, "--max-experiments", "60", "--seed",
+                               "3", "--target-runner-launcher", "/bin/sh"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("automode race: warning: targetRunnerLauncher and aclib change how the "
+                       "target-runner is called; the builtin evaluator calls none"),
+            std::string::npos)
+      << r.err;
+}
+
+// Ctrl-C during --only-test: the running calls are killed, and the exit status is the signal's.
+TEST(RaceCli, InterruptedOnlyTestExitsWithTheSignalsStatus) {
+  const std::string marker = temp_path("only-test-started");
+  const std::string runner = temp_path("only-test-sleeper.sh");
+  std::ofstream(runner) << "#!/bin/sh\necho started >> " << marker << "\nexec sleep 600\n";
+  std::filesystem::permissions(runner, std::filesystem::perms::owner_all);
+  const std::string tests = temp_path("only-test-sleeper-instances.txt");
+  std::ofstream(tests) << "t1\n";
+  const std::string scenario = synthetic_scenario_file("only-test-sleeper", runner,
+                                                       "testInstancesFile = \"" + tests + "\"\n");
+  const std::string file = temp_path("only-test-sleeper-configurations.txt");
+  std::ofstream(file) << "x y algo z\n1 -2 c 0.1\n";
+  const std::string err = temp_path("only-test-sleeper.err");
+  const pid_t pid =
+      start_cli({"race", "--scenario", scenario, "--seed", "1", "--only-test", file}, err);
+  ASSERT_GT(pid, 0);
+  int wstatus = 0;
+  ASSERT_TRUE(wait_while_running(
+      pid, [&] { return !read_all(marker).empty(); }, &wstatus))
+      << read_all(err);
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+  ASSERT_TRUE(WIFEXITED(wstatus)) << read_all(err);
+  EXPECT_EQ(WEXITSTATUS(wstatus), 130) << read_all(err);
+  const std::vector<std::string> lines = lines_of(read_all(err));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().rfind("automode race: SIGINT received: ", 0), 0u) << lines.back();
+  EXPECT_NE(lines.back().find("; --only-test runs no race: nothing to resume"), std::string::npos)
+      << lines.back();
 }
 
 }  // namespace
