@@ -181,6 +181,14 @@ class LineParser {
       if (!quoted && trim(value).empty()) {
         fail_("empty value in domain (quote it as \"\" if meant): " + std::string(trim(whole)));
       }
+      // A configurations file, ours or irace's (read.table), reads NA as R's missing value,
+      // so a value "NA" could not be read back as itself (docs/race.md, "Parameter files").
+      if (value == "NA") {
+        fail_(
+            fmt::format("value \"NA\" of parameter '{}' is R's missing value (a configurations "
+                        "file would read it as not active); rename it",
+                        p.name));
+      }
       if (std::find(p.values.begin(), p.values.end(), value) != p.values.end()) {
         fail_(fmt::format("duplicated values (\"{}\") for parameter '{}'", value, p.name));
       }

@@ -294,6 +294,15 @@ TEST(ParameterReader, MalformedFilesGiveFileLineAndProblem) {
        "p.txt:1: a cycle in the conditions and/or dependent domains involves parameter 'a'"},
       {"a \"--a\" r,log (1, \"b\")\nb \"-b\" r (2, 3)\n",
        "p.txt:1: parameter 'a' of type 'log' cannot have a dependent domain (1, \"b\")"},
+      {"a \"--a\" c (x, NA)\n",
+       "p.txt:1: value \"NA\" of parameter 'a' is R's missing value (a configurations file "
+       "would read it as not active); rename it"},
+      {"a \"--a\" o (\"NA\", y)\n",
+       "p.txt:1: value \"NA\" of parameter 'a' is R's missing value (a configurations file "
+       "would read it as not active); rename it"},
+      {"a \"--a\" c (x, NA )\n",
+       "p.txt:1: value \"NA\" of parameter 'a' is R's missing value (a configurations file "
+       "would read it as not active); rename it"},
       {"a \"--a\" c (x,,y)\n",
        "p.txt:1: empty value in domain (quote it as \"\" if meant): (x,,y)"},
       {"a \"--a\" i (1, \"b +\")\nb \"-b\" i (1, 2)\n",
