@@ -25,6 +25,9 @@ struct Experiment {
   // The instance ID the target-runner is given when it is not the number (irace names test
   // instances "1t", "2t", ...); "" = instance_index.
   std::string instance_label;
+  // The race holds this experiment's result already: only an evaluator that re-evaluates
+  // (reevaluates() below) is given such experiments, and it runs no target-runner for them.
+  bool known = false;
 };
 
 // The configuration ID the target-runner gets and messages name: the label when there is one.
@@ -48,6 +51,10 @@ class Evaluator {
   // Evaluates every experiment of the batch (in parallel if the evaluator can); results in
   // batch order, independent of any parallelism. Throws RaceError naming the failed call.
   virtual std::vector<Result> evaluate(const std::vector<Experiment>& batch) = 0;
+  // True for irace's targetEvaluator, which scores every alive configuration again on each
+  // step's instance: the race then hands over all of them (those it has a result for marked
+  // `known`), counts only the others as experiments, and takes every returned cost.
+  virtual bool reevaluates() const { return false; }
 };
 
 // Any function as an evaluator, run on `threads` threads (1 = sequential).

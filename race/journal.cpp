@@ -659,6 +659,9 @@ std::string experiment_table_path(const std::string& journal_path) {
 JournalEvaluator::JournalEvaluator(Evaluator& inner, JournalWriter& writer,
                                    const std::vector<JournalExperiment>& known)
     : inner_(inner), writer_(writer) {
+  // Its records are the target-runner's results; re-evaluated scores are not replayable yet.
+  if (inner_.reevaluates())
+    throw RaceError("a journal cannot record a targetEvaluator's scores yet");
   for (const auto& e : known) {
     known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = e.result;
   }

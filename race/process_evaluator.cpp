@@ -306,6 +306,33 @@ Result parse_runner_output(std::string_view output, bool require_time, double mi
   return result;
 }
 
+Result parse_time_only_output(std::string_view output, double min_measurable_time) {
+  const auto words = split_on(output, is_r_space);
+  Result result;
+  result.cost = std::numeric_limits<double>::quiet_NaN();
+  if (words.empty()) return result;
+  if (words.size() > 1) {
+    throw RaceError(fmt::format(
+        "output should be nothing or one number (the time: a targetEvaluator prints the cost), "
+        "got {} words: {}",
+        words.size(), quoted_output(output)));
+  }
+  const auto time = parse_r_number(words[0]);
+  if (!time) {
+    throw RaceError(fmt::format(
+        "output should be nothing or one number (the time: a targetEvaluator prints the cost), "
+        "but '{}' is not a number",
+        escape_control_characters(words[0])));
+  }
+  if (*time < 0 || std::isinf(*time)) {
+    throw RaceError(fmt::format("the time printed by the target runner is {}: {}",
+                                *time < 0 ? "negative" : "not finite",
+                                escape_control_characters(words[0])));
+  }
+  result.time = std::max(*time, min_measurable_time);
+  return result;
+}
+
 namespace {
 
 // The text of `"key": VALUE` in `text` where VALUE matches irace's pattern: a double-quoted
@@ -415,6 +442,23 @@ ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout
   options.timeout_seconds = timeout_seconds;
   options.require_time = scenario.max_time > 0;
   options.min_measurable_time = scenario.min_measurable_time;
+  options.time_only = !scenario.target_evaluator.empty();
+  return options;
+}
+
+ProcessEvaluatorOptions evaluator_options(const ProcessEvaluatorOptions& runner,
+                                          const std::string& target_evaluator) {
+  ProcessEvaluatorOptions options;
+  options.target_runner = target_evaluator;
+  options.is_target_evaluator = true;
+  options.exec_dir = runner.exec_dir;
+  options.timeout_seconds = runner.timeout_seconds;
+  options.min_measurable_time = runner.min_measurable_time;
+  options.stderr_limit = runner.stderr_limit;
+  options.stdout_limit = runner.stdout_limit;
+  options.tail_lines = runner.tail_lines;
+  options.log = runner.log;
+  options.trace = runner.trace;
   return options;
 }
 
@@ -431,11 +475,18 @@ ProcessEvaluator::ProcessEvaluator(ProcessEvaluatorOptions options) : options_(s
           fmt::format("{} '{}' is not executable (chmod +x it)", name, absolute.string()));
     return absolute.lexically_normal().string();
   };
-  if (options_.target_runner.empty()) throw RaceError("targetRunner is empty");
+  const char* const name = options_.is_target_evaluator ? "targetEvaluator" : "targetRunner";
+  if (options_.target_runner.empty()) throw RaceError(fmt::format("{} is empty", name));
+  if (options_.is_target_evaluator && (options_.aclib || !options_.launcher.empty()))
+    throw RaceError("a targetEvaluator is called directly: no aclib, no launcher");
+  if (options_.aclib && options_.time_only)
+    throw RaceError(
+        "aclib = 1 and a targetEvaluator do not go together: an AClib runner prints its cost, "
+        "and with a targetEvaluator the runner must print nothing or its time (as irace)");
   if (options_.aclib && options_.aclib_space == nullptr)
     throw RaceError("aclib = 1 needs the parameter space (its switches make the call)");
   if (options_.launcher.empty()) {
-    options_.target_runner = program(options_.target_runner, "targetRunner");
+    options_.target_runner = program(options_.target_runner, name);
   } else {
     // As irace: the launcher must be executable; the runner is only its argument.
     options_.launcher = program(options_.launcher, "targetRunnerLauncher");
@@ -517,12 +568,79 @@ std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const 
   return argv;
 }
 
+ReevaluatingEvaluator::ReevaluatingEvaluator(std::unique_ptr<ProcessEvaluator> runner,
+                                             std::unique_ptr<ProcessEvaluator> target_evaluator)
+    : runner_(std::move(runner)), evaluator_(std::move(target_evaluator)) {
+  if (!runner_->options().time_only)
+    throw RaceError("the runner of a targetEvaluator scenario must print nothing or its time");
+  if (!evaluator_->options().is_target_evaluator)
+    throw RaceError("ReevaluatingEvaluator needs a target evaluator");
+}
+
+std::vector<Result> ReevaluatingEvaluator::evaluate(const std::vector<Experiment>& batch,
+                                                    const Listener& on_result) {
+  // The target-runner for the experiments the race has no result for.
+  std::vector<Experiment> to_run;
+  std::vector<std::size_t> run_index;
+  for (std::size_t k = 0; k < batch.size(); ++k)
+    if (!batch[k].known) {
+      to_run.push_back(batch[k]);
+      run_index.push_back(k);
+    }
+  std::vector<std::optional<double>> runner_time(batch.size());
+  if (!to_run.empty()) {
+    const std::vector<Result> ran = runner_->evaluate(to_run);
+    for (std::size_t k = 0; k < ran.size(); ++k) runner_time[run_index[k]] = ran[k].time;
+  }
+  // Then the evaluator, per instance and seed, in batch order.
+  std::vector<Result> results(batch.size());
+  std::vector<bool> done(batch.size(), false);
+  for (std::size_t first = 0; first < batch.size(); ++first) {
+    if (done[first]) continue;
+    std::vector<Experiment> group;
+    std::vector<std::size_t> index;
+    for (std::size_t k = first; k < batch.size(); ++k)
+      if (!done[k] && batch[k].instance_index == batch[first].instance_index &&
+          batch[k].instance_label == batch[first].instance_label &&
+          batch[k].seed == batch[first].seed) {
+        group.push_back(batch[k]);
+        index.push_back(k);
+        done[k] = true;
+      }
+    const Listener report = [&](std::size_t g, const Result& r) {
+      Result result = r;
+      if (!result.time) result.time = runner_time[index[g]];
+      results[index[g]] = result;
+      if (on_result) on_result(index[g], result);
+    };
+    const std::vector<Result> scored = evaluator_->evaluate(group, report);
+    for (std::size_t g = 0; g < scored.size(); ++g) {
+      results[index[g]] = scored[g];
+      if (!scored[g].time) results[index[g]].time = runner_time[index[g]];
+    }
+  }
+  return results;
+}
+
+std::vector<std::string> ProcessEvaluator::evaluator_arguments(
+    const Experiment& e, const std::vector<Experiment>& batch) const {
+  // irace: targetEvaluator ID IID SEED INSTANCE N ID1 ... IDN, split by the shell.
+  std::vector<std::string> argv{options_.target_runner, id_of(e), iid_of(e),
+                                std::to_string(e.seed)};
+  for (auto& word : split_words(e.instance)) argv.push_back(std::move(word));
+  argv.push_back(std::to_string(batch.size()));
+  for (const Experiment& other : batch) argv.push_back(id_of(other));
+  return argv;
+}
+
 std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& batch,
                                                const Listener& on_result) {
   std::vector<Result> results(batch.size());
   std::vector<std::vector<std::string>> argvs;
   argvs.reserve(batch.size());
-  for (const auto& e : batch) argvs.push_back(arguments(e));
+  for (const auto& e : batch)
+    argvs.push_back(options_.is_target_evaluator ? evaluator_arguments(e, batch) : arguments(e));
+  const std::string program = options_.is_target_evaluator ? "target evaluator" : "target runner";
   // What went wrong in each earlier attempt of an experiment, for the final message.
   std::vector<std::vector<std::string>> failures(batch.size());
 
@@ -633,17 +751,17 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
     const Experiment& e = batch[index];
     if (attempt < options_.retries) {
       const int left = options_.retries - attempt - 1;
-      log(
-          fmt::format("target runner call failed for configuration {} on instance {} (seed {}): "
-                      "{}; retrying (retry {} of {}, {} left after it)",
-                      id_of(e), iid_of(e), e.seed, what, attempt + 1, options_.retries, left));
+      log(fmt::format(
+          "{} call failed for configuration {} on instance {} (seed {}): "
+          "{}; retrying (retry {} of {}, {} left after it)",
+          program, id_of(e), iid_of(e), e.seed, what, attempt + 1, options_.retries, left));
       pending.emplace_front(index, attempt + 1);
       return;
     }
     std::string message = fmt::format(
-        "target runner failed for configuration {} on instance {} (seed {}){}: {}\n"
+        "{} failed for configuration {} on instance {} (seed {}){}: {}\n"
         "  call: {}\n  cwd: {}\n",
-        id_of(e), iid_of(e), e.seed,
+        program, id_of(e), iid_of(e), e.seed,
         attempt > 0 ? fmt::format(" after {} attempts", attempt + 1) : "", what,
         shell_quote(argvs[index]), options_.exec_dir);
     const auto& tried = failures[index];
@@ -673,9 +791,13 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
       what = fmt::format("more than {} bytes on stdout", options_.stdout_limit);
     } else {
       try {
-        result = options_.aclib ? parse_aclib_output(c.out_text, options_.min_measurable_time)
-                                : parse_runner_output(c.out_text, options_.require_time,
-                                                      options_.min_measurable_time);
+        if (options_.aclib)
+          result = parse_aclib_output(c.out_text, options_.min_measurable_time);
+        else if (options_.time_only)
+          result = parse_time_only_output(c.out_text, options_.min_measurable_time);
+        else
+          result =
+              parse_runner_output(c.out_text, options_.require_time, options_.min_measurable_time);
       } catch (const RaceError& error) {
         what = error.what();
       }
@@ -694,7 +816,7 @@ std::vector<Result> ProcessEvaluator::evaluate(const std::vector<Experiment>& ba
   while (!pending.empty() || !pool.children.empty()) {
     if (stop_ && stop_->load()) {
       throw RaceError(
-          fmt::format("interrupted: {} target runner call(s) killed", pool.children.size()));
+          fmt::format("interrupted: {} {} call(s) killed", pool.children.size(), program));
     }
     while (!pending.empty() && pool.children.size() < static_cast<std::size_t>(parallel)) {
       const auto [index, attempt] = pending.front();

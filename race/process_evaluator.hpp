@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,6 +50,13 @@ struct ProcessEvaluatorOptions {
   // The executable; a relative path is taken from the current directory (made absolute at
   // construction), not from execDir.
   std::string target_runner;
+  // What the executable is. irace's targetEvaluator is called `targetEvaluator ID IID SEED
+  // INSTANCE N ID1 ... IDN` (N: the configurations of the batch, their IDs) and prints cost
+  // [time]; messages call it "target evaluator". evaluator_options() sets the rest.
+  bool is_target_evaluator = false;
+  // The runner of a scenario with a targetEvaluator: it prints nothing or its time (irace:
+  // "must be empty or just one number 'time'"); the result's cost is NaN.
+  bool time_only = false;
   std::string exec_dir = ".";  // working directory of every run
   int retries = 0;             // extra attempts after a failed call (targetRunnerRetries)
   int parallel = 1;            // runs at once (<= 1: one at a time)
@@ -101,6 +109,11 @@ std::uint64_t open_files_needed(int calls, std::uint64_t open);
 // the scenario's `.automode_timeout`: the caller resolves which), as is the heartbeat.
 ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout_seconds = 0.0);
 
+// The options of a scenario's targetEvaluator, from its runner's: the same execDir, timeout,
+// log and trace; one call at a time and no retry, as irace calls it; no launcher.
+ProcessEvaluatorOptions evaluator_options(const ProcessEvaluatorOptions& runner,
+                                          const std::string& target_evaluator);
+
 class ProcessEvaluator final : public StreamingEvaluator {
  public:
   // Throws RaceError when the runner is not an executable file or execDir is not a directory.
@@ -119,6 +132,9 @@ class ProcessEvaluator final : public StreamingEvaluator {
 
   // The argv of one experiment, as irace's shell would split it (argv[0] = the runner).
   std::vector<std::string> arguments(const Experiment& experiment) const;
+  // The argv of one target evaluator call: the experiment's, then the batch's size and IDs.
+  std::vector<std::string> evaluator_arguments(const Experiment& experiment,
+                                               const std::vector<Experiment>& batch) const;
 
   const ProcessEvaluatorOptions& options() const { return options_; }
 
@@ -155,6 +171,31 @@ Result parse_runner_output(std::string_view output, bool require_time = false,
 // another status, no such line, a cost or runtime missing or not a number, or a negative or
 // infinite runtime throw RaceError saying which.
 Result parse_aclib_output(std::string_view output, double min_measurable_time = 0.01);
+
+// The runner's stdout when a targetEvaluator gives the cost: nothing (time unknown) or one
+// number, the time (raised to min_measurable_time); the cost is NaN. Throws RaceError like
+// parse_runner_output.
+Result parse_time_only_output(std::string_view output, double min_measurable_time = 0.01);
+
+// irace's targetEvaluator behind the race: the runner runs the experiments that are not
+// `known` (all at once, as `runner` runs them), then the target evaluator is called for every
+// experiment of the batch, one after the other, grouped by instance and seed in batch order
+// (each group's configurations are the N IDs it is given). Its cost is the result's; its time,
+// when it prints one, replaces the runner's. Results reach on_result as the evaluator's calls
+// finish.
+class ReevaluatingEvaluator final : public StreamingEvaluator {
+ public:
+  ReevaluatingEvaluator(std::unique_ptr<ProcessEvaluator> runner,
+                        std::unique_ptr<ProcessEvaluator> target_evaluator);
+  using StreamingEvaluator::evaluate;
+  std::vector<Result> evaluate(const std::vector<Experiment>& batch,
+                               const Listener& on_result) override;
+  bool reevaluates() const override { return true; }
+
+ private:
+  std::unique_ptr<ProcessEvaluator> runner_;
+  std::unique_ptr<ProcessEvaluator> evaluator_;
+};
 
 // Splits on spaces, tabs and newlines as sh does for an unquoted string (no quoting rules).
 std::vector<std::string> split_words(std::string_view text);

@@ -148,13 +148,17 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
       break;
     }
 
-    // Run the alive configurations lacking a result on this pair.
+    // Run the alive configurations lacking a result on this pair (with a re-evaluating
+    // evaluator, all alive ones, when any lacks it).
     std::vector<Experiment> batch;
     std::vector<Rejection> rejected;
-    batch.reserve(to_run.size());
+    const bool all_alive = context.evaluator->reevaluates() && !to_run.empty();
+    const std::vector<std::size_t>& batch_cols = all_alive ? cols : to_run;
+    batch.reserve(batch_cols.size());
     const InstanceSeed& is = (*context.pairs)[pair];
-    for (std::size_t c : to_run) {
+    for (std::size_t c : batch_cols) {
       Experiment e;
+      e.known = all_alive && store.has(candidates[c]->id, pair);
       e.configuration_id = candidates[c]->id;
       e.instance_index = is.instance + 1;
       e.instance = (*context.instances)[static_cast<std::size_t>(is.instance)];
@@ -175,14 +179,14 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
                                       batch[k].configuration_id, batch[k].instance));
         store.set(batch[k].configuration_id, pair, cost);
         if (std::isinf(cost)) {
-          alive[to_run[k]] = false;
+          alive[batch_cols[k]] = false;
           out.rejected.push_back(batch[k].configuration_id);
           rejected.push_back({batch[k].configuration_id, batch[k].instance_index, batch[k].instance,
                               batch[k].seed, cost});
         }
       }
     }
-    out.experiments += static_cast<std::int64_t>(batch.size());
+    out.experiments += static_cast<std::int64_t>(to_run.size());
     for (std::size_t c : cols)
       if (elite[c] && protection[c] > 0 &&
           std::find(to_run.begin(), to_run.end(), c) == to_run.end())
@@ -192,7 +196,7 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
     RaceStep report;
     report.step = static_cast<int>(step);
     report.pair = pair;
-    report.run = static_cast<int>(batch.size());
+    report.run = static_cast<int>(to_run.size());
     report.rejected = std::move(rejected);
     if (cols.empty()) {
       out.stop = "all configurations rejected";

@@ -579,10 +579,6 @@ void check_race_support(const Scenario& s) {
     refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
                                     "use --parallel N on one machine",
                                     s.batchmode));
-  if (!s.target_evaluator.empty())
-    refuse("targetEvaluator",
-           "is set, but automode race does not run target evaluators yet: "
-           "make targetRunner print the cost");
   if (s.capping)
     refuse("capping",
            "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "

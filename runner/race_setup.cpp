@@ -147,6 +147,16 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   s.options.mode = mode_of(o, s.scenario);
   s.options.lift_cap = o.no_cap;
   s.evaluator_name = evaluator_of(o, s.scenario);
+  if (!s.scenario.target_evaluator.empty()) {
+    if (s.evaluator_name == "builtin")
+      throw race::RaceError(
+          "race: targetEvaluator is set, but the builtin evaluator runs no programs: give "
+          "--evaluator process (or remove targetEvaluator)");
+    if (o.journal_given || o.resume_given)
+      throw race::RaceError(
+          "race: a journal cannot replay a targetEvaluator's scores yet: run without "
+          "--journal and --resume (or without targetEvaluator)");
+  }
   if (s.evaluator_name == "builtin" &&
       (s.scenario.aclib || !s.scenario.target_runner_launcher.empty()))
     log_warn(
@@ -260,6 +270,7 @@ class LoggingEvaluator final : public race::StreamingEvaluator {
     for (std::size_t k = 0; k < batch.size() && k < results.size(); ++k) report(k, results[k]);
     return results;
   }
+  bool reevaluates() const override { return inner_->reevaluates(); }
 
  private:
   std::unique_ptr<race::Evaluator> inner_;
@@ -285,9 +296,23 @@ RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
       process_options.trace = [](const std::string& command) {
         log_trace(fmt::format("target-runner: {}", command));
       };
+    race::ProcessEvaluatorOptions evaluator_options =
+        race::evaluator_options(process_options, setup.scenario.target_evaluator);
+    if (evaluator_options.trace)
+      evaluator_options.trace = [](const std::string& command) {
+        log_trace(fmt::format("target-evaluator: {}", command));
+      };
     auto process = std::make_unique<race::ProcessEvaluator>(std::move(process_options));
     process->set_stop_flag(&StopSignals::stop_flag());
-    e.evaluator = std::move(process);
+    if (setup.scenario.target_evaluator.empty()) {
+      e.evaluator = std::move(process);
+    } else {
+      // irace's targetEvaluator: the runner runs, the evaluator scores (docs/target-runners.md).
+      auto evaluator = std::make_unique<race::ProcessEvaluator>(std::move(evaluator_options));
+      evaluator->set_stop_flag(&StopSignals::stop_flag());
+      e.evaluator =
+          std::make_unique<race::ReevaluatingEvaluator>(std::move(process), std::move(evaluator));
+    }
   }
   if (log_enabled(spdlog::level::debug))
     e.evaluator = std::make_unique<LoggingEvaluator>(std::move(e.evaluator));

@@ -74,7 +74,7 @@ ProcessEvaluatorOptions options_for(const std::string& runner, const fs::path& d
   return o;
 }
 
-std::string error_of(ProcessEvaluator& evaluator, const std::vector<Experiment>& batch) {
+std::string error_of(Evaluator& evaluator, const std::vector<Experiment>& batch) {
   try {
     evaluator.evaluate(batch);
   } catch (const RaceError& e) {
@@ -179,6 +179,156 @@ TEST(RunnerOutput, OneOrTwoNumbers) {
       EXPECT_EQ(std::string(e.what()).rfind(c.message, 0), 0u) << e.what();
     }
   }
+}
+
+// With a targetEvaluator the runner prints nothing or its time (irace: "must be empty or just
+// one number 'time'"); the cost comes from the evaluator.
+TEST(RunnerOutput, TimeOnlyWhenATargetEvaluatorScoresTable) {
+  const struct {
+    const char* output;
+    std::optional<double> time;
+  } good[] = {{"", std::nullopt},
+              {" \r\n", std::nullopt},
+              {"2.5\n", 2.5},
+              {"0.001", 0.01},  // raised to minMeasurableTime
+              {"1e1\r\n", 10.0}};
+  for (const auto& c : good) {
+    const Result r = parse_time_only_output(c.output);
+    EXPECT_TRUE(std::isnan(r.cost)) << c.output;
+    EXPECT_EQ(r.time, c.time) << c.output;
+  }
+  const struct {
+    const char* output;
+    const char* message;
+  } bad[] = {
+      {"1 2",
+       "output should be nothing or one number (the time: a targetEvaluator prints the cost), got "
+       "2 words: \"1 2\""},
+      {"abc",
+       "output should be nothing or one number (the time: a targetEvaluator prints the cost), but "
+       "'abc' is not a number"},
+      {"NaN",
+       "output should be nothing or one number (the time: a targetEvaluator prints the cost), but "
+       "'NaN' is not a number"},
+      {"-1", "the time printed by the target runner is negative: -1"},
+      {"Inf", "the time printed by the target runner is not finite: Inf"},
+      {"0.5\x01",
+       "output should be nothing or one number (the time: a targetEvaluator prints the "
+       "cost), but '0.5\\x01' is not a number"},
+  };
+  for (const auto& c : bad) {
+    try {
+      parse_time_only_output(c.output);
+      ADD_FAILURE() << "accepted \"" << c.output << "\"";
+    } catch (const RaceError& e) {
+      EXPECT_EQ(std::string(e.what()), c.message);
+    }
+  }
+}
+
+// irace's targetEvaluator: `targetEvaluator ID IID SEED INSTANCE N ID1 ... IDN`, called after
+// the runner, one call at a time, per instance and seed; its cost is the result's, its time
+// (when printed) replaces the runner's, and a `known` experiment runs no target-runner.
+TEST(ReevaluatingEvaluator, RunsTheRunnerThenTheEvaluatorPerInstance) {
+  const fs::path dir = temp_dir();
+  const std::string runner = script(dir / "runner",
+                                    "printf '%s\\n' \"$*\" >> runs\n"
+                                    "echo $(( $1 * 100 + $2 )) > \"out.$1.$2\"\n"
+                                    "[ $1 = 3 ] && echo 0.5\nexit 0");
+  const std::string scorer = script(dir / "scorer",
+                                    "printf '%s\\n' \"$*\" >> scores\n"
+                                    "if [ -f \"out.$1.$2\" ]; then c=$(cat \"out.$1.$2\"); "
+                                    "else c=$(( $1 * 1000 )); fi\n"
+                                    "[ $1 = 2 ] && echo \"$c 7\" || echo \"$c\"");
+  ProcessEvaluatorOptions runner_options = options_for(runner, dir);
+  runner_options.time_only = true;
+  runner_options.parallel = 2;
+  auto runner_evaluator = std::make_unique<ProcessEvaluator>(runner_options);
+  auto scorer_evaluator =
+      std::make_unique<ProcessEvaluator>(evaluator_options(runner_options, scorer));
+  EXPECT_EQ(scorer_evaluator->options().parallel, 1);
+  EXPECT_EQ(scorer_evaluator->options().retries, 0);
+  ReevaluatingEvaluator evaluator(std::move(runner_evaluator), std::move(scorer_evaluator));
+  EXPECT_TRUE(evaluator.reevaluates());
+
+  std::vector<Experiment> batch{
+      experiment(1, 4, 11, "i four", "--a 1"), experiment(2, 4, 11, "i four", "--a 2"),
+      experiment(3, 4, 11, "i four", "--a 3"), experiment(1, 5, 12, "i5", "--a 1")};
+  batch[0].known = true;  // the race has it: no runner call, but scored again
+  std::vector<std::size_t> order;
+  const auto results =
+      evaluator.evaluate(batch, [&](std::size_t k, const Result&) { order.push_back(k); });
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[0].cost, 1000.0);  // no runner output for it: the scorer's fallback
+  EXPECT_FALSE(results[0].time.has_value());
+  EXPECT_EQ(results[1].cost, 204.0);
+  EXPECT_EQ(results[1].time, 7.0);  // the evaluator's time
+  EXPECT_EQ(results[2].cost, 304.0);
+  EXPECT_EQ(results[2].time, 0.5);  // the runner's time
+  EXPECT_EQ(results[3].cost, 105.0);
+  EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(lines_in(dir / "runs"), 3);
+  EXPECT_EQ(read(dir / "scores"),
+            "1 4 11 i four 3 1 2 3\n2 4 11 i four 3 1 2 3\n3 4 11 i four 3 1 2 3\n"
+            "1 5 12 i5 1 1\n");
+  expect_no_children();
+}
+
+TEST(ReevaluatingEvaluator, FailuresNameTheTargetEvaluatorTable) {
+  const fs::path dir = temp_dir();
+  const std::string runner = script(dir / "runner", "exit 0");
+  ProcessEvaluatorOptions runner_options = options_for(runner, dir);
+  runner_options.time_only = true;
+  const struct {
+    const char* body;
+    const char* start;
+  } cases[] = {
+      {"echo",
+       "target evaluator failed for configuration 1 on instance 2 (seed 3): output should "
+       "be one or two numbers (cost [time]), got only blanks on stdout"},
+      {"echo x",
+       "target evaluator failed for configuration 1 on instance 2 (seed 3): output "
+       "should be one or two numbers (cost [time]), but 'x' is not a number"},
+      {"echo 1 2 3",
+       "target evaluator failed for configuration 1 on instance 2 (seed 3): output "
+       "should be one or two numbers (cost [time]), got 3 numbers"},
+      {"exit 4",
+       "target evaluator failed for configuration 1 on instance 2 (seed 3): exit "
+       "status 4"},
+      {"kill -TERM $$",
+       "target evaluator failed for configuration 1 on instance 2 (seed 3): "
+       "killed by signal 15"},
+  };
+  for (const auto& c : cases) {
+    const std::string scorer = script(dir / "scorer", c.body);
+    ReevaluatingEvaluator evaluator(
+        std::make_unique<ProcessEvaluator>(runner_options),
+        std::make_unique<ProcessEvaluator>(evaluator_options(runner_options, scorer)));
+    const std::string message = error_of(evaluator, {experiment(1, 2, 3, "i", "--a 1")});
+    EXPECT_EQ(message.rfind(c.start, 0), 0u) << message;
+    EXPECT_NE(message.find("  call: " + scorer + " 1 2 3 i 1 1\n"), std::string::npos) << message;
+  }
+  // A runner that prints a cost is refused, as irace refuses it.
+  const std::string scorer = script(dir / "scorer", "echo 1");
+  const std::string costly = script(dir / "costly", "echo 1 2");
+  ProcessEvaluatorOptions costly_options = options_for(costly, dir);
+  costly_options.time_only = true;
+  ReevaluatingEvaluator evaluator(
+      std::make_unique<ProcessEvaluator>(costly_options),
+      std::make_unique<ProcessEvaluator>(evaluator_options(costly_options, scorer)));
+  EXPECT_EQ(error_of(evaluator, {experiment(1, 2, 3, "i", "")})
+                .rfind("target runner failed for configuration 1 on instance 2 (seed 3): output "
+                       "should be nothing or one number",
+                       0),
+            0u);
+  // The evaluator must exist and be executable; aclib and a targetEvaluator do not mix.
+  EXPECT_THROW(ProcessEvaluator(evaluator_options(runner_options, (dir / "none").string())),
+               RaceError);
+  ProcessEvaluatorOptions aclib = runner_options;
+  aclib.aclib = true;
+  ParameterSpace space;
+  aclib.aclib_space = &space;
+  EXPECT_THROW(ProcessEvaluator{aclib}, RaceError);
 }
 
 TEST(SplitWords, LikeAnUnquotedShellString) {

@@ -129,6 +129,69 @@ TEST(Race, InfiniteCostRejectsAtOnce) {
   EXPECT_GE(out.experiments, 4 + 3 * 4);  // 4 on the first pair, then 3 per pair
 }
 
+// An evaluator that re-evaluates (irace's targetEvaluator): each step hands it every alive
+// configuration, the ones with a result marked known; only the others count as experiments,
+// and every returned cost replaces the stored one. A step where all alive ones are known
+// (the elite's old rows) calls nothing.
+class Reevaluating final : public Evaluator {
+ public:
+  std::vector<std::vector<Experiment>> batches;
+  double shift = 0.0;  // added to every cost this evaluator returns
+  std::vector<Result> evaluate(const std::vector<Experiment>& batch) override {
+    batches.push_back(batch);
+    std::vector<Result> out;
+    for (const Experiment& e : batch) out.push_back({noise(e) + shift, {}});
+    return out;
+  }
+  bool reevaluates() const override { return true; }
+};
+
+TEST(Race, ReevaluatingEvaluatorScoresEveryAliveConfigurationAgain) {
+  Fixture f(3, 12);
+  ResultStore store;
+  // Candidate 1 is the elite with old results on rows 5..9 (raced first), 1000 each.
+  for (std::size_t r = 5; r < 10; ++r) store.set(1, r, 1000.0);
+  Reevaluating eval;
+  eval.shift = 0.5;
+  RaceSettings s;
+  s.elitist = true;
+  s.elitist_limit = 0;
+  s.min_survivors = 1;
+  s.first_test = 100;  // no test, no stop: every step is seen
+  s.max_experiments = 1000;
+  const std::vector<std::size_t> rows{5, 6, 7, 8, 9, 0, 1};
+  std::vector<RaceStep> steps;
+  const RaceOutcome out = run_race(s, rows, f.pointers(), {true, false, false}, store,
+                                   {&f.space, &f.instances, &f.pairs, &eval},
+                                   [&](const RaceStep& step) { steps.push_back(step); });
+  ASSERT_GE(eval.batches.size(), 5u);
+  for (std::size_t b = 0; b < eval.batches.size(); ++b) {
+    const std::vector<Experiment>& batch = eval.batches[b];
+    ASSERT_EQ(batch.size(), 3u) << b;  // all alive, in candidate order
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(batch[k].configuration_id, static_cast<int>(k) + 1);
+      EXPECT_EQ(batch[k].seed, batch[0].seed);
+    }
+    // The elite is known on its old rows only; the new ones never are.
+    EXPECT_EQ(batch[0].known, b < 5) << b;
+    EXPECT_FALSE(batch[1].known);
+    EXPECT_FALSE(batch[2].known);
+  }
+  // Two experiments a step on the old rows, three after; the costs are the evaluator's.
+  ASSERT_GE(steps.size(), 6u);
+  EXPECT_EQ(steps[0].run, 2);
+  EXPECT_EQ(steps[4].experiments, 10);
+  EXPECT_EQ(steps[5].experiments, 13);
+  EXPECT_EQ(out.experiments, 2 * 5 + 3 * static_cast<std::int64_t>(eval.batches.size() - 5));
+  for (std::size_t r : {5u, 6u, 7u, 8u, 9u}) {
+    const InstanceSeed& is = f.pairs[r];
+    Experiment e;
+    e.configuration_id = 1;
+    e.seed = is.seed;
+    EXPECT_EQ(store.get(1, r), noise(e) + 0.5) << r;  // 1000 replaced
+  }
+}
+
 TEST(CallbackEvaluator, ResultsInBatchOrderForAnyThreadCount) {
   std::vector<Experiment> batch(100);
   for (int i = 0; i < 100; ++i) {

@@ -16,10 +16,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <tuple>
 #include <utility>
 
@@ -83,7 +85,9 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {{"--recovery-file", "x.Rdata"},
        "irace option recoveryFile (--recovery-file) is set: "
        "automode resumes from its journal instead"},
-      {{"--target-evaluator", "./eval"}, "irace option targetEvaluator"},
+      {{"--target-evaluator", "./eval"},
+       "race: targetEvaluator is set, but the builtin evaluator runs no programs: give "
+       "--evaluator process"},
       {{"--mpi", "1"}, "irace option mpi (--mpi) is 1, but this automode has no MPI"},
       {{"--batchmode", "slurm", "--target-evaluator", "./eval"},
        "irace option batchmode (--batchmode) is \"slurm\""},
@@ -1622,6 +1626,103 @@ TEST(RaceCli, InterruptedOnlyTestExitsWithTheSignalsStatus) {
   EXPECT_EQ(lines.back().rfind("automode race: SIGINT received: ", 0), 0u) << lines.back();
   EXPECT_NE(lines.back().find("; --only-test runs no race: nothing to resume"), std::string::npos)
       << lines.back();
+}
+
+// A target-runner that keeps the synthetic runner's cost in execDir and prints nothing, and a
+// targetEvaluator that prints the kept cost and logs its arguments: the race they make is the
+// plain synthetic race, experiment for experiment.
+struct SplitRunner {
+  std::string dir = temp_path("split");
+  std::string runner = dir + "/runner";
+  std::string evaluator = dir + "/evaluator";
+  std::string calls = dir + "/evaluator.calls";
+  SplitRunner() {
+    std::filesystem::create_directories(dir + "/exec");
+    std::ofstream(dir + "/tests.txt") << "t1\nt2\n";
+    std::ofstream(runner) << "#!/bin/bash\nset -e\n"
+                          << kSynthetic << "/target-runner \"$@\" > \"cost.$1.$2.$3\"\n";
+    std::ofstream(evaluator) << "#!/bin/bash\necho \"$@\" >> \"" << calls
+                             << "\"\ncat \"cost.$1.$2.$3\"\n";
+    for (const std::string& f : {runner, evaluator})
+      std::filesystem::permissions(f, std::filesystem::perms::owner_all);
+  }
+  std::vector<std::string> flags(bool split) const {
+    std::vector<std::string> f = {"--exec-dir", dir + "/exec", "--evaluator", "process"};
+    if (split) f.insert(f.end(), {"--target-runner", runner, "--target-evaluator", evaluator});
+    return f;
+  }
+};
+
+// irace's targetEvaluator: the runner runs, the evaluator scores every alive configuration of
+// each step again (N and the IDs of the step's configurations after the instance).
+TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
+  const SplitRunner split;
+  // With testing: the evaluator scores each test instance's configurations together.
+  const std::vector<std::string> testing = {"--test-instances-file", split.dir + "/tests.txt",
+                                            "--test-num-elites", "2"};
+  std::vector<std::string> args = split.flags(false);
+  args.insert(args.end(), testing.begin(), testing.end());
+  const CliResult plain = run_cli(synthetic_race(240, 6, 2, args));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  ASSERT_NE(plain.out.find("# Testing results"), std::string::npos) << plain.out;
+  args = split.flags(true);
+  args.insert(args.end(), testing.begin(), testing.end());
+  args.insert(args.end(), {"--log-level", "trace"});
+  const CliResult scored = run_cli(synthetic_race(240, 6, 2, args));
+  ASSERT_EQ(scored.status, 0) << scored.err;
+  EXPECT_EQ(scored.out, plain.out);
+  EXPECT_EQ(experiments_used(scored.err), experiments_used(plain.err));
+  const std::vector<std::string> calls = lines_of(read_all(split.calls));
+  const auto runs = lines_starting(scored.err, "target-runner: " + split.runner + " ");
+  EXPECT_EQ(static_cast<long>(runs.size()), experiments_used(scored.err) + 4);  // + 2 x 2 tests
+  EXPECT_EQ(lines_starting(scored.err, "target-evaluator: " + split.evaluator + " ").size(),
+            calls.size());
+  // Elites are scored again on the instances where they have a result: more calls than runs.
+  EXPECT_GT(calls.size(), runs.size());
+  std::size_t test_calls = 0;
+  for (const std::string& call : calls) {
+    std::istringstream in(call);
+    std::string id, iid, seed, instance;
+    std::size_t n = 0;
+    in >> id >> iid >> seed >> instance >> n;
+    std::vector<std::string> ids;
+    for (std::string w; in >> w;) ids.push_back(w);
+    EXPECT_EQ(ids.size(), n) << call;
+    EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << call;
+    if (iid.back() == 't') {
+      ++test_calls;
+      EXPECT_EQ(n, 2u) << call;  // the two tested elites, per test instance
+    }
+  }
+  EXPECT_EQ(test_calls, 4u);
+  // irace's --check runs the evaluator after the runner too.
+  std::vector<std::string> check = split.flags(true);
+  check.push_back("--check");
+  std::vector<std::string> plain_check = split.flags(false);
+  plain_check.push_back("--check");
+  const CliResult checked = run_cli(synthetic_race(240, 6, 1, check));
+  ASSERT_EQ(checked.status, 0) << checked.err;
+  EXPECT_EQ(checked.out, run_cli(synthetic_race(240, 6, 1, plain_check)).out);
+  // A journal cannot replay the evaluator's scores; the builtin evaluator runs no programs.
+  args = split.flags(true);
+  args.insert(args.end(), {"--journal", split.dir + "/j.jsonl"});
+  EXPECT_TRUE(is_one_line_error(run_cli(synthetic_race(240, 6, 1, args)),
+                                "race: a journal cannot replay a targetEvaluator's scores yet"));
+  EXPECT_FALSE(std::filesystem::exists(split.dir + "/j.jsonl"));
+  // A runner that prints a cost and a time is refused, as irace refuses it (one number would
+  // be its time).
+  const std::string costly_runner = split.dir + "/costly";
+  std::ofstream(costly_runner) << "#!/bin/bash\necho 1 2\n";
+  std::filesystem::permissions(costly_runner, std::filesystem::perms::owner_all);
+  const CliResult costly = run_cli(
+      synthetic_race(240, 6, 1,
+                     {"--exec-dir", split.dir + "/exec", "--evaluator", "process",
+                      "--target-runner", costly_runner, "--target-evaluator", split.evaluator}));
+  EXPECT_EQ(costly.status, 1);
+  EXPECT_NE(costly.err.find("output should be nothing or one number (the time: a "
+                            "targetEvaluator prints the cost)"),
+            std::string::npos)
+      << costly.err;
 }
 
 }  // namespace
