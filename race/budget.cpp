@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <stdexcept>
+
+#include "race/r_print.hpp"
 
 namespace automode::race {
 
@@ -113,6 +116,52 @@ std::optional<std::string> stop_reason(std::int64_t n_configurations, int iterat
     return "Not enough budget to race all configurations up to the first test (or mu)";
   }
   return std::nullopt;
+}
+
+std::int64_t estimation_time(std::int64_t max_time, double budget_estimation) {
+  require(max_time > 0 && budget_estimation >= 0, "estimation_time: bad arguments");
+  return static_cast<std::int64_t>(std::ceil(static_cast<double>(max_time) * budget_estimation));
+}
+
+std::int64_t estimation_first_configurations(int parallel, int first_test) {
+  require(first_test >= 1, "estimation_first_configurations: firstTest < 1");
+  return std::max<std::int64_t>(2, std::max(parallel, 1) / first_test);
+}
+
+std::int64_t estimation_more_configurations(double estimation_time, double time_used,
+                                            double bound_estimate, int first_test, int parallel) {
+  require(first_test >= 1 && bound_estimate > 0, "estimation_more_configurations: bad arguments");
+  const double fit = std::floor(((estimation_time - time_used) / bound_estimate) / first_test);
+  const std::int64_t at_once = std::max<std::int64_t>(1, std::max(parallel, 1) / first_test);
+  // fit may be huge or negative; compare as doubles before converting.
+  return fit >= static_cast<double>(at_once) ? at_once : static_cast<std::int64_t>(fit);
+}
+
+std::int64_t time_remaining_budget(std::int64_t max_time, double time_used, double bound_estimate) {
+  require(bound_estimate > 0, "time_remaining_budget: bound estimate <= 0");
+  // R's round(): to the nearest, halves to even (the default rounding mode of nearbyint).
+  return static_cast<std::int64_t>(
+      std::nearbyint((static_cast<double>(max_time) - time_used) / bound_estimate));
+}
+
+int iterations_within_time_budget(std::int64_t remaining, const BudgetSettings& settings,
+                                  int min_survivors, int n_iterations, double bound_estimate,
+                                  double time_used) {
+  while (remaining < minimum_budget(settings, min_survivors, n_iterations)) {
+    if (n_iterations == 1) {
+      const double needed =
+          static_cast<double>(minimum_budget(settings, min_survivors, 1)) * bound_estimate +
+          time_used;
+      throw std::invalid_argument(fmt::format(
+          "Insufficient budget: with the current settings and estimated time per run ({}) the "
+          "race requires maxTime of at least {} (an experiment budget of {}), but {} "
+          "experiments are left",
+          format_r_numbers({bound_estimate}).front(), format_r_numbers({needed}).front(),
+          minimum_budget(settings, min_survivors, 1), remaining));
+    }
+    --n_iterations;
+  }
+  return n_iterations;
 }
 
 std::int64_t frace_candidates(std::int64_t budget, const BudgetSettings& settings) {

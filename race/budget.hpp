@@ -78,6 +78,29 @@ std::optional<std::string> stop_reason(std::int64_t n_configurations, int iterat
                                        std::int64_t elites, std::int64_t iteration_budget,
                                        int min_survivors, const BudgetSettings& settings);
 
+// irace's time budgets (maxTime > 0; docs/race.md, "Time budgets"). Before the first iteration,
+// configurations run on the first firstTest instances until the time they report reaches
+// ceil(maxTime * budgetEstimation) (estimation_time); the first round has
+// max(2, floor(parallel / firstTest)) configurations (estimation_first_configurations); each
+// round adds min(floor(((estimation time - used) / bound) / firstTest),
+// max(1, floor(parallel / firstTest))) (estimation_more_configurations, <= 0: stop), up to
+// kMaxConfigurationsPerIteration in all. bound is the mean reported time of every experiment
+// so far; the budget left in experiments is R's round((maxTime - used) / bound), halves to even
+// (time_remaining_budget).
+std::int64_t estimation_time(std::int64_t max_time, double budget_estimation);
+std::int64_t estimation_first_configurations(int parallel, int first_test);
+std::int64_t estimation_more_configurations(double estimation_time, double time_used,
+                                            double bound_estimate, int first_test, int parallel);
+std::int64_t time_remaining_budget(std::int64_t max_time, double time_used, double bound_estimate);
+
+// With a time budget, irace checks the minimum budget after the estimation and lowers
+// N_iter until (remaining budget) >= B_min; at N_iter = 1 the budget is a user error: the
+// message ("Insufficient budget: ... maxTime of at least X", X = B_min * bound + used).
+// Returns the number of iterations kept, or throws std::invalid_argument with that message.
+int iterations_within_time_budget(std::int64_t remaining, const BudgetSettings& settings,
+                                  int min_survivors, int n_iterations, double bound_estimate,
+                                  double time_used);
+
 // F-Race's number of candidates: floor(B / (mu' + Te)) without cap (B / 6 for firstTest 5,
 // eachTest 1, mu 5), i.e. configurations_for_iteration for its single iteration, uncapped.
 std::int64_t frace_candidates(std::int64_t budget, const BudgetSettings& settings);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <deque>
 #include <numeric>
+#include <stdexcept>
 
 #include "race/budget.hpp"
 #include "race/error.hpp"
@@ -18,18 +19,23 @@ struct Settings {
   BudgetSettings budget;
   int n_iterations = 0;
   int min_survivors = 0;
-  std::int64_t total = 0;
+  std::int64_t total = 0;     // maxExperiments (0 with a time budget)
+  std::int64_t max_time = 0;  // maxTime, seconds
   std::optional<std::int64_t> cap = kMaxConfigurationsPerIteration;
   bool frace = false;
 };
 
 Settings settings_of(const Scenario& scenario, const ParameterSpace& space,
                      const IteratedRaceOptions& options) {
-  if (scenario.max_experiments <= 0)
-    throw RaceError("maxTime budgets are not supported: set maxExperiments (--max-experiments)");
+  if (scenario.max_experiments <= 0 && scenario.max_time <= 0)
+    throw RaceError("no budget: set maxExperiments (--max-experiments) or maxTime (--max-time)");
   Settings s;
   s.frace = options.mode == Mode::kFRace;
+  if (s.frace && scenario.max_experiments <= 0)
+    throw RaceError(
+        "F-Race mode needs maxExperiments (its candidates are a sixth of it), not maxTime");
   s.total = scenario.max_experiments;
+  s.max_time = scenario.max_experiments > 0 ? 0 : scenario.max_time;
   s.budget.mu = scenario.mu;
   s.budget.first_test = scenario.first_test;
   s.budget.each_test = scenario.each_test;
@@ -45,13 +51,123 @@ Settings settings_of(const Scenario& scenario, const ParameterSpace& space,
     s.min_survivors = scenario.min_nb_survival > 0 ? scenario.min_nb_survival : min_survivors(d);
     if (options.lift_cap) s.cap = std::nullopt;
   }
-  if (auto message =
-          check_minimum_budget(s.total, s.budget, s.min_survivors, s.n_iterations))
-    throw RaceError(*message);
+  // A time budget is checked once the estimation has measured the time per experiment.
+  if (s.max_time == 0)
+    if (auto message = check_minimum_budget(s.total, s.budget, s.min_survivors, s.n_iterations))
+      throw RaceError(*message);
   return s;
 }
 
 std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return (a + b - 1) / b; }
+
+// irace's timeUsed and the experimentLog's times, whose mean is boundEstimate; both summed as
+// R sums them (each added vector in long double, then rounded), so that budgets computed from
+// them come out as in R to the last bit.
+struct TimeAccount {
+  double used = 0.0;          // timeUsed (reset to 0 after the estimation when not elitist)
+  std::vector<double> times;  // every reported time
+  void add(const std::vector<double>& more) {
+    long double sum = 0.0L;
+    for (double t : more) sum += t;
+    used += static_cast<double>(sum);
+    times.insert(times.end(), more.begin(), more.end());
+  }
+  // R's mean(): a long double sum divided by n, refined by a second pass. irace takes
+  // boundMax (else 1) when it is not positive. No time at all cannot happen with maxTime (a
+  // time is required from every run).
+  double bound_estimate(const Scenario& scenario) const {
+    if (times.empty()) throw RaceError("maxTime: no experiment reported its time");
+    const long double n = static_cast<long double>(times.size());
+    long double s = 0.0L;
+    for (double t : times) s += t;
+    s /= n;
+    long double correction = 0.0L;
+    for (double t : times) correction += t - s;
+    const double mean = static_cast<double>(s + correction / n);
+    if (mean > 0) return mean;
+    return scenario.bound_max > 0 ? static_cast<double>(scenario.bound_max) : 1.0;
+  }
+};
+
+// irace's estimation of the time per experiment (docs/race.md, "Time budgets"): rounds of
+// configurations (the configurations file's first, then uniform ones) run on the first
+// firstTest pairs, until their time reaches ceil(maxTime * budgetEstimation). The
+// configurations get IDs 1, 2, ... in `all`; rejected ones are forbidden from then on.
+TimeEstimation estimate_time(const Scenario& scenario, const ParameterSpace& space,
+                             const Settings& s, const std::vector<Configuration>& initial,
+                             const std::vector<std::string>& instances,
+                             const std::vector<InstanceSeed>& pairs, Evaluator& evaluator,
+                             Random& rng, std::deque<Candidate>& all, ResultStore& store,
+                             Forbidden& forbidden, TimeAccount& time, std::size_t* initial_used) {
+  TimeEstimation e;
+  const int ft = scenario.first_test;
+  e.instances = ft;
+  e.estimation_time = estimation_time(s.max_time, scenario.budget_estimation);
+  if (pairs.size() < static_cast<std::size_t>(ft))
+    throw RaceError("maxTime: fewer instance-seed pairs than firstTest");
+  std::int64_t n = std::min(kMaxConfigurationsPerIteration,
+                            estimation_first_configurations(scenario.parallel, ft));
+  double bound = 0.0;
+  while (true) {
+    const std::size_t first = all.size();
+    while (static_cast<std::int64_t>(all.size()) < n) {
+      Configuration c = *initial_used < initial.size() ? initial[(*initial_used)++]
+                                                       : sample_uniform(space, forbidden, rng);
+      all.push_back({static_cast<int>(all.size()) + 1, 0, std::move(c)});
+    }
+    std::vector<Experiment> batch;
+    for (int p = 0; p < ft; ++p)
+      for (std::size_t k = first; k < all.size(); ++k) {
+        Experiment x;
+        x.configuration_id = all[k].id;
+        x.instance_index = pairs[static_cast<std::size_t>(p)].instance + 1;
+        x.instance =
+            instances[static_cast<std::size_t>(pairs[static_cast<std::size_t>(p)].instance)];
+        x.seed = pairs[static_cast<std::size_t>(p)].seed;
+        x.configuration = &all[k].configuration;
+        x.command_line = space.command_line(all[k].configuration);
+        batch.push_back(std::move(x));
+      }
+    const std::vector<Result> results = evaluator.evaluate(batch);
+    if (results.size() != batch.size())
+      throw RaceError(fmt::format("the evaluator returned {} results for {} experiments",
+                                  results.size(), batch.size()));
+    std::vector<double> times;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const double cost = results[k].cost;
+      if (std::isnan(cost))
+        throw RaceError(fmt::format("configuration {} on instance {}: the cost is not a number",
+                                    batch[k].configuration_id, batch[k].instance));
+      store.set(batch[k].configuration_id, k / (all.size() - first), cost);
+      if (results[k].time) times.push_back(*results[k].time);
+      if (std::isinf(cost) && std::find(e.rejected.begin(), e.rejected.end(),
+                                        batch[k].configuration_id) == e.rejected.end())
+        e.rejected.push_back(batch[k].configuration_id);
+    }
+    time.add(times);
+    e.experiments += static_cast<std::int64_t>(batch.size());
+    bound = time.bound_estimate(scenario);
+    const std::int64_t more = estimation_more_configurations(
+        static_cast<double>(e.estimation_time), time.used, bound, ft, scenario.parallel);
+    if (time.used >= static_cast<double>(e.estimation_time) || more <= 0 ||
+        n >= kMaxConfigurationsPerIteration)
+      break;
+    n = std::min(kMaxConfigurationsPerIteration, n + more);
+  }
+  std::sort(e.rejected.begin(), e.rejected.end());
+  for (int id : e.rejected)
+    forbidden.add_configuration(all[static_cast<std::size_t>(id - 1)].configuration);
+  e.configurations = static_cast<std::int64_t>(all.size());
+  e.measured_time = time.used;
+  e.bound_estimate = bound;
+  // The budget left counts the estimation's time; then, without elitism, irace forgets that
+  // time (the first race runs those configurations again, and it does not want it counted
+  // twice), so later budgets come out larger.
+  e.remaining = time_remaining_budget(s.max_time, time.used, bound);
+  if (!scenario.elitist) time.used = 0.0;
+  e.time_used = time.used;
+  return e;
+}
 
 }  // namespace
 
@@ -65,6 +181,8 @@ RacePlan plan_race(const Scenario& scenario, const ParameterSpace& space,
   plan.n_iterations = s.n_iterations;
   plan.min_survivors = s.min_survivors;
   plan.instances = n_instances;
+  plan.max_time = s.max_time;
+  if (s.max_time > 0) return plan;  // the experiments follow from the estimation
   std::int64_t remaining = s.total;
   for (int j = 1; j <= s.n_iterations; ++j) {
     const std::int64_t b = s.frace ? remaining : iteration_budget(remaining, j, s.n_iterations);
@@ -86,7 +204,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
                                  const std::vector<std::string>& instances, Evaluator& evaluator,
                                  const IteratedRaceOptions& options,
                                  const std::function<void(const RaceProgress&)>& on_step,
-                                 const std::function<void(const IterationRecord&)>& on_iteration) {
+                                 const std::function<void(const IterationRecord&)>& on_iteration,
+                                 const std::function<void(const TimeEstimation&)>& on_estimation) {
   if (instances.empty()) throw RaceError("no training instances");
   const Settings s = settings_of(scenario, space, options);
   const auto start = std::chrono::steady_clock::now();
@@ -106,8 +225,11 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     for (int inst : order) pairs.push_back({inst, rng.instance_seed()});
   };
   const std::int64_t n_inst = static_cast<std::int64_t>(instances.size());
-  const std::int64_t initial_blocks =
-      scenario.deterministic ? 1 : ceil_div(ceil_div(s.total, s.min_survivors), n_inst);
+  // irace: maxExperiments / N_min pairs, or max(firstTest, instances) with a time budget.
+  const std::int64_t initial_pairs = s.max_time > 0
+                                         ? std::max<std::int64_t>(scenario.first_test, n_inst)
+                                         : ceil_div(s.total, s.min_survivors);
+  const std::int64_t initial_blocks = scenario.deterministic ? 1 : ceil_div(initial_pairs, n_inst);
   for (std::int64_t b = 0; b < initial_blocks; ++b) add_block();
 
   std::deque<Candidate> all;  // stable addresses
@@ -123,11 +245,41 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
   // irace's firstRace: no race has run yet. An iteration skipped for nbConfigurations (not
   // enough budget to race that many) leaves it true, so the next iteration samples uniformly.
   bool first_race = true;
+  // The experiments left (irace's remainingBudget); with maxTime it is re-estimated from the
+  // time used and the mean time per experiment after every race.
+  std::int64_t remaining = s.total;
+  TimeAccount time;
+  // The configurations of the time estimation that were not rejected: the first race's elites
+  // (or, without elitism, its first configurations).
+  std::vector<const Candidate*> estimated;
+  std::size_t initial_used = 0;  // configurations file rows already raced
+  if (s.max_time > 0) {
+    TimeEstimation e = estimate_time(scenario, space, s, initial, instances, pairs, evaluator, rng,
+                                     all, store, active_forbidden, time, &initial_used);
+    used = e.experiments;
+    for (int id : e.rejected) result.rejected.push_back(id);
+    for (const Candidate& c : all)
+      if (std::find(e.rejected.begin(), e.rejected.end(), c.id) == e.rejected.end())
+        estimated.push_back(&c);
+    try {
+      e.n_iterations = iterations_within_time_budget(e.remaining, s.budget, s.min_survivors,
+                                                     n_iterations, e.bound_estimate, e.time_used);
+    } catch (const std::invalid_argument& error) {
+      throw RaceError(error.what());
+    }
+    n_iterations = e.n_iterations;
+    remaining = e.remaining;
+    result.estimation = e;
+    if (on_estimation) on_estimation(e);
+  }
 
   for (int j = 1;; ++j) {
-    const std::int64_t remaining = s.total - used;
     if (remaining <= 0) {
       stop = "Budget exhausted";
+      break;
+    }
+    if (s.max_time > 0 && time.used >= static_cast<double>(s.max_time)) {
+      stop = "Time budget exhausted";
       break;
     }
     if (j > n_iterations) {
@@ -158,20 +310,42 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
         break;
       }
     }
-    if (auto reason = stop_reason(n_j, j, n_elites, budget_j, s.min_survivors, s.budget)) {
+    // The first race after a time estimation races its configurations first: the best n_j by
+    // irace's overall ranks when there are more, else all of them and new ones.
+    std::vector<const Candidate*> carried = first_race ? estimated : elites;
+    if (first_race && static_cast<std::int64_t>(carried.size()) > n_j) {
+      std::vector<std::size_t> old_rows(store.pairs_used());
+      std::iota(old_rows.begin(), old_rows.end(), std::size_t{0});
+      CostMatrix m(old_rows.size(), carried.size());
+      for (std::size_t r = 0; r < old_rows.size(); ++r)
+        for (std::size_t k = 0; k < carried.size(); ++k) m(r, k) = store.get(carried[k]->id, r);
+      const bool friedman = parse_test_type(scenario.test_type) == TestType::kFriedman;
+      std::vector<const Candidate*> best;
+      for (std::size_t k :
+           final_order(m, friedman ? RankingTest::kFriedman : RankingTest::kTTest)) {
+        if (static_cast<std::int64_t>(best.size()) == n_j) break;
+        best.push_back(carried[k]);
+      }
+      carried = std::move(best);
+    }
+    // irace's first race skips the "N_j <= E" stop but counts the carried configurations as
+    // elites in the first-test check.
+    if (auto reason = stop_reason(n_j, first_race ? 1 : j,
+                                  first_race ? static_cast<std::int64_t>(carried.size()) : n_elites,
+                                  budget_j, s.min_survivors, s.budget)) {
       stop = *reason;
       break;
     }
-    const int n_new = static_cast<int>(first_race ? n_j : n_j - n_elites);
+    const int n_new = static_cast<int>(n_j - static_cast<std::int64_t>(carried.size()));
 
     // New configurations: the configurations file first, then uniform (the first race) or the
     // model.
     std::vector<Candidate> fresh;
     bool restarted = false;
     if (first_race) {
-      for (const Configuration& c : initial) {
+      for (; initial_used < initial.size(); ++initial_used) {
         if (static_cast<int>(fresh.size()) >= n_new) break;
-        fresh.push_back({0, 0, c});
+        fresh.push_back({0, 0, initial[initial_used]});
       }
       while (static_cast<int>(fresh.size()) < n_new)
         fresh.push_back({0, 0, sample_uniform(space, active_forbidden, rng)});
@@ -193,8 +367,11 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     }
     std::vector<std::size_t> rows;
     const std::size_t old = static_cast<std::size_t>(t_old);
-    if (s.budget.elitist && !first_race) {
-      const std::size_t first_new = std::min(pairs.size(), old + static_cast<std::size_t>(tn));
+    if (s.budget.elitist && (!first_race || !carried.empty())) {
+      // The first race after a time estimation has no new pairs first (irace's
+      // elitistNewInstances = 0 for the first race).
+      const std::size_t first_new =
+          std::min(pairs.size(), old + static_cast<std::size_t>(first_race ? 0 : tn));
       for (std::size_t r = old; r < first_new; ++r) rows.push_back(r);
       std::vector<std::size_t> previous(old);
       std::iota(previous.begin(), previous.end(), std::size_t{0});
@@ -210,11 +387,10 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
 
     std::vector<const Candidate*> racers;
     std::vector<bool> is_elite;
-    if (!first_race)
-      for (const Candidate* e : elites) {
-        racers.push_back(e);
-        is_elite.push_back(s.budget.elitist);
-      }
+    for (const Candidate* e : carried) {
+      racers.push_back(e);
+      is_elite.push_back(s.budget.elitist);
+    }
     for (Candidate& c : fresh) {
       c.id = static_cast<int>(all.size()) + 1;
       all.push_back(std::move(c));
@@ -239,13 +415,19 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
       p.iteration = j;
       p.step = step;
       p.used = used_before + step.experiments;
-      p.budget = s.total;
+      p.budget = used_before + remaining;
       p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       on_step(p);
     };
     const RaceOutcome out = run_race(rs, rows, racers, is_elite, store, context, report);
     first_race = false;
     used += out.experiments;
+    if (s.max_time > 0) {
+      time.add(out.times);
+      remaining = time_remaining_budget(s.max_time, time.used, time.bound_estimate(scenario));
+    } else {
+      remaining -= out.experiments;
+    }
     result.rejected.insert(result.rejected.end(), out.rejected.begin(), out.rejected.end());
     // irace adds an exact-equality forbidden expression for each: never sampled again.
     for (int id : out.rejected)
@@ -268,6 +450,11 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     record.experiments = out.experiments;
     record.experiments_used = used;
     record.soft_restart = restarted;
+    if (s.max_time > 0) {
+      record.time_used = time.used;
+      record.bound_estimate = time.bound_estimate(scenario);
+      record.remaining = remaining;
+    }
     for (const Candidate* e : next) {
       record.elites.push_back(e->id);
       record.elite_means.push_back(store.mean(e->id));

@@ -36,7 +36,8 @@ struct IteratedRaceOptions {
 // The plan printed up front: what the arithmetic predicts if every race uses its budget.
 struct RacePlan {
   Mode mode = Mode::kIrace;
-  std::int64_t budget = 0;
+  std::int64_t budget = 0;    // experiments (maxExperiments); 0 with a time budget
+  std::int64_t max_time = 0;  // seconds (maxTime): the budget in experiments comes later
   int dimension = 0;         // d
   int n_iterations = 0;      // N_iter (a minimum when nbIterations = 0)
   int min_survivors = 0;     // N_min
@@ -50,7 +51,7 @@ struct RaceProgress {
   int iteration = 0;
   RaceStep step;
   std::int64_t used = 0;     // experiments of the whole run so far
-  std::int64_t budget = 0;
+  std::int64_t budget = 0;   // used + the budget left (with maxTime: as last estimated)
   double elapsed = 0.0;      // seconds since the start
 };
 
@@ -61,12 +62,33 @@ struct IterationRecord {
   std::int64_t experiments = 0;       // used by its race
   std::int64_t experiments_used = 0;  // used by the whole run at the end of this iteration
   bool soft_restart = false;
+  // With maxTime: the time used so far, the mean time per experiment and the experiments
+  // left after this iteration (irace's timeUsed, boundEstimate, remainingBudget).
+  double time_used = 0.0;
+  double bound_estimate = 0.0;
+  std::int64_t remaining = 0;
   std::vector<int> elites;          // IDs after the race, best first
   std::vector<double> elite_means;  // each elite's mean cost over all its experiments so far
 };
 
+// irace's time estimation (maxTime > 0), before the first iteration: configurations run on the
+// first firstTest pairs until their reported time reaches the estimation time.
+struct TimeEstimation {
+  std::int64_t estimation_time = 0;  // ceil(maxTime * budgetEstimation), seconds
+  std::int64_t configurations = 0;   // run (IDs 1..configurations)
+  std::int64_t instances = 0;        // firstTest
+  std::int64_t experiments = 0;
+  double time_used = 0.0;       // as irace counts it on (0 again when not elitist)
+  double measured_time = 0.0;   // the time the estimation's runs reported
+  double bound_estimate = 0.0;  // mean time per experiment
+  std::int64_t remaining = 0;   // round((maxTime - time_used) / bound_estimate)
+  int n_iterations = 0;         // N_iter after the minimum-budget check
+  std::vector<int> rejected;    // IDs rejected for an infinite cost
+};
+
 struct IteratedRaceResult {
   RacePlan plan;
+  std::optional<TimeEstimation> estimation;   // with maxTime only
   std::vector<int> elite_ids;                 // best first
   std::vector<Configuration> elites;
   std::vector<double> elite_means;            // mean cost over every experiment of each elite
@@ -94,6 +116,7 @@ IteratedRaceResult iterated_race(
     const std::vector<Configuration>& initial, const std::vector<std::string>& instances,
     Evaluator& evaluator, const IteratedRaceOptions& options,
     const std::function<void(const RaceProgress&)>& on_step = {},
-    const std::function<void(const IterationRecord&)>& on_iteration = {});
+    const std::function<void(const IterationRecord&)>& on_iteration = {},
+    const std::function<void(const TimeEstimation&)>& on_estimation = {});
 
 }  // namespace automode::race

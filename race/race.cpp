@@ -178,6 +178,7 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
           throw RaceError(fmt::format("configuration {} on instance {}: the cost is not a number",
                                       batch[k].configuration_id, batch[k].instance));
         store.set(batch[k].configuration_id, pair, cost);
+        if (!batch[k].known && results[k].time) out.times.push_back(*results[k].time);
         if (std::isinf(cost)) {
           alive[batch_cols[k]] = false;
           out.rejected.push_back(batch[k].configuration_id);

@@ -90,6 +90,9 @@ struct RaceOutcome {
   std::vector<int> rejected;    // IDs rejected for an infinite cost (+-Inf: irace's immediate
                                 // rejection; NaN is an error, RaceError)
   std::int64_t experiments = 0;
+  // The times the target reported for the experiments run, in the order they were run
+  // (irace's experimentLog times; an experiment without one is left out).
+  std::vector<double> times;
   int steps = 0;                // rows reached
   std::string stop;             // why the race ended
 };

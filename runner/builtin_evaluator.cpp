@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <ctime>
 
 #include "base/numbers.hpp"
 #include "base/parallel.hpp"
@@ -13,6 +15,12 @@
 #include "sim/error.hpp"
 
 namespace automode::runner {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 BuiltinEvaluator::BuiltinEvaluator(int threads, sim::Model model)
     : threads_(threads < 1 ? 1 : threads), model_(std::move(model)) {}
@@ -42,7 +50,9 @@ std::vector<race::Result> BuiltinEvaluator::evaluate(const std::vector<race::Exp
       throw Error(fmt::format("configuration {}: {} (command line: {})", e.configuration_id,
                               error.what(), e.command_line));
     }
+    const double started = report_time_ ? thread_cpu_seconds() : 0.0;
     const double score = runner::evaluate(spec, *missions[i], model_, e.seed).score;
+    if (report_time_) results[i].time = std::max(thread_cpu_seconds() - started, min_time_);
     // The value target-runner prints, read back as the process evaluator reads it (R's
     // grammar, docs/numbers.md): the same double either way.
     results[i].cost = base::parse_r_as_numeric(format_number(-score)).value_or(-score);

@@ -33,6 +33,12 @@ class BuiltinEvaluator final : public race::StreamingEvaluator {
 
   // When set and raised (e.g. by a SIGINT handler), no new run starts. Must outlive the use.
   void set_stop_flag(const std::atomic<bool>* stop) { stop_ = stop; }
+  // Report each run's CPU time (seconds, raised to min_time) as its time, for irace's maxTime
+  // budgets; off by default, so results (and journals) do not depend on the machine's speed.
+  void report_cpu_time(double min_time) {
+    report_time_ = true;
+    min_time_ = min_time;
+  }
 
  private:
   const sim::Mission& mission(const std::string& path);
@@ -42,6 +48,11 @@ class BuiltinEvaluator final : public race::StreamingEvaluator {
   std::mutex mutex_;
   std::map<std::string, std::unique_ptr<sim::Mission>> missions_;
   const std::atomic<bool>* stop_ = nullptr;
+  bool report_time_ = false;
+  double min_time_ = 0.0;
 };
+
+// CPU seconds the calling thread has used (CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_seconds();
 
 }  // namespace automode::runner

@@ -16,6 +16,7 @@
 #include "grammar/codec.hpp"
 #include "grammar/irace_parameters.hpp"
 #include "race/error.hpp"
+#include "runner/builtin_evaluator.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/console.hpp"
 #include "runner/evaluate.hpp"
@@ -163,18 +164,22 @@ int cmd_run(const Args& all) {
   return 0;
 }
 
-int cmd_target_runner(const Args& args) {
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+int cmd_target_runner(const Args& all) {
+  if (!all.empty() && (all[0] == "--help" || all[0] == "-h")) {
     std::fputs(
-        "Usage: automode target-runner ID IID SEED INSTANCE [BOUND] PFSM-TOKENS...\n"
+        "Usage: automode target-runner [--time] ID IID SEED INSTANCE [BOUND] PFSM-TOKENS...\n"
         "irace's target-runner protocol: simulates the PFSM on the mission file INSTANCE with\n"
         "SEED and prints the negated score (irace minimises) as the only output. BOUND is\n"
         "irace's boundMax, present when the fifth argument is a bare number; it is ignored.\n"
+        "--time: print \"cost time\", time the CPU seconds of the simulation, as a scenario\n"
+        "with maxTime needs (the scenarios' target-runner-time wrappers pass it).\n"
         "On error: one line on stderr, exit status 1.\n"
         "Numbers: SEED and the PFSM our strict decimal grammar, BOUND R's: docs/numbers.md\n",
         stdout);
     return 0;
   }
+  const bool print_time = !all.empty() && all[0] == "--time";
+  const Args args(all.begin() + (print_time ? 1 : 0), all.end());
   if (args.size() < 5)
     throw Error(
         fmt::format("target-runner: expected ID IID SEED INSTANCE [BOUND] PFSM..., got {} "
@@ -189,8 +194,15 @@ int cmd_target_runner(const Args& args) {
   const fsm::Spec spec = grammar::parse(tokens);
   const sim::Mission mission = sim::load_mission(instance);
   const sim::Model model = sim::reference_model();
+  const double started = thread_cpu_seconds();
   const double score = evaluate(spec, mission, model, seed).score;
-  std::fputs((format_number(-score) + "\n").c_str(), stdout);
+  if (print_time)
+    std::fputs(
+        fmt::format("{} {}\n", format_number(-score), format_number(thread_cpu_seconds() - started))
+            .c_str(),
+        stdout);
+  else
+    std::fputs((format_number(-score) + "\n").c_str(), stdout);
   return 0;
 }
 

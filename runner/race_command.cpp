@@ -129,7 +129,8 @@ int cmd_race(const std::vector<std::string>& args) {
     result = race::iterated_race(
         setup.scenario, setup.space, setup.forbidden, setup.initial, setup.instances,
         evaluators.used(), setup.options, [&](const race::RaceProgress& p) { reporter.step(p); },
-        [&](const race::IterationRecord& r) { reporter.iteration(r); });
+        [&](const race::IterationRecord& r) { reporter.iteration(r); },
+        [&](const race::TimeEstimation& e) { reporter.estimation(e); });
     reporter.finish(result);
     if (setup.scenario.postselection > 0) {
       // Not journaled, like the testing; extra experiments beyond maxExperiments, as in irace.

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "race/budget.hpp"
 #include "race/error.hpp"
 #include "race/process_evaluator.hpp"
 #include "race/progress.hpp"
@@ -60,18 +61,33 @@ void RaceReporter::plan() const {
   const int threads = std::max(1, scenario.parallel);
   std::string budgets;
   for (std::int64_t b : plan_.iteration_budgets) budgets += fmt::format(" {}", b);
-  say(fmt::format(
-      "# automode race: {} mode, seed {}, {} evaluator, {} thread{}\n"
-      "# plan: budget {} experiments, d = {} parameters, {} instance{}\n"
-      "# plan: N_iter = {}{}, N_min = {}, B_j estimates:{}, N_1 = {}{}\n",
-      plan_.mode == race::Mode::kFRace ? "F-Race" : "iterated-race", setup_.options.seed,
-      setup_.evaluator_name, threads, threads == 1 ? "" : "s", plan_.budget, plan_.dimension,
-      plan_.instances, plan_.instances == 1 ? "" : "s", plan_.n_iterations,
-      plan_.mode == race::Mode::kIrace && scenario.nb_iterations == 0
-          ? " (a minimum: iterations go on while the budget lasts)"
-          : "",
-      plan_.min_survivors, budgets, plan_.first_configurations,
-      plan_.mode == race::Mode::kFRace ? " (B/6, no cap)" : ""));
+  if (plan_.max_time > 0) {
+    // A time budget: the experiments follow from the estimation's times (docs/race.md).
+    say(fmt::format(
+        "# automode race: iterated-race mode, seed {}, {} evaluator, {} thread{}\n"
+        "# plan: budget maxTime {} s (the first {} s, budgetEstimation {}, estimate the time "
+        "per experiment), d = {} parameters, {} instance{}\n"
+        "# plan: N_iter = {}{}, N_min = {}\n",
+        setup_.options.seed, setup_.evaluator_name, threads, threads == 1 ? "" : "s",
+        plan_.max_time, race::estimation_time(plan_.max_time, scenario.budget_estimation),
+        format_number(scenario.budget_estimation), plan_.dimension, plan_.instances,
+        plan_.instances == 1 ? "" : "s", plan_.n_iterations,
+        scenario.nb_iterations == 0 ? " (a minimum: iterations go on while the budget lasts)" : "",
+        plan_.min_survivors));
+  } else {
+    say(fmt::format(
+        "# automode race: {} mode, seed {}, {} evaluator, {} thread{}\n"
+        "# plan: budget {} experiments, d = {} parameters, {} instance{}\n"
+        "# plan: N_iter = {}{}, N_min = {}, B_j estimates:{}, N_1 = {}{}\n",
+        plan_.mode == race::Mode::kFRace ? "F-Race" : "iterated-race", setup_.options.seed,
+        setup_.evaluator_name, threads, threads == 1 ? "" : "s", plan_.budget, plan_.dimension,
+        plan_.instances, plan_.instances == 1 ? "" : "s", plan_.n_iterations,
+        plan_.mode == race::Mode::kIrace && scenario.nb_iterations == 0
+            ? " (a minimum: iterations go on while the budget lasts)"
+            : "",
+        plan_.min_survivors, budgets, plan_.first_configurations,
+        plan_.mode == race::Mode::kFRace ? " (B/6, no cap)" : ""));
+  }
   if (setup_.evaluator_name == "process")
     say(fmt::format(
         "# target-runner: {}, timeout {}, {} retr{}, heartbeat {}\n", scenario.target_runner,
@@ -121,6 +137,24 @@ void RaceReporter::step(const race::RaceProgress& p) {
       p.used, p.budget);
 }
 
+void RaceReporter::estimation(const race::TimeEstimation& e) const {
+  if (e.n_iterations < plan_.n_iterations)
+    log_warn(fmt::format(
+        "automode race: warning: with the estimated time per experiment ({} s) the budget is "
+        "too small for {} iterations: the race runs {} (as irace, which assumes the estimate "
+        "too high; if it is right, the results may be no better than random sampling)\n",
+        format_number(e.bound_estimate), plan_.n_iterations, e.n_iterations));
+  if (setup_.scenario.quiet) return;
+  say(fmt::format(
+      "# time estimation: {} configurations on {} instances, {} experiments, {} s of {}; mean "
+      "time per experiment {} s; time used {} s, left {} s, budget left {} experiments; N_iter "
+      "= {}\n",
+      e.configurations, e.instances, e.experiments, format_number(e.measured_time),
+      e.estimation_time, format_number(e.bound_estimate), format_number(e.time_used),
+      format_number(static_cast<double>(plan_.max_time) - e.time_used), e.remaining,
+      e.n_iterations));
+}
+
 void RaceReporter::iteration(const race::IterationRecord& r) {
   current_iteration_ = r.iteration + 1;
   if (journaled_) journaled_->set_position(r.iteration + 1, 1);
@@ -129,11 +163,19 @@ void RaceReporter::iteration(const race::IterationRecord& r) {
     for (std::size_t k = 0; k < r.elites.size(); ++k)
       elites +=
           fmt::format("{}{} ({})", k == 0 ? "" : ", ", r.elites[k], human_number(r.elite_means[k]));
+    const std::string used =
+        plan_.max_time > 0
+            ? fmt::format(
+                  "used {}, time {} s of {} (mean {} s per experiment, {} experiments "
+                  "left)",
+                  r.experiments_used, format_number(r.time_used), plan_.max_time,
+                  format_number(r.bound_estimate), r.remaining)
+            : fmt::format("used {}/{}", r.experiments_used, plan_.budget);
     say(
-        fmt::format("# iteration {} ended: {} configurations, {} experiments (budget {}), "
-                    "used {}/{}; elites {}\n",
-                    r.iteration, r.configurations, r.experiments, r.budget, r.experiments_used,
-                    plan_.budget, elites.empty() ? "none" : elites));
+        fmt::format("# iteration {} ended: {} configurations, {} experiments (budget {}), {}; "
+                    "elites {}\n",
+                    r.iteration, r.configurations, r.experiments, r.budget, used,
+                    elites.empty() ? "none" : elites));
   }
   if (!setup_.writer) return;
   // A resumed run checks the records the journal already holds instead of writing them.
@@ -192,8 +234,16 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
   }
 
   if (!quiet)
-    say(fmt::format("# Stop: {}\n# Experiments used: {} of {}\n", result.stop_reason,
-                    result.experiments, plan_.budget));
+    say(fmt::format(
+        "# Stop: {}\n# Experiments used: {}\n", result.stop_reason,
+        plan_.max_time > 0
+            ? fmt::format(
+                  "{} (time {} s of maxTime {})", result.experiments,
+                  format_number(result.iterations.empty()
+                                    ? (result.estimation ? result.estimation->time_used : 0.0)
+                                    : result.iterations.back().time_used),
+                  plan_.max_time)
+            : fmt::format("{} of {}", result.experiments, plan_.budget)));
   if (result.elite_ids.empty() && !result.rejected.empty()) {
     std::string ids;
     for (std::size_t k = 0; k < result.rejected.size(); ++k)
@@ -270,6 +320,20 @@ void RaceReporter::write_summary(const race::IteratedRaceResult& result,
   j["mode"] = plan_.mode == race::Mode::kFRace ? "frace" : "irace";
   j["seed"] = setup_.options.seed;
   j["budget"] = plan_.budget;
+  if (plan_.max_time > 0) j["max_time"] = plan_.max_time;
+  if (result.estimation) {
+    const race::TimeEstimation& e = *result.estimation;
+    j["estimation"] = {{"estimation_time", e.estimation_time},
+                       {"configurations", e.configurations},
+                       {"instances", e.instances},
+                       {"experiments", e.experiments},
+                       {"measured_time", e.measured_time},
+                       {"time_used", e.time_used},
+                       {"bound_estimate", e.bound_estimate},
+                       {"remaining", e.remaining},
+                       {"n_iterations", e.n_iterations},
+                       {"rejected", e.rejected}};
+  }
   j["experiments"] = result.experiments;
   j["stop_reason"] = result.stop_reason;
   j["plan"] = {{"n_iterations", plan_.n_iterations},
@@ -285,13 +349,21 @@ void RaceReporter::write_summary(const race::IteratedRaceResult& result,
                       {"command_line", space.command_line(result.elites[k])}});
   j["elites"] = elites;
   nlohmann::json iterations = nlohmann::json::array();
-  for (const race::IterationRecord& r : result.iterations)
-    iterations.push_back({{"iteration", r.iteration},
-                          {"budget", r.budget},
-                          {"configurations", r.configurations},
-                          {"experiments", r.experiments},
-                          {"soft_restart", r.soft_restart},
-                          {"elites", r.elites}});
+  for (const race::IterationRecord& r : result.iterations) {
+    nlohmann::json record = {{"iteration", r.iteration},
+                             {"budget", r.budget},
+                             {"configurations", r.configurations},
+                             {"experiments", r.experiments},
+                             {"experiments_used", r.experiments_used},
+                             {"soft_restart", r.soft_restart},
+                             {"elites", r.elites}};
+    if (plan_.max_time > 0) {
+      record["time_used"] = r.time_used;
+      record["bound_estimate"] = r.bound_estimate;
+      record["remaining"] = r.remaining;
+    }
+    iterations.push_back(record);
+  }
   j["iterations"] = iterations;
   j["rejected"] = result.rejected;
   j["evaluator"] = setup_.evaluator_name;

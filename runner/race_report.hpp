@@ -27,6 +27,9 @@ class RaceReporter {
   // An iteration ended: its line, and its journal record (or, resuming, the check of the
   // record the journal holds).
   void iteration(const race::IterationRecord& r);
+  // After irace's time estimation (maxTime only): what it measured, the budget it leaves, and
+  // irace's warning when the iterations had to be fewer.
+  void estimation(const race::TimeEstimation& e) const;
   // The race was stopped by a signal: what is kept and how to resume. Returns the exit status.
   int interrupted(const std::exception& error) const;
   // The race ended: the journal counts, the stop reason, irace's final sections on stdout and

@@ -283,6 +283,7 @@ RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
   if (setup.evaluator_name == "builtin") {
     auto builtin = std::make_unique<BuiltinEvaluator>(std::max(1, setup.scenario.parallel));
     builtin->set_stop_flag(&StopSignals::stop_flag());
+    if (setup.scenario.max_time > 0) builtin->report_cpu_time(setup.scenario.min_measurable_time);
     e.evaluator = std::move(builtin);
   } else {
     race::ProcessEvaluatorOptions process_options =

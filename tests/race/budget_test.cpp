@@ -136,5 +136,65 @@ TEST(StopReason, EachCondition) {
             "Not enough budget to race all configurations up to the first test (or mu)");
 }
 
+// irace's time estimation arithmetic (docs/race.md, "Time budgets").
+TEST(TimeBudget, EstimationArithmeticTable) {
+  EXPECT_EQ(estimation_time(1000, 0.02), 20);
+  EXPECT_EQ(estimation_time(10, 0.02), 1);  // ceil(0.2)
+  EXPECT_EQ(estimation_time(300, 0.1), 30);
+  EXPECT_EQ(estimation_time(1000, 0.015), 15);
+  const struct {
+    int parallel, first_test;
+    std::int64_t first;
+  } firsts[] = {{0, 5, 2}, {1, 5, 2}, {10, 5, 2}, {15, 5, 3}, {30, 5, 6}, {30, 4, 7}};
+  for (const auto& c : firsts)
+    EXPECT_EQ(estimation_first_configurations(c.parallel, c.first_test), c.first)
+        << c.parallel << " " << c.first_test;
+  const struct {
+    double estimation, used, bound;
+    int first_test, parallel;
+    std::int64_t more;
+  } mores[] = {
+      {20, 10, 1, 5, 1, 1},   // fits 2, one at a time
+      {20, 10, 1, 5, 10, 2},  // fits 2, two at a time
+      {20, 18, 1, 5, 10, 0},  // fits none: stop
+      {20, 25, 1, 5, 1, -1},  // past the estimation time
+      {7, 2, 0.5, 2, 9, 4},   // fits 5, four at a time
+      {1e9, 0, 1e-3, 5, 1, 1},
+  };
+  for (const auto& c : mores)
+    EXPECT_EQ(
+        estimation_more_configurations(c.estimation, c.used, c.bound, c.first_test, c.parallel),
+        c.more)
+        << c.estimation << " " << c.used;
+  // R's round(): halves to even.
+  const struct {
+    std::int64_t max_time;
+    double used, bound;
+    std::int64_t remaining;
+  } remainings[] = {{1000, 20, 1, 980},    {10, 0, 4, 2},      {14, 0, 4, 4},        {18, 0, 4, 4},
+                    {10, 0.95, 0.01, 905}, {100, 110, 1, -10}, {2000, 100, 2.5, 760}};
+  for (const auto& c : remainings)
+    EXPECT_EQ(time_remaining_budget(c.max_time, c.used, c.bound), c.remaining)
+        << c.max_time << " " << c.used << " " << c.bound;
+}
+
+TEST(TimeBudget, FewerIterationsOrTheMaxTimeNeeded) {
+  BudgetSettings s;  // elitist, mu 5, firstTest 5, eachTest 1, Tn 1
+  // N_min 3: B_min(3) = 4 * 3 * 8 = 96, B_min(2) = 4 * 2 * 7 = 56, B_min(1) = 4 * 6 = 24.
+  EXPECT_EQ(iterations_within_time_budget(980, s, 3, 3, 1.0, 20), 3);
+  EXPECT_EQ(iterations_within_time_budget(96, s, 3, 3, 1.0, 20), 3);
+  EXPECT_EQ(iterations_within_time_budget(90, s, 3, 3, 1.0, 10), 2);
+  EXPECT_EQ(iterations_within_time_budget(30, s, 3, 3, 1.0, 10), 1);
+  try {
+    iterations_within_time_budget(20, s, 3, 3, 1.0, 10);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "Insufficient budget: with the current settings and estimated time per run (1) "
+              "the race requires maxTime of at least 34 (an experiment budget of 24), but 20 "
+              "experiments are left");
+  }
+}
+
 }  // namespace
 }  // namespace automode::race

@@ -111,6 +111,39 @@ TEST(Cli, TargetRunnerPrintsExactlyTheNegatedScore) {
   EXPECT_EQ(b.out, r.out);
 }
 
+// --time (maxTime scenarios): "cost time", the cost as without it, the time the CPU seconds of
+// the simulation; a scenario's target-runner-time link passes it.
+TEST(Cli, TargetRunnerTimePrintsCostAndTime) {
+  const auto plain =
+      run_cli(cat({"target-runner", "7", "2", "11", mission_path("aggregation")}, words(kPa1)));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const std::string cost = plain.out.substr(0, plain.out.size() - 1);
+  const std::string wrapper =
+      testing::source_path("irace_scenarios/vanilla-aggregation/target-runner-time");
+  testing::RunOptions with_bin;
+  with_bin.env = {{"AUTOMODE_BIN", AUTOMODE_BINARY}};
+  for (const auto& r :
+       {run_cli(cat({"target-runner", "--time", "7", "2", "11", mission_path("aggregation")},
+                    words(kPa1))),
+        testing::run_program(
+            wrapper, cat({"7", "2", "11", mission_path("aggregation")}, words(kPa1)), with_bin)}) {
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    ASSERT_EQ(r.out.rfind(cost + " ", 0), 0u) << r.out;
+    const std::string time = r.out.substr(cost.size() + 1);
+    ASSERT_FALSE(time.empty());
+    EXPECT_EQ(time.back(), '\n');
+    const double seconds = std::stod(time);
+    EXPECT_GT(seconds, 0.0) << time;
+    EXPECT_LT(seconds, 600.0) << time;
+  }
+  // Without the link's name, the wrapper prints the cost alone.
+  const auto wrapped = testing::run_program(
+      testing::source_path("irace_scenarios/vanilla-aggregation/target-runner"),
+      cat({"7", "2", "11", mission_path("aggregation")}, words(kPa1)), with_bin);
+  EXPECT_EQ(wrapped.out, plain.out);
+}
+
 TEST(Cli, TargetRunnerZeroIsNotNegative) {
   // Stop forever: no robot moves, aggregation score depends on placement only; foraging is 0.
   const auto r = run_cli(

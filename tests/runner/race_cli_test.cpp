@@ -1725,5 +1725,174 @@ TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
       << costly.err;
 }
 
+// A run that printed its plan, then failed with one error line holding `needle`: the
+// time-budget errors come after the estimation has run.
+::testing::AssertionResult ends_with_error(const CliResult& r, const std::string& needle) {
+  const std::vector<std::string> lines = lines_of(r.err);
+  if (r.status != 1) return ::testing::AssertionFailure() << "status " << r.status;
+  if (lines.empty() || lines.back().find(needle) == std::string::npos)
+    return ::testing::AssertionFailure() << "last line is not the error: " << r.err;
+  for (std::size_t k = 0; k + 1 < lines.size(); ++k)
+    if (lines[k].rfind("# ", 0) != 0)
+      return ::testing::AssertionFailure() << "not a plan line: " << lines[k];
+  return ::testing::AssertionSuccess();
+}
+
+// irace's time budgets (docs/race.md, "Time budgets") against R irace 3.5: every case of
+// tests/data/race/maxtime/cases.tsv (a target whose runs cost 1 and take a fixed time, so
+// the counts follow from the arithmetic alone) gives the time estimation, each iteration's
+// header values, the final state and the stop reason that tests/data/race/maxtime/make.R
+// recorded from R in r-values.tsv (numbers as R's cat prints them, 7 significant digits).
+TEST(RaceCli, TimeBudgetsAsIrace) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/maxtime";
+  std::map<std::string, std::map<std::string, std::string>> r_values;
+  {
+    std::ifstream in(data + "/r-values.tsv");
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+      r_values[line.substr(0, a)][line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
+    }
+  }
+  std::ifstream cases(data + "/cases.tsv");
+  std::string line;
+  std::getline(cases, line);  // header
+  int n_cases = 0;
+  const auto r_number = [](double v) { return fmt::format("{:.7g}", v); };
+  while (std::getline(cases, line)) {
+    ++n_cases;
+    const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+    const std::string name = line.substr(0, a), run_time = line.substr(a + 1, b - a - 1);
+    // "\n" in the scenario column is a newline.
+    std::string options;
+    for (std::size_t k = b + 1; k < line.size(); ++k) {
+      if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == 'n') {
+        options.push_back('\n');
+        ++k;
+      } else {
+        options.push_back(line[k]);
+      }
+    }
+    SCOPED_TRACE(name);
+    const std::string dir = temp_path("maxtime-" + name);
+    std::filesystem::create_directories(dir);
+    {
+      std::ofstream instances(dir + "/instances.txt");
+      for (char c = 'a'; c <= 'g'; ++c) instances << c << ':' << run_time << '\n';
+      std::ofstream(dir + "/scenario.txt")
+          << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \"" << data
+          << "/parameters.txt\"\ntrainInstancesFile = \"instances.txt\"\n"
+          << "trainInstancesDir = \"\"\nseed = 1\n"
+          << options << "\n";
+    }
+    const std::map<std::string, std::string>& r = r_values.at(name);
+    const CliResult run = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
+                                   "process", "--summary", dir + "/summary.json"});
+    if (r.count("error")) {
+      // R: "... estimated time per run (1) irace will require a value of 'maxTime' of at
+      // least '34'."; the same bound and time here.
+      const std::string& message = r.at("error");
+      const std::string bound = message.substr(message.find("per run (") + 9);
+      const std::string least = message.substr(message.find("at least '") + 10);
+      EXPECT_TRUE(ends_with_error(
+          run, fmt::format("Insufficient budget: with the current settings and estimated time "
+                           "per run ({}) the race requires maxTime of at least {}",
+                           bound.substr(0, bound.find(')')), least.substr(0, least.find('\'')))))
+          << run.err;
+      continue;
+    }
+    ASSERT_EQ(run.status, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(read_all(dir + "/summary.json"));
+    const nlohmann::json& e = j.at("estimation");
+    EXPECT_EQ(r_number(e.at("bound_estimate")), r.at("est_bound"));
+    EXPECT_EQ(std::to_string(e.at("configurations").get<long>()), r.at("est_configurations"));
+    EXPECT_EQ(std::to_string(e.at("instances").get<long>()), r.at("est_instances"));
+    EXPECT_EQ(r_number(e.at("time_used")), r.at("est_time_used"));
+    EXPECT_EQ(std::to_string(e.at("remaining").get<long>()), r.at("est_remaining"));
+    // Iteration j starts from what iteration j - 1 (or the estimation) left.
+    const nlohmann::json& iterations = j.at("iterations");
+    long used = e.at("experiments"), remaining = e.at("remaining");
+    double time_used = e.at("time_used"), bound = e.at("bound_estimate");
+    std::size_t n_r = 0;
+    while (r.count(fmt::format("iter{}_currentBudget", n_r + 1))) ++n_r;
+    ASSERT_EQ(iterations.size(), n_r);
+    for (std::size_t k = 0; k < iterations.size(); ++k) {
+      const auto key = [&](const char* what) { return fmt::format("iter{}_{}", k + 1, what); };
+      const nlohmann::json& it = iterations[k];
+      EXPECT_EQ(std::to_string(used), r.at(key("experimentsUsedSoFar"))) << k;
+      EXPECT_EQ(r_number(time_used), r.at(key("timeUsed"))) << k;
+      EXPECT_EQ(r_number(bound), r.at(key("boundEstimate"))) << k;
+      EXPECT_EQ(std::to_string(remaining), r.at(key("remainingBudget"))) << k;
+      EXPECT_EQ(std::to_string(it.at("budget").get<long>()), r.at(key("currentBudget"))) << k;
+      EXPECT_EQ(std::to_string(it.at("configurations").get<long>()), r.at(key("nbConfigurations")))
+          << k;
+      used = it.at("experiments_used");
+      time_used = it.at("time_used");
+      bound = it.at("bound_estimate");
+      remaining = it.at("remaining");
+    }
+    EXPECT_EQ(std::to_string(iterations.size() + 1), r.at("final_indexIteration"));
+    EXPECT_EQ(std::to_string(j.at("experiments").get<long>()), r.at("final_experimentsUsedSoFar"));
+    EXPECT_EQ(r_number(time_used), r.at("final_timeUsed"));
+    EXPECT_EQ(std::to_string(remaining), r.at("final_remainingBudget"));
+    EXPECT_EQ(j.at("stop_reason").get<std::string>(), r.at("stop"));
+    // irace's warning when the iterations had to be fewer than planned.
+    EXPECT_EQ(run.err.find("the budget is too small for") != std::string::npos,
+              r.at("fewer_iterations_warning") == "TRUE")
+        << run.err;
+    if (name != "fewer-iterations") continue;
+    // A journal keeps the times: resuming replays the same estimation and budgets.
+    const std::vector<std::string> race = {"race", "--scenario", dir + "/scenario.txt",
+                                           "--evaluator", "process"};
+    std::vector<std::string> journaled = race;
+    journaled.insert(journaled.end(), {"--journal", dir + "/j.jsonl"});
+    ASSERT_EQ(run_cli(journaled).status, 0);
+    std::vector<std::string> resumed = race;
+    resumed.insert(resumed.end(), {"--resume", dir + "/j.jsonl", "--summary", dir + "/r.json"});
+    const CliResult again = run_cli(resumed);
+    ASSERT_EQ(again.status, 0) << again.err;
+    const nlohmann::json k = nlohmann::json::parse(read_all(dir + "/r.json"));
+    EXPECT_EQ(k.at("estimation"), j.at("estimation"));
+    EXPECT_EQ(k.at("iterations"), j.at("iterations"));
+    EXPECT_EQ(k.at("run"), 0);
+    EXPECT_EQ(k.at("from_journal"), j.at("experiments"));
+  }
+  EXPECT_GE(n_cases, 8);
+}
+
+// The builtin evaluator reports each run's CPU time under maxTime (every experiment's debug
+// line has one); whether 2 s are enough for an iteration depends on the machine's speed, so
+// either the race ends or the error names the maxTime it would need. F-Race mode needs
+// maxExperiments.
+TEST(RaceCli, TimeBudgetWithTheBuiltinEvaluator) {
+  const CliResult timed =
+      run_cli({"race", "--scenario", kScenario, "--mode", "irace", "--max-experiments", "0",
+               "--max-time", "2", "--log-level", "debug"});
+  const std::vector<std::string> experiments = lines_starting(timed.err, "experiment: ");
+  ASSERT_GE(experiments.size(), 10u) << timed.err;  // the estimation: 2 configurations x 5
+  for (const std::string& line : experiments) {
+    const std::size_t at = line.find(", time ");
+    ASSERT_NE(at, std::string::npos) << line;
+    EXPECT_GT(std::stod(line.substr(at + 7)), 0.0) << line;
+  }
+  if (timed.status != 0)
+    EXPECT_TRUE(ends_with_error(timed, ") the race requires maxTime of at least "));
+  else
+    EXPECT_NE(timed.err.find("# time estimation: "), std::string::npos) << timed.err;
+  // Without maxTime the builtin evaluator reports no time (results do not depend on speed).
+  const CliResult counted =
+      run_cli({"race", "--scenario", kScenario, "--mode", "irace", "--max-experiments", "30",
+               "--iterations", "1", "--min-survival", "1", "--log-level", "debug"});
+  ASSERT_EQ(counted.status, 0) << counted.err;
+  ASSERT_FALSE(lines_starting(counted.err, "experiment: ").empty());
+  for (const std::string& line : lines_starting(counted.err, "experiment: "))
+    EXPECT_EQ(line.find(", time "), std::string::npos) << line;
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", kScenario, "--mode", "frace", "--max-experiments", "0",
+               "--max-time", "100"}),
+      "F-Race mode needs maxExperiments (its candidates are a sixth of it), not maxTime"));
+}
+
 }  // namespace
 }  // namespace automode::testing
