@@ -8,6 +8,7 @@ add_library(automode_race
   evaluator.cpp
   sampler.cpp
   race.cpp
+  capping.cpp
   testing.cpp
   postselection.cpp
   iterated_race.cpp

@@ -28,6 +28,8 @@ struct Experiment {
   // The race holds this experiment's result already: only an evaluator that re-evaluates
   // (reevaluates() below) is given such experiments, and it runs no target-runner for them.
   bool known = false;
+  // Capping: the time bound irace computed for this run (the BOUND argument); unset = boundMax.
+  std::optional<double> bound;
 };
 
 // The configuration ID the target-runner gets and messages name: the label when there is one.

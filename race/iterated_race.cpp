@@ -23,6 +23,7 @@ struct Settings {
   std::int64_t max_time = 0;  // maxTime, seconds
   std::optional<std::int64_t> cap = kMaxConfigurationsPerIteration;
   bool frace = false;
+  CappingSettings capping;
 };
 
 Settings settings_of(const Scenario& scenario, const ParameterSpace& space,
@@ -41,6 +42,11 @@ Settings settings_of(const Scenario& scenario, const ParameterSpace& space,
   s.budget.each_test = scenario.each_test;
   s.budget.elitist_new_instances = scenario.elitist_new_instances;
   s.budget.elitist = scenario.elitist && !s.frace;
+  if (s.frace && scenario.capping)
+    throw RaceError(
+        "F-Race mode races without elites, and capping needs them: set capping = 0 "
+        "or --mode irace");
+  s.capping = capping_settings(scenario);
   const int d = static_cast<int>(std::max<std::size_t>(1, space.dimension()));
   if (s.frace) {
     s.n_iterations = 1;
@@ -138,7 +144,11 @@ TimeEstimation estimate_time(const Scenario& scenario, const ParameterSpace& spa
       if (std::isnan(cost))
         throw RaceError(fmt::format("configuration {} on instance {}: the cost is not a number",
                                     batch[k].configuration_id, batch[k].instance));
-      store.set(batch[k].configuration_id, k / (all.size() - first), cost);
+      const std::size_t pair = k / (all.size() - first);
+      store.set(batch[k].configuration_id, pair, s.capping.on ? apply_par(cost, s.capping) : cost);
+      if (s.capping.on && results[k].time)
+        store.set_time(batch[k].configuration_id, pair,
+                       std::min(*results[k].time, static_cast<double>(s.capping.bound_max)));
       if (results[k].time) times.push_back(*results[k].time);
       if (std::isinf(cost) && std::find(e.rejected.begin(), e.rejected.end(),
                                         batch[k].configuration_id) == e.rejected.end())
@@ -407,6 +417,10 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     rs.elitist_limit = scenario.elitist_limit;
     rs.min_survivors = s.min_survivors;
     rs.max_experiments = budget_j;
+    rs.capping = s.capping;
+    if (s.capping.on && !first_race && !carried.empty())
+      rs.preliminary_rows =
+          static_cast<int>(std::min(pairs.size(), old + static_cast<std::size_t>(tn)) - old);
     RaceContext context{&space, &instances, &pairs, &evaluator};
     const std::int64_t used_before = used;
     auto report = [&](const RaceStep& step) {

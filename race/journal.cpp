@@ -136,6 +136,7 @@ JournalExperiment decode_experiment(const json& r) {
   if (!field(r, "time").is_null()) e.result.time = cost_field(r, "time", true);
   e.iteration = int_field(r, "iteration", 0);
   e.step = int_field(r, "step", 0);
+  if (r.contains("bound")) e.bound = cost_field(r, "bound");
   return e;
 }
 
@@ -579,6 +580,7 @@ void JournalWriter::write(const JournalExperiment& e) {
             {"time", e.result.time ? cost_to_json(*e.result.time) : json(nullptr)},
             {"iteration", e.iteration},
             {"step", e.step}};
+  if (e.bound) r["bound"] = cost_to_json(*e.bound);
   // Invalid UTF-8 in a path or a value is replaced rather than aborting the race.
   write_line(r.dump(-1, ' ', false, json::error_handler_t::replace), &e);
 }
@@ -663,7 +665,8 @@ JournalEvaluator::JournalEvaluator(Evaluator& inner, JournalWriter& writer,
   if (inner_.reevaluates())
     throw RaceError("a journal cannot record a targetEvaluator's scores yet");
   for (const auto& e : known) {
-    known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = e.result;
+    known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed, e.bound}] =
+        e.result;
   }
 }
 
@@ -675,7 +678,7 @@ std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& ba
   for (std::size_t i = 0; i < batch.size(); ++i) {
     const Experiment& e = batch[i];
     const auto found =
-        known_.find(Key{normalize_command_line(e.command_line), e.instance_index, e.seed});
+        known_.find(Key{normalize_command_line(e.command_line), e.instance_index, e.seed, e.bound});
     if (found != known_.end()) {
       results[i] = found->second;
       ++answered_;
@@ -692,11 +695,12 @@ std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& ba
     const Experiment& e = to_run[k];
     JournalExperiment entry{e.configuration_id, e.command_line, e.instance_index,
                             e.instance,         e.seed,         result,
-                            iteration_,         step_};
+                            iteration_,         step_,          e.bound};
     // The race refuses a NaN cost: a journal holding one could not be resumed.
     if (!std::isnan(result.cost)) {
       writer_.write(entry);
-      known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed}] = result;
+      known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed, e.bound}] =
+          result;
     }
     results[todo[k]] = result;
     recorded[k] = true;

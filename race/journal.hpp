@@ -71,6 +71,7 @@ struct JournalExperiment {
   Result result;
   int iteration = 0;
   int step = 0;  // race step within the iteration (1-based instance position)
+  std::optional<double> bound;  // capping: the BOUND the run had (irace's, not boundMax)
 };
 
 struct JournalIteration {
@@ -188,10 +189,10 @@ class JournalWriter {
 };
 
 // Answers experiments already in a journal without running them (matched by command line,
-// instance index and seed); runs the others with the wrapped evaluator and appends each to
-// the journal as soon as it finishes (at once when the wrapped evaluator streams results,
-// e.g. ProcessEvaluator; after its batch otherwise). A NaN cost is passed on (the race stops
-// on it) but not journaled, so a resume runs that experiment again. Both references must
+// instance index, seed and, under capping, the bound); runs the others with the wrapped evaluator
+// and appends each to the journal as soon as it finishes (at once when the wrapped evaluator
+// streams results, e.g. ProcessEvaluator; after its batch otherwise). A NaN cost is passed on (the
+// race stops on it) but not journaled, so a resume runs that experiment again. Both references must
 // outlive this.
 class JournalEvaluator final : public StreamingEvaluator {
  public:
@@ -211,7 +212,8 @@ class JournalEvaluator final : public StreamingEvaluator {
   std::size_t run() const { return run_; }
 
  private:
-  using Key = std::tuple<std::string, int, std::uint32_t>;
+  // Command line, instance index, seed and (under capping) the bound.
+  using Key = std::tuple<std::string, int, std::uint32_t, std::optional<double>>;
   Evaluator& inner_;
   JournalWriter& writer_;
   std::map<Key, Result> known_;

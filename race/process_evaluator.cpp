@@ -25,6 +25,7 @@
 
 #include "base/numbers.hpp"
 #include "race/error.hpp"
+#include "race/expression.hpp"
 #include "race/progress.hpp"
 
 namespace automode::race {
@@ -301,7 +302,8 @@ Result parse_runner_output(std::string_view output, bool require_time, double mi
     result.time = std::max(numbers[1], min_measurable_time);
   } else if (require_time) {
     throw RaceError(
-        "output should be two numbers (cost time) because maxTime > 0, got only one number");
+        "output should be two numbers (cost time) because maxTime > 0 or capping = 1, got only "
+        "one number");
   }
   return result;
 }
@@ -440,7 +442,7 @@ ProcessEvaluatorOptions process_options(const Scenario& scenario, double timeout
   options.launcher_args = scenario.target_runner_args;
   options.aclib = scenario.aclib;
   options.timeout_seconds = timeout_seconds;
-  options.require_time = scenario.max_time > 0;
+  options.require_time = scenario.max_time > 0 || scenario.capping;
   options.min_measurable_time = scenario.min_measurable_time;
   options.time_only = !scenario.target_evaluator.empty();
   return options;
@@ -521,6 +523,11 @@ double ProcessEvaluator::long_call_seconds() {
   return std::max(options_.heartbeat_seconds, median_ ? kLongCallFactor * *median_ : 0.0);
 }
 
+std::string ProcessEvaluator::bound_text(const Experiment& e) const {
+  // irace pastes a bound capping computed as R prints a double; boundMax as an integer.
+  return e.bound ? r_as_character(*e.bound) : std::to_string(options_.bound_max);
+}
+
 std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const {
   std::vector<std::string> args;  // the runner's, after its name
   const auto add_words = [&](std::string_view text) {
@@ -530,8 +537,7 @@ std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const 
     if (e.configuration == nullptr)
       throw RaceError(fmt::format("aclib = 1: configuration {} has no values to pass", id_of(e)));
     // irace's AClib call: [--cutoff BOUND] --instance I --seed S --config -SWITCH VALUE ...
-    if (options_.bound_max > 0)
-      args.insert(args.end(), {"--cutoff", std::to_string(options_.bound_max)});
+    if (options_.bound_max > 0) args.insert(args.end(), {"--cutoff", bound_text(e)});
     args.push_back("--instance");
     add_words(e.instance);
     args.insert(args.end(), {"--seed", std::to_string(e.seed), "--config"});
@@ -543,7 +549,7 @@ std::vector<std::string> ProcessEvaluator::arguments(const Experiment& e) const 
   } else {
     args = {id_of(e), iid_of(e), std::to_string(e.seed)};
     add_words(e.instance);
-    if (options_.bound_max > 0) args.push_back(std::to_string(options_.bound_max));
+    if (options_.bound_max > 0) args.push_back(bound_text(e));
     add_words(e.command_line);
   }
   if (options_.launcher.empty()) {

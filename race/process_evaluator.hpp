@@ -139,6 +139,12 @@ class ProcessEvaluator final : public StreamingEvaluator {
   const ProcessEvaluatorOptions& options() const { return options_; }
 
  private:
+  // The BOUND argument (and AClib's --cutoff): the experiment's bound under capping, else
+  // boundMax.
+  std::string bound_text(const Experiment& experiment) const;
+
+ public:
+ private:
   void log(const std::string& line) const {
     if (options_.log) options_.log(line);
   }

@@ -27,6 +27,18 @@ double ResultStore::get(int id, std::size_t pair) const {
 
 bool ResultStore::has(int id, std::size_t pair) const { return !std::isnan(get(id, pair)); }
 
+double ResultStore::time(int id, std::size_t pair) const {
+  auto it = times_.find(id);
+  if (it == times_.end() || pair >= it->second.size()) return kNaN;
+  return it->second[pair];
+}
+
+void ResultStore::set_time(int id, std::size_t pair, double time) {
+  std::vector<double>& v = times_[id];
+  if (v.size() <= pair) v.resize(pair + 1, kNaN);
+  v[pair] = time;
+}
+
 void ResultStore::set(int id, std::size_t pair, double cost) {
   std::vector<double>& v = costs_[id];
   if (v.size() <= pair) v.resize(pair + 1, kNaN);
@@ -81,16 +93,12 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
                      const RaceContext& context,
                      const std::function<void(const RaceStep&)>& on_step) {
   const std::size_t n = candidates.size();
+  const CappingSettings& cap = settings.capping;
+  const double bound_max = static_cast<double>(cap.bound_max);
   std::vector<bool> alive(n, true);
-  // Protection of elites: the number of this race's rows where they already have a result.
-  std::vector<int> protection(n, 0);
-  for (std::size_t c = 0; c < n; ++c)
-    if (elite[c])
-      for (std::size_t r : rows)
-        if (store.has(candidates[c]->id, r)) ++protection[c];
-
   RaceOutcome out;
-  int no_elimination = 0;
+  std::vector<Rejection> rejected;  // reported with the next step
+
   auto alive_columns = [&] {
     std::vector<std::size_t> cols;
     for (std::size_t c = 0; c < n; ++c)
@@ -104,7 +112,104 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
         m(r, k) = store.get(candidates[cols[k]]->id, rows[r]);
     return m;
   };
+  // Runs `cols` on the pair (all alive ones marked `known` when the evaluator re-evaluates).
+  auto evaluate = [&](std::size_t pair, const std::vector<std::size_t>& cols,
+                      const std::vector<bool>& known, const std::vector<double>* bounds) {
+    std::vector<Experiment> batch;
+    batch.reserve(cols.size());
+    const InstanceSeed& is = (*context.pairs)[pair];
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const Candidate& c = *candidates[cols[k]];
+      Experiment e;
+      e.known = known[k];
+      e.configuration_id = c.id;
+      e.instance_index = is.instance + 1;
+      e.instance = (*context.instances)[static_cast<std::size_t>(is.instance)];
+      e.seed = is.seed;
+      e.configuration = &c.configuration;
+      e.command_line = context.space->command_line(c.configuration);
+      if (bounds) e.bound = (*bounds)[k];
+      batch.push_back(std::move(e));
+    }
+    std::vector<Result> results = context.evaluator->evaluate(batch);
+    if (results.size() != batch.size())
+      throw RaceError(fmt::format("the evaluator returned {} results for {} experiments",
+                                  results.size(), batch.size()));
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      if (std::isnan(results[k].cost))
+        throw RaceError(fmt::format("configuration {} on instance {}: the cost is not a number",
+                                    batch[k].configuration_id, batch[k].instance));
+      if (cap.on && !results[k].time)
+        throw RaceError(
+            fmt::format("capping = 1: configuration {} on instance {} reported no "
+                        "time (the target-runner prints 'cost time')",
+                        batch[k].configuration_id, batch[k].instance));
+      if (!batch[k].known && results[k].time) out.times.push_back(*results[k].time);
+      if (std::isinf(results[k].cost)) {
+        alive[cols[k]] = false;
+        out.rejected.push_back(batch[k].configuration_id);
+        rejected.push_back({batch[k].configuration_id, batch[k].instance_index, batch[k].instance,
+                            batch[k].seed, results[k].cost});
+      }
+    }
+    return results;
+  };
+  // The old pairs: those this race's configurations (its elites) have results on already.
+  std::vector<std::size_t> old_rows;
+  if (settings.elitist)
+    for (std::size_t r : rows)
+      for (const Candidate* c : candidates)
+        if (store.has(c->id, r)) {
+          old_rows.push_back(r);
+          break;
+        }
+  // Capping: the times of this race's rows, by column (bounded by their bound, but for the
+  // elites' runs with boundMax in this race, as irace keeps them).
+  std::vector<std::vector<double>> race_time;
+  if (cap.on) {
+    race_time.assign(n, std::vector<double>(rows.size(), kNaN));
+    for (std::size_t c = 0; c < n; ++c)
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        race_time[c][r] = store.time(candidates[c]->id, rows[r]);
+  }
+  // Capping: the elites run with boundMax; their costs are penalised (boundPar).
+  auto run_elites = [&](std::size_t t, const std::vector<std::size_t>& cols) {
+    const std::size_t pair = rows[t];
+    const std::vector<Result> results =
+        evaluate(pair, cols, std::vector<bool>(cols.size(), false), nullptr);
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const int id = candidates[cols[k]]->id;
+      store.set(id, pair, apply_par(results[k].cost, cap));
+      race_time[cols[k]][t] = *results[k].time;
+      store.set_time(id, pair, std::min(*results[k].time, bound_max));
+    }
+    out.experiments += static_cast<std::int64_t>(cols.size());
+  };
 
+  // Capping: the elites run first on the new rows before the race (irace's "preliminary
+  // execution"), each row until all of them are rejected.
+  if (cap.on && settings.preliminary_rows > 0) {
+    std::vector<std::size_t> pre;
+    for (std::size_t c = 0; c < n; ++c)
+      if (elite[c]) pre.push_back(c);
+    for (std::size_t t = 0;
+         !pre.empty() &&
+         t < std::min(rows.size(), static_cast<std::size_t>(settings.preliminary_rows));
+         ++t) {
+      run_elites(t, pre);
+      std::erase_if(pre, [&](std::size_t c) { return !alive[c]; });
+    }
+  }
+
+  // Protection of elites: the number of this race's rows where they already have a result.
+  std::vector<int> protection(n, 0);
+  for (std::size_t c = 0; c < n; ++c)
+    if (elite[c] && alive[c])
+      for (std::size_t r : rows)
+        if (store.has(candidates[c]->id, r)) ++protection[c];
+  auto is_protected = [&](std::size_t c) { return elite[c] && protection[c] > 0; };
+
+  int no_elimination = 0;
   std::size_t t = 0;  // rows completed
   out.stop = "no more instances";
   for (; t < rows.size(); ++t) {
@@ -116,15 +221,18 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
       if (!store.has(candidates[c]->id, pair)) to_run.push_back(c);
 
     if (step > static_cast<std::size_t>(settings.first_test)) {
-      // In elitist races the stops wait until the old pairs have all been reached.
-      bool old_ahead = false;
-      for (std::size_t r = t; r < rows.size() && !old_ahead; ++r)
-        for (std::size_t c : cols)
-          if (elite[c] && store.has(candidates[c]->id, rows[r]) && protection[c] > 0) {
-            old_ahead = true;
-            break;
-          }
-      if (!old_ahead) {
+      // In elitist races the stops wait until every old pair has a result of an alive
+      // configuration (irace's all_elite_instances_evaluated).
+      bool old_uncovered = false;
+      for (std::size_t r : old_rows) {
+        bool covered = false;
+        for (std::size_t c : cols) covered = covered || store.has(candidates[c]->id, r);
+        if (!covered) {
+          old_uncovered = true;
+          break;
+        }
+      }
+      if (!old_uncovered) {
         if (cols.size() <= static_cast<std::size_t>(settings.min_survivors)) {
           out.stop = "minimum survivors reached";
           break;
@@ -148,57 +256,89 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
       break;
     }
 
-    // Run the alive configurations lacking a result on this pair (with a re-evaluating
-    // evaluator, all alive ones, when any lacks it).
-    std::vector<Experiment> batch;
-    std::vector<Rejection> rejected;
-    const bool all_alive = context.evaluator->reevaluates() && !to_run.empty();
-    const std::vector<std::size_t>& batch_cols = all_alive ? cols : to_run;
-    batch.reserve(batch_cols.size());
-    const InstanceSeed& is = (*context.pairs)[pair];
-    for (std::size_t c : batch_cols) {
-      Experiment e;
-      e.known = all_alive && store.has(candidates[c]->id, pair);
-      e.configuration_id = candidates[c]->id;
-      e.instance_index = is.instance + 1;
-      e.instance = (*context.instances)[static_cast<std::size_t>(is.instance)];
-      e.seed = is.seed;
-      e.configuration = &candidates[c]->configuration;
-      e.command_line = context.space->command_line(candidates[c]->configuration);
-      batch.push_back(std::move(e));
-    }
-    if (!batch.empty()) {
-      const std::vector<Result> results = context.evaluator->evaluate(batch);
-      if (results.size() != batch.size())
-        throw RaceError(fmt::format("the evaluator returned {} results for {} experiments",
-                                    results.size(), batch.size()));
-      for (std::size_t k = 0; k < batch.size(); ++k) {
-        const double cost = results[k].cost;
-        if (std::isnan(cost))
-          throw RaceError(fmt::format("configuration {} on instance {}: the cost is not a number",
-                                      batch[k].configuration_id, batch[k].instance));
-        store.set(batch[k].configuration_id, pair, cost);
-        if (!batch[k].known && results[k].time) out.times.push_back(*results[k].time);
-        if (std::isinf(cost)) {
-          alive[batch_cols[k]] = false;
-          out.rejected.push_back(batch[k].configuration_id);
-          rejected.push_back({batch[k].configuration_id, batch[k].instance_index, batch[k].instance,
-                              batch[k].seed, cost});
-        }
-      }
-    }
-    out.experiments += static_cast<std::int64_t>(to_run.size());
-    for (std::size_t c : cols)
-      if (elite[c] && protection[c] > 0 &&
-          std::find(to_run.begin(), to_run.end(), c) == to_run.end())
-        --protection[c];
-
-    cols = alive_columns();
     RaceStep report;
     report.step = static_cast<int>(step);
     report.pair = pair;
     report.run = static_cast<int>(to_run.size());
+    // Capping: the protected elites lacking a result here run first, with boundMax.
+    std::vector<std::size_t> elites_run;
+    if (cap.on) {
+      for (std::size_t c : to_run)
+        if (is_protected(c)) elites_run.push_back(c);
+      if (!elites_run.empty()) {
+        run_elites(t, elites_run);
+        for (std::size_t c : elites_run)
+          if (!alive[c]) protection[c] = 0;
+        std::erase_if(to_run, [&](std::size_t c) {
+          return std::find(elites_run.begin(), elites_run.end(), c) != elites_run.end();
+        });
+      }
+    }
+    auto ran = [&](std::size_t c) {
+      return std::find(to_run.begin(), to_run.end(), c) != to_run.end() ||
+             std::find(elites_run.begin(), elites_run.end(), c) != elites_run.end();
+    };
+
+    // Run the alive configurations lacking a result on this pair (with a re-evaluating
+    // evaluator, all alive ones, when any lacks it); under capping each with its bound.
+    bool nothing_run = to_run.empty();
+    if (!nothing_run && !alive_columns().empty()) {
+      const bool all_alive = context.evaluator->reevaluates();
+      const std::vector<std::size_t>& batch_cols = all_alive ? cols : to_run;
+      std::vector<bool> known(batch_cols.size(), false);
+      if (all_alive)
+        for (std::size_t k = 0; k < batch_cols.size(); ++k)
+          known[k] = store.has(candidates[batch_cols[k]]->id, pair);
+      StepBounds bounds;
+      if (cap.on) {
+        Columns elite_times, run_times;
+        for (std::size_t c : alive_columns())
+          if (is_protected(c))
+            elite_times.emplace_back(race_time[c].begin(),
+                                     race_time[c].begin() + static_cast<std::ptrdiff_t>(step));
+        for (std::size_t c : to_run)
+          run_times.emplace_back(race_time[c].begin(),
+                                 race_time[c].begin() + static_cast<std::ptrdiff_t>(step));
+        bounds = step_bounds(elite_times, run_times, cap);
+        report.bound = bounds.elite_bound;
+      }
+      // irace 3.5 (and 4.4) records a run's time in the race's time matrix in the column
+      // numbered by the configuration's position among the alive ones, not in its own, bounded
+      // by that column's bound (race.R: experimentsTime[current.task, which.exps]); with some
+      // configurations gone, later bounds follow from those misplaced times. Done the same so
+      // that every BOUND is irace's. Across races the times are its own (the experiment log).
+      const std::vector<std::size_t> alive_now = alive_columns();
+      const std::vector<Result> results =
+          evaluate(pair, batch_cols, known, bounds.computed ? &bounds.bounds : nullptr);
+      for (std::size_t k = 0; k < batch_cols.size(); ++k) {
+        const int id = candidates[batch_cols[k]]->id;
+        double cost = results[k].cost;
+        if (cap.on) {
+          const double bound = bounds.bounds[k];
+          cost = apply_par(cost, cap);
+          if (cap.bound_as_timeout && cost >= bound && cost < bound_max) cost = bound_max;
+          store.set_time(id, pair, std::min(*results[k].time, bound));
+          const std::size_t column = static_cast<std::size_t>(
+              std::find(alive_now.begin(), alive_now.end(), batch_cols[k]) - alive_now.begin());
+          const auto at = std::find(to_run.begin(), to_run.end(), column);
+          const double column_bound =
+              at == to_run.end() ? bound_max
+                                 : bounds.bounds[static_cast<std::size_t>(at - to_run.begin())];
+          race_time[column][t] = std::min(*results[k].time, column_bound);
+        }
+        store.set(id, pair, cost);
+      }
+    }
+    out.experiments += static_cast<std::int64_t>(to_run.size());
+    report.run = static_cast<int>(to_run.size() + elites_run.size());
+    for (std::size_t c : cols)
+      if (is_protected(c) && !ran(c)) --protection[c];
+    for (std::size_t c : cols)
+      if (!alive[c]) protection[c] = 0;
+
+    cols = alive_columns();
     report.rejected = std::move(rejected);
+    rejected.clear();
     if (cols.empty()) {
       out.stop = "all configurations rejected";
       t = t + 1;
@@ -206,32 +346,57 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
       if (on_step) on_step(report);
       break;
     }
-    const bool all_elites_known = batch.empty();
-    if (step >= static_cast<std::size_t>(settings.first_test) &&
-        step % static_cast<std::size_t>(settings.each_test) == 0 && cols.size() > 1) {
-      const std::vector<std::size_t> kept = test_survivors(matrix(step, cols), settings);
-      std::vector<bool> keep(cols.size(), false);
-      for (std::size_t k : kept) keep[k] = true;
-      bool discarded = false, saved = false, any_protected = false;
-      for (std::size_t k = 0; k < cols.size(); ++k) {
-        const bool prot = elite[cols[k]] && protection[cols[k]] > 0;
-        any_protected = any_protected || prot;
-        if (keep[k]) continue;
-        if (prot) {
-          saved = true;
-        } else {
-          alive[cols[k]] = false;
-          discarded = true;
-        }
+    // Eliminations: capping's dominance (if on) and the test (if due); protected elites stay.
+    const std::size_t before = cols.size();
+    std::vector<bool> cap_keep(before, true), test_keep(before, true), prot(before);
+    for (std::size_t k = 0; k < before; ++k) prot[k] = is_protected(cols[k]);
+    bool cap_done = false, test_done = false;
+    if (cap.on && !nothing_run && before > static_cast<std::size_t>(settings.min_survivors)) {
+      Columns costs;
+      for (std::size_t c : cols) {
+        std::vector<double> v(step);
+        for (std::size_t r = 0; r < step; ++r) v[r] = store.get(candidates[c]->id, rows[r]);
+        costs.push_back(std::move(v));
       }
-      report.marker = discarded ? '-' : saved ? '!' : '=';
+      cap_keep = dominance_survivors(costs, prot, settings.min_survivors, cap.type);
+      cap_done = true;
+    }
+    const bool test_due = step >= static_cast<std::size_t>(settings.first_test) &&
+                          step % static_cast<std::size_t>(settings.each_test) == 0;
+    // A step that ran nothing (only protected elites alive) tests nothing, as in irace.
+    if (test_due && before > 1 && !nothing_run) {
+      std::fill(test_keep.begin(), test_keep.end(), false);
+      for (std::size_t k : test_survivors(matrix(step, cols), settings)) test_keep[k] = true;
+      test_done = true;
+    }
+    std::vector<bool> keep(before);
+    for (std::size_t k = 0; k < before; ++k) keep[k] = (cap_keep[k] && test_keep[k]) || prot[k];
+    // Capping and the test may discard every configuration together: capping's verdict stands.
+    if (cap.on && std::none_of(keep.begin(), keep.end(), [](bool b) { return b; })) keep = cap_keep;
+    for (std::size_t k = 0; k < before; ++k)
+      if (!keep[k]) alive[cols[k]] = false;
+    const auto count = [](const std::vector<bool>& v) {
+      return std::count(v.begin(), v.end(), true);
+    };
+    const bool cap_dropped = count(cap_keep) < static_cast<std::ptrdiff_t>(before);
+    const bool test_dropped = count(test_keep) < static_cast<std::ptrdiff_t>(before);
+    const bool discarded = count(keep) < static_cast<std::ptrdiff_t>(before);
+    if (cap_dropped && !test_dropped && discarded) {
+      report.marker = 'c';
+    } else if (cap_dropped || test_dropped) {
+      report.marker = discarded ? '-' : '!';
+    } else if (cap_done || test_done) {
+      report.marker = '=';
+    }
+    if (nothing_run && report.marker == 'x') report.marker = '.';
+    if (test_done || (cap.on && test_due && !nothing_run)) {
+      const bool any_protected = std::any_of(cols.begin(), cols.end(), is_protected);
       if (discarded) {
         no_elimination = 0;
       } else if (step > static_cast<std::size_t>(settings.first_test) && !any_protected) {
         ++no_elimination;
       }
     }
-    if (all_elites_known && report.marker == 'x') report.marker = '.';
     cols = alive_columns();
     const std::vector<std::size_t> order =
         final_order(matrix(step, cols), ranking_of(settings.test));

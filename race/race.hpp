@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "race/capping.hpp"
 #include "race/evaluator.hpp"
 #include "race/sampler.hpp"
 #include "race/statistics.hpp"
@@ -36,11 +37,15 @@ class ResultStore {
   void set(int id, std::size_t pair, double cost);
   // Mean over the pairs the configuration was run on (NaN if none); count in `n`.
   double mean(int id, int* n = nullptr) const;
+  // The time of an experiment, bounded by the bound it ran with (capping only; NaN if none).
+  double time(int id, std::size_t pair) const;
+  void set_time(int id, std::size_t pair, double time);
   // 1 + the largest pair index with a result (the rows of irace's experiments matrix).
   std::size_t pairs_used() const { return pairs_used_; }
 
  private:
   std::map<int, std::vector<double>> costs_;
+  std::map<int, std::vector<double>> times_;
   std::size_t pairs_used_ = 0;
 };
 
@@ -53,6 +58,10 @@ struct RaceSettings {
   int elitist_limit = 2;  // 0 = no limit
   int min_survivors = 1;  // N_min
   std::int64_t max_experiments = 0;
+  CappingSettings capping;
+  // Capping: the leading rows (irace's elitistNewInstances) on which the elites run before the
+  // race starts, so that the others' first bounds come from them.
+  int preliminary_rows = 0;
 };
 
 // What the race needs from the outside; none of it is owned.
@@ -76,12 +85,14 @@ struct Rejection {
 struct RaceStep {
   int step = 0;            // t (1-based row of the race)
   std::size_t pair = 0;    // index in the global pair list (0-based)
-  char marker = 'x';       // x no test, - discarded, = none discarded, ! elites kept, . nothing run
+  char marker = 'x';  // x no test, - discarded, = none discarded, ! elites kept, . nothing run,
+                      // c discarded by capping only
   int alive = 0;
   int best_id = 0;
   double best_mean = 0.0;  // mean of the best over the rows of this race
   std::int64_t experiments = 0;  // used by this race so far
   int run = 0;             // experiments run at this step
+  double bound = kNaN;     // capping: the elites' bound the others ran with (NaN = none)
   std::vector<Rejection> rejected;  // configurations rejected at this step
 };
 

@@ -579,10 +579,6 @@ void check_race_support(const Scenario& s) {
     refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
                                     "use --parallel N on one machine",
                                     s.batchmode));
-  if (s.capping)
-    refuse("capping",
-           "is 1, but automode race does not cap runs yet: set capping = 0 (boundMax "
-           "still reaches the target-runner as its bound)");
 }
 
 std::vector<ScenarioFlag> scenario_flag_table() {
@@ -656,6 +652,8 @@ void Scenario::validate() {
   if (capping && (!elitist || bound_max <= 0)) {
     fail("capping needs elitist = 1 and boundMax > 0");
   }
+  // irace: under capping the default test is the t-test.
+  if (capping && test_type.empty()) test_type = "t-test";
   if (batchmode != "0" && target_evaluator.empty()) {
     fail("batchmode needs a targetEvaluator");
   }

@@ -109,7 +109,7 @@ struct Scenario {
 // The irace 3.5 options automode race reads but does not run yet (docs/race.md, "irace
 // options"): RaceError "race: irace option NAME (FLAG) ...: what to do instead" for the first one
 // set to a value that asks for what automode does not do (logFile given and not "",
-// recoveryFile, targetEvaluator, mpi, batchmode, capping). Options that only matter together with
+// recoveryFile, mpi, batchmode). Options that only matter together with
 // one of these (testNbElites, boundType, ...) are accepted, as irace ignores them too.
 void check_race_support(const Scenario& scenario);
 

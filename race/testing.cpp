@@ -30,7 +30,7 @@ std::vector<int> configurations_to_test(const IteratedRaceResult& result, int te
 TestingResult test_configurations(const IteratedRaceResult& result, const ParameterSpace& space,
                                   const std::vector<std::string>& instances,
                                   const std::vector<int>& ids, Evaluator& evaluator,
-                                  std::uint64_t seed) {
+                                  std::uint64_t seed, const CappingSettings& capping) {
   TestingResult t;
   t.ids = ids;
   t.instances = instances;
@@ -55,7 +55,8 @@ TestingResult test_configurations(const IteratedRaceResult& result, const Parame
   const std::vector<Result> results = evaluator.evaluate(batch);
   t.costs.assign(instances.size(), std::vector<double>(ids.size()));
   for (std::size_t k = 0; k < results.size(); ++k)
-    t.costs[k / ids.size()][k % ids.size()] = results[k].cost;
+    t.costs[k / ids.size()][k % ids.size()] =
+        capping.on ? apply_par(results[k].cost, capping) : results[k].cost;
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "race/capping.hpp"
 #include "race/evaluator.hpp"
 #include "race/iterated_race.hpp"
 #include "race/parameters.hpp"
@@ -27,10 +28,11 @@ struct TestingResult {
 
 // Runs every configuration of `ids` once on every test instance (seed per instance drawn with
 // Random(seed) as irace draws instance seeds, IID "kt" for the k-th instance), in one batch.
+// Under capping (capping.on) the runs get boundMax and their costs boundPar's penalty.
 TestingResult test_configurations(const IteratedRaceResult& result, const ParameterSpace& space,
                                   const std::vector<std::string>& instances,
                                   const std::vector<int>& ids, Evaluator& evaluator,
-                                  std::uint64_t seed);
+                                  std::uint64_t seed, const CappingSettings& capping = {});
 
 // What irace prints on stdout for the testing, without its time stamps: the two settings
 // lines, the tested IDs, their table and the matrix of costs (rows "1t", "2t", ...; columns the

@@ -89,9 +89,9 @@ int run_only_test(const RaceSetup& setup, race::Evaluator& evaluator) {
   race::IteratedRaceResult rows;
   for (std::size_t k = 0; k < setup.only_test.size(); ++k)
     rows.configurations.push_back({static_cast<int>(k) + 1, 0, setup.only_test[k]});
-  const race::TestingResult testing =
-      race::test_configurations(rows, setup.space, setup.test_instances, setup.only_test_ids,
-                                evaluator, testing_seed(setup.options.seed));
+  const race::TestingResult testing = race::test_configurations(
+      rows, setup.space, setup.test_instances, setup.only_test_ids, evaluator,
+      testing_seed(setup.options.seed), race::capping_settings(setup.scenario));
   std::fputs(race::only_test_report(testing, setup.space, rows, setup.scenario.quiet).c_str(),
              stdout);
   std::fflush(stdout);
@@ -146,7 +146,8 @@ int cmd_race(const std::vector<std::string>& args) {
       const std::vector<int> ids = race::configurations_to_test(
           result, setup.scenario.test_nb_elites, setup.scenario.test_iteration_elites);
       testing = race::test_configurations(result, setup.space, setup.test_instances, ids,
-                                          *evaluators.evaluator, testing_seed(setup.options.seed));
+                                          *evaluators.evaluator, testing_seed(setup.options.seed),
+                                          race::capping_settings(setup.scenario));
       reporter.testing(*testing, result);
     }
   } catch (const std::exception& error) {

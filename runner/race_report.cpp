@@ -108,7 +108,9 @@ void RaceReporter::plan() const {
                     setup_.journal->experiments.size(), options_.resume, done));
   }
   if (options_.verbose)
-    say("# iteration step marker  alive  best  best-mean  experiments  elapsed\n");
+    say(setup_.scenario.capping
+            ? "# iteration step marker  alive  best  best-mean  experiments  elapsed  bound\n"
+            : "# iteration step marker  alive  best  best-mean  experiments  elapsed\n");
 }
 
 void RaceReporter::step(const race::RaceProgress& p) {
@@ -125,10 +127,15 @@ void RaceReporter::step(const race::RaceProgress& p) {
   // Experiments answered from a journal take no time: the pace is that of those run.
   const std::int64_t run = journaled_ ? static_cast<std::int64_t>(journaled_->run()) : p.used;
   const double eta = race::eta_seconds(p.elapsed, run, p.budget - p.used);
-  if (options_.verbose)
-    say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|\n", p.iteration, p.step.step,
+  if (options_.verbose) {
+    // Under capping, the elites' bound as irace's table prints it (NA when none was computed).
+    const std::string bound = !setup_.scenario.capping   ? ""
+                              : std::isnan(p.step.bound) ? "      NA|"
+                                                         : fmt::format("{:8.2f}|", p.step.bound);
+    say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|{}\n", p.iteration, p.step.step,
                     p.step.marker, p.step.alive, p.step.best_id, human_number(p.step.best_mean),
-                    p.step.experiments, duration_text(p.elapsed)));
+                    p.step.experiments, duration_text(p.elapsed), bound));
+  }
   progress(
       fmt::format("iteration {} step {}: budget {}/{}, alive {}, best {} (mean {}), "
                   "elapsed {}, ETA {}",

@@ -157,6 +157,15 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
           "race: a journal cannot replay a targetEvaluator's scores yet: run without "
           "--journal and --resume (or without targetEvaluator)");
   }
+  if (s.scenario.capping) {
+    if (s.evaluator_name == "builtin")
+      throw race::RaceError(
+          "race: capping = 1 bounds a target-runner's time, but the builtin evaluator runs "
+          "simulations of a fixed length: give --evaluator process (or set capping = 0)");
+    if (!s.scenario.target_evaluator.empty())
+      throw race::RaceError(
+          "race: capping with a targetEvaluator is not supported: remove one of the two");
+  }
   if (s.evaluator_name == "builtin" &&
       (s.scenario.aclib || !s.scenario.target_runner_launcher.empty()))
     log_warn(

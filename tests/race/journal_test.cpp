@@ -109,9 +109,10 @@ TEST(Journal, RoundTrip) {
     JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
     writer.write(header());
     writer.write(JournalExperiment{
-        3, "--x 0.5 --algo \"c\"", 2, "/inst/2 extra", 123, {0.1 + 0.2, 1.25}, 1, 4});
-    writer.write(JournalExperiment{4, "--x 1", 1, "i", 2147483647u, {inf, std::nullopt}, 1, 1});
-    writer.write(JournalExperiment{5, "", 1, "i", 1, {-inf, std::nullopt}, 2, 1});
+        3, "--x 0.5 --algo \"c\"", 2, "/inst/2 extra", 123, {0.1 + 0.2, 1.25}, 1, 4, 2.7});
+    writer.write(JournalExperiment{
+        4, "--x 1", 1, "i", 2147483647u, {inf, std::nullopt}, 1, 1, std::nullopt});
+    writer.write(JournalExperiment{5, "", 1, "i", 1, {-inf, std::nullopt}, 2, 1, std::nullopt});
     writer.write(JournalIteration{1, {3, 7}, 120, {0.1 + 0.7, inf}});
   }
   const Journal j = read_journal(path.string());
@@ -129,6 +130,8 @@ TEST(Journal, RoundTrip) {
   EXPECT_EQ(e.result.time, 1.25);
   EXPECT_EQ(e.iteration, 1);
   EXPECT_EQ(e.step, 4);
+  EXPECT_EQ(e.bound, 2.7);  // capping's bound, written only when there is one
+  EXPECT_FALSE(j.experiments[1].bound.has_value());
   EXPECT_EQ(j.experiments[1].seed, 2147483647u);
   EXPECT_EQ(j.experiments[1].result.cost, inf);
   EXPECT_FALSE(j.experiments[1].result.time.has_value());
@@ -155,8 +158,8 @@ TEST(Journal, TruncatedLastLineIsTolerated) {
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
     writer.write(header());
-    writer.write(JournalExperiment{1, "--x 1", 1, "i", 5, {2.0, std::nullopt}, 1, 1});
-    writer.write(JournalExperiment{2, "--x 2", 1, "i", 5, {3.0, std::nullopt}, 1, 1});
+    writer.write(JournalExperiment{1, "--x 1", 1, "i", 5, {2.0, std::nullopt}, 1, 1, std::nullopt});
+    writer.write(JournalExperiment{2, "--x 2", 1, "i", 5, {3.0, std::nullopt}, 1, 1, std::nullopt});
   }
   // A kill in the middle of the last write.
   std::string text = read(path);
@@ -170,7 +173,7 @@ TEST(Journal, TruncatedLastLineIsTolerated) {
   // Appending drops the cut-short line so the file stays readable.
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
-    writer.write(JournalExperiment{2, "--x 2", 1, "i", 5, {3.0, std::nullopt}, 1, 1});
+    writer.write(JournalExperiment{2, "--x 2", 1, "i", 5, {3.0, std::nullopt}, 1, 1, std::nullopt});
   }
   const Journal again = read_journal(path.string());
   EXPECT_FALSE(again.truncated_tail);
@@ -500,9 +503,12 @@ std::vector<std::string> sealed_journal() {
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kCreate);
     writer.write(header());
-    writer.write(JournalExperiment{3, "--x 1", 1, "i1", 11, {1.5, std::nullopt}, 1, 1});
-    writer.write(JournalExperiment{4, "--x 2", 1, "i1", 11, {2.25, std::nullopt}, 1, 1});
-    writer.write(JournalExperiment{3, "--x 1", 2, "i2", 12, {2.5, std::nullopt}, 1, 2});
+    writer.write(
+        JournalExperiment{3, "--x 1", 1, "i1", 11, {1.5, std::nullopt}, 1, 1, std::nullopt});
+    writer.write(
+        JournalExperiment{4, "--x 2", 1, "i1", 11, {2.25, std::nullopt}, 1, 1, std::nullopt});
+    writer.write(
+        JournalExperiment{3, "--x 1", 2, "i2", 12, {2.5, std::nullopt}, 1, 2, std::nullopt});
     writer.write(JournalIteration{1, {3, 4}, 3, {2.0, 2.25}});
   }
   const std::vector<std::string> lines = lines_of(read(path));
@@ -649,7 +655,8 @@ TEST(JournalChecksums, OldJournalsAreReadAndContinuedWithoutChecksums) {
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
     EXPECT_FALSE(writer.checksums());
-    writer.write(JournalExperiment{4, "--x 2", 2, "i2", 12, {3.0, std::nullopt}, 2, 1});
+    writer.write(
+        JournalExperiment{4, "--x 2", 2, "i2", 12, {3.0, std::nullopt}, 2, 1, std::nullopt});
   }
   const std::string text = read(path);
   EXPECT_EQ(text.find("\"chain\""), std::string::npos) << text;  // one format per file
@@ -666,7 +673,8 @@ TEST(JournalChecksums, AppendingContinuesTheChain) {
   {
     JournalWriter writer(path.string(), JournalWriter::Mode::kAppend);
     EXPECT_TRUE(writer.checksums());
-    writer.write(JournalExperiment{4, "--x 2", 2, "i2", 12, {3.0, std::nullopt}, 2, 1});
+    writer.write(
+        JournalExperiment{4, "--x 2", 2, "i2", 12, {3.0, std::nullopt}, 2, 1, std::nullopt});
   }
   const Journal j = read_journal(path.string());
   EXPECT_TRUE(j.checksums);

@@ -167,9 +167,12 @@ TEST(RunnerOutput, OneOrTwoNumbers) {
   } bad[] = {
       {"", false, "output should be one or two numbers (cost [time]), got nothing on stdout: "},
       {"1 2 3", false, "output should be one or two numbers (cost [time]), got 3 numbers"},
-      {"NaN", false, "output should be one or two numbers (cost [time]), but 'NaN' is not a number"},
+      {"NaN", false,
+       "output should be one or two numbers (cost [time]), but 'NaN' is not a number"},
       {"1 -1", false, "the time printed by the target runner is negative: -1"},
-      {"1", true, "output should be two numbers (cost time) because maxTime > 0, got only one number"},
+      {"1", true,
+       "output should be two numbers (cost time) because maxTime > 0 or capping = 1, got only "
+       "one number"},
   };
   for (const auto& c : bad) {
     try {

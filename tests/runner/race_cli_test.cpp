@@ -91,8 +91,6 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {{"--mpi", "1"}, "irace option mpi (--mpi) is 1, but this automode has no MPI"},
       {{"--batchmode", "slurm", "--target-evaluator", "./eval"},
        "irace option batchmode (--batchmode) is \"slurm\""},
-      {{"--capping", "1", "--elitist", "1", "--bound-max", "10"},
-       "irace option capping (--capping) is 1"},
   };
   for (const auto& [args, error] : refused) {
     std::vector<std::string> all = {"race", "--scenario", kScenario};
@@ -1892,6 +1890,157 @@ TEST(RaceCli, TimeBudgetWithTheBuiltinEvaluator) {
       run_cli({"race", "--scenario", kScenario, "--mode", "frace", "--max-experiments", "0",
                "--max-time", "100"}),
       "F-Race mode needs maxExperiments (its candidates are a sixth of it), not maxTime"));
+}
+
+// Capping as irace 3.5 caps (docs/race.md, "Capping"): tests/data/race/capping's cases race a
+// runtime-minimising toy whose run times depend on the configuration ID and the instance only,
+// deterministic on 20 instances in file order, so that R's random numbers cannot matter. Every
+// call of the target-runner, with the BOUND it gets as text, is the one R irace made (in the same
+// order), and so are the experiments used, each iteration's elites and the race table's markers
+// (c: discarded by capping alone). Values from tests/data/race/capping/make.R.
+TEST(RaceCli, CappingAsIrace) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
+  std::map<std::string, std::map<std::string, std::string>> r_values;
+  {
+    std::ifstream in(data + "/r-values.tsv");
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+      r_values[line.substr(0, a)][line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
+    }
+  }
+  std::ifstream cases(data + "/cases.tsv");
+  std::string line;
+  std::getline(cases, line);  // header
+  int n_cases = 0;
+  while (std::getline(cases, line)) {
+    ++n_cases;
+    const std::size_t a = line.find('\t');
+    const std::string name = line.substr(0, a);
+    std::string options;  // "\n" in the scenario column is a newline
+    for (std::size_t k = a + 1; k < line.size(); ++k) {
+      if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == 'n') {
+        options.push_back('\n');
+        ++k;
+      } else {
+        options.push_back(line[k]);
+      }
+    }
+    SCOPED_TRACE(name);
+    const std::string dir = temp_path("capping-" + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    {
+      std::ofstream instances(dir + "/instances.txt");
+      for (int i = 1; i <= 20; ++i) instances << i << '\n';
+      std::ofstream(dir + "/scenario.txt")
+          << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \"" << data
+          << "/parameters.txt\"\ntrainInstancesFile = \"instances.txt\"\n"
+          << "trainInstancesDir = \"\"\nexecDir = \"" << dir << "\"\nseed = 1\n"
+          << "maxExperiments = 300\nnbIterations = 3\ndeterministic = 1\nsampleInstances = 0\n"
+          << "softRestart = 0\ncapping = 1\n"
+          << options << "\n";
+    }
+    const CliResult run = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
+                                   "process", "--verbose", "--summary", dir + "/summary.json"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(read_all(dir + "/calls.txt"), read_all(data + "/r-calls/" + name + ".txt"));
+    const std::map<std::string, std::string>& r = r_values.at(name);
+    const nlohmann::json j = nlohmann::json::parse(read_all(dir + "/summary.json"));
+    EXPECT_EQ(std::to_string(j.at("experiments").get<long>()), r.at("experiments"));
+    const nlohmann::json& iterations = j.at("iterations");
+    ASSERT_EQ(iterations.size(), 3u);
+    for (std::size_t k = 0; k < iterations.size(); ++k) {
+      std::vector<int> ids;
+      for (const auto& id : iterations[k].at("elites")) ids.push_back(id.get<int>());
+      const std::string elites = fmt::format("{}", fmt::join(ids, " "));
+      EXPECT_EQ(elites, r.at(fmt::format("elites{}", k + 1))) << k;
+    }
+    // The markers of the verbose table ("|  1|    3|c|..."), a space before each race.
+    std::string markers;
+    std::string iteration;
+    for (const std::string& row : lines_starting(run.err, "|")) {
+      const std::string it = row.substr(1, row.find('|', 1) - 1);
+      if (it != iteration) markers += ' ';
+      iteration = it;
+      markers += row.at(row.find('|', row.find('|', 1) + 1) + 1);
+    }
+    EXPECT_EQ(markers, r.at("markers"));
+  }
+  EXPECT_GE(n_cases, 7);
+}
+
+// A capped race resumed from a cut journal (what an interruption leaves) runs exactly the calls
+// R irace made after those journaled, each with its BOUND: the replayed times make the same
+// bounds. digits = 8 keeps the sampled configurations apart (the journal answers a configuration
+// sampled twice from its first run, and this toy's times depend on the ID); R's calls depend on
+// the IDs alone, so they are those of the median case.
+TEST(RaceCli, CappingResumesFromAJournalWithTheSameBounds) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
+  const std::string dir = temp_path("capping-journal");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream instances(dir + "/instances.txt");
+    for (int i = 1; i <= 20; ++i) instances << i << '\n';
+    std::ofstream(dir + "/scenario.txt")
+        << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \"" << data
+        << "/parameters.txt\"\ntrainInstancesFile = \"instances.txt\"\n"
+        << "trainInstancesDir = \"\"\nexecDir = \"" << dir << "\"\nseed = 1\n"
+        << "maxExperiments = 300\nnbIterations = 3\ndeterministic = 1\nsampleInstances = 0\n"
+        << "softRestart = 0\ncapping = 1\nboundMax = 15\ndigits = 8\n";
+  }
+  const std::string journal = dir + "/journal.jsonl";
+  const CliResult whole = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
+                                   "process", "--journal", journal});
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const std::string r_calls = read_all(data + "/r-calls/median.txt");
+  ASSERT_EQ(read_all(dir + "/calls.txt"), r_calls);
+  // Keep the header and the first 45 experiments (iteration 2's fourth step on).
+  std::istringstream in(read_all(journal));
+  std::string kept, line;
+  int experiments = 0;
+  while (std::getline(in, line)) {
+    const bool experiment = line.find("\"type\":\"experiment\"") != std::string::npos;
+    if (experiment && experiments == 45) break;
+    if (experiment) ++experiments;
+    kept.append(line).append("\n");
+  }
+  ASSERT_EQ(experiments, 45);
+  std::ofstream(journal, std::ios::trunc) << kept;
+  std::filesystem::remove(dir + "/calls.txt");
+  const CliResult resumed = run_cli(
+      {"race", "--scenario", dir + "/scenario.txt", "--evaluator", "process", "--resume", journal});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  std::istringstream r_lines(r_calls);
+  std::string after;
+  for (int k = 0; std::getline(r_lines, line); ++k)
+    if (k >= 45) after.append(line).append("\n");
+  EXPECT_EQ(read_all(dir + "/calls.txt"), after);
+}
+
+// Capping needs a target-runner and elites: the builtin evaluator, a targetEvaluator and F-Race
+// are refused by name; without a time the runner's output is an error.
+TEST(RaceCli, CappingRefusals) {
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", kScenario, "--mode", "irace", "--capping", "1", "--elitist",
+               "1", "--bound-max", "10"}),
+      "race: capping = 1 bounds a target-runner's time, but the builtin evaluator runs "
+      "simulations of a fixed length: give --evaluator process (or set capping = 0)"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", kScenario, "--mode", "irace", "--capping", "1", "--elitist",
+               "1", "--bound-max", "10", "--evaluator", "process", "--target-evaluator", "./eval"}),
+      "race: capping with a targetEvaluator is not supported: remove one of the two"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", kScenario, "--mode", "frace", "--capping", "1", "--elitist",
+               "1", "--bound-max", "10", "--evaluator", "process"}),
+      "F-Race mode races without elites, and capping needs them: set capping = 0 or --mode "
+      "irace"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", kScenario, "--mode", "irace", "--capping", "1", "--elitist",
+               "0", "--bound-max", "10", "--evaluator", "process"}),
+      "capping needs elitist = 1 and boundMax > 0"));
 }
 
 }  // namespace
