@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "race/error.hpp"
+#include "race/statistics.hpp"
 
 namespace automode::race {
 
@@ -33,27 +34,13 @@ CappingSettings capping_settings(const Scenario& scenario) {
 
 namespace {
 
-// R's mean(): a long double sum divided by n, then the same for the residuals.
-double r_mean(const std::vector<double>& x) {
-  if (x.empty()) return std::nan("");
-  const long double n = static_cast<long double>(x.size());
-  long double s = 0.0L;
-  for (double v : x) s += v;
-  s /= n;
-  if (std::isfinite(static_cast<double>(s))) {
-    long double t = 0.0L;
-    for (double v : x) t += v - s;
-    s += t / n;
-  }
-  return static_cast<double>(s);
-}
-
 // R's median().
 double r_median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
   const std::size_t n = x.size();
   if (n % 2 == 1) return x[n / 2];
-  return r_mean({x[n / 2 - 1], x[n / 2]});
+  const double middle[2] = {x[n / 2 - 1], x[n / 2]};
+  return r_mean(middle);
 }
 
 std::vector<double> without_nan(const std::vector<double>& x) {

@@ -13,20 +13,8 @@
 
 namespace automode::race {
 
-namespace {
-
-void require(bool condition, const char* message) {
-  if (!condition) throw std::invalid_argument(message);
-}
-
-void require_complete(const CostMatrix& costs, const char* message) {
-  for (std::size_t r = 0; r < costs.rows(); ++r) {
-    for (std::size_t c = 0; c < costs.cols(); ++c) require(!std::isnan(costs(r, c)), message);
-  }
-}
-
-// R's mean(): long double sum, then one refinement pass.
 double r_mean(std::span<const double> x) {
+  if (x.empty()) return kNaN;
   long double n = static_cast<long double>(x.size());
   long double s = 0.0L;
   for (double v : x) s += v;
@@ -37,6 +25,18 @@ double r_mean(std::span<const double> x) {
     s += t / n;
   }
   return static_cast<double>(s);
+}
+
+namespace {
+
+void require(bool condition, const char* message) {
+  if (!condition) throw std::invalid_argument(message);
+}
+
+void require_complete(const CostMatrix& costs, const char* message) {
+  for (std::size_t r = 0; r < costs.rows(); ++r) {
+    for (std::size_t c = 0; c < costs.cols(); ++c) require(!std::isnan(costs(r, c)), message);
+  }
 }
 
 // R's var(): two-pass with the same refined mean, long double accumulation.

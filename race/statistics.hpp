@@ -19,6 +19,10 @@ namespace automode::race {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// R's mean(x): a long double sum divided by n, refined by the mean of the residuals; NaN for
+// no values.
+double r_mean(std::span<const double> x);
+
 // Costs of configurations (columns) on instances (rows), stored row-major. A missing
 // result is NaN; only final_ranks() accepts missing results.
 class CostMatrix {

@@ -22,6 +22,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <string>
+#include <string_view>
 #include <tuple>
 #include <utility>
 
@@ -1736,6 +1738,33 @@ TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
   return ::testing::AssertionSuccess();
 }
 
+// The r-values.tsv of an R comparison (columns case, key, value): case -> key -> value.
+std::map<std::string, std::map<std::string, std::string>> read_r_values(const std::string& path) {
+  std::map<std::string, std::map<std::string, std::string>> values;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+    values[line.substr(0, a)][line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
+  }
+  return values;
+}
+
+// A cases.tsv scenario column: "\n" in it is a newline.
+std::string unescape_newlines(std::string_view text) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    if (text[k] == '\\' && k + 1 < text.size() && text[k + 1] == 'n') {
+      out.push_back('\n');
+      ++k;
+    } else {
+      out.push_back(text[k]);
+    }
+  }
+  return out;
+}
+
 // irace's time budgets (docs/race.md, "Time budgets") against R irace 3.5: every case of
 // tests/data/race/maxtime/cases.tsv (a target whose runs cost 1 and take a fixed time, so
 // the counts follow from the arithmetic alone) gives the time estimation, each iteration's
@@ -1743,16 +1772,7 @@ TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
 // recorded from R in r-values.tsv (numbers as R's cat prints them, 7 significant digits).
 TEST(RaceCli, TimeBudgetsAsIrace) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/maxtime";
-  std::map<std::string, std::map<std::string, std::string>> r_values;
-  {
-    std::ifstream in(data + "/r-values.tsv");
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
-      r_values[line.substr(0, a)][line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
-    }
-  }
+  const auto r_values = read_r_values(data + "/r-values.tsv");
   std::ifstream cases(data + "/cases.tsv");
   std::string line;
   std::getline(cases, line);  // header
@@ -1762,16 +1782,7 @@ TEST(RaceCli, TimeBudgetsAsIrace) {
     ++n_cases;
     const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
     const std::string name = line.substr(0, a), run_time = line.substr(a + 1, b - a - 1);
-    // "\n" in the scenario column is a newline.
-    std::string options;
-    for (std::size_t k = b + 1; k < line.size(); ++k) {
-      if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == 'n') {
-        options.push_back('\n');
-        ++k;
-      } else {
-        options.push_back(line[k]);
-      }
-    }
+    const std::string options = unescape_newlines(std::string_view(line).substr(b + 1));
     SCOPED_TRACE(name);
     const std::string dir = temp_path("maxtime-" + name);
     std::filesystem::create_directories(dir);
@@ -1892,6 +1903,25 @@ TEST(RaceCli, TimeBudgetWithTheBuiltinEvaluator) {
       "F-Race mode needs maxExperiments (its candidates are a sixth of it), not maxTime"));
 }
 
+// A fresh folder holding tests/data/race/capping's scenario (as make.R writes it for R) plus
+// `options`, with instances 1..20 and itself as execDir; returns its path.
+std::string capping_scenario(const std::string& name, const std::string& options) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
+  const std::string dir = temp_path(name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream instances(dir + "/instances.txt");
+  for (int i = 1; i <= 20; ++i) instances << i << '\n';
+  std::ofstream(dir + "/scenario.txt")
+      << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \"" << data
+      << "/parameters.txt\"\ntrainInstancesFile = \"instances.txt\"\n"
+      << "trainInstancesDir = \"\"\nexecDir = \"" << dir << "\"\nseed = 1\n"
+      << "maxExperiments = 300\nnbIterations = 3\ndeterministic = 1\nsampleInstances = 0\n"
+      << "softRestart = 0\ncapping = 1\n"
+      << options << "\n";
+  return dir;
+}
+
 // Capping as irace 3.5 caps (docs/race.md, "Capping"): tests/data/race/capping's cases race a
 // runtime-minimising toy whose run times depend on the configuration ID and the instance only,
 // deterministic on 20 instances in file order, so that R's random numbers cannot matter. Every
@@ -1900,16 +1930,7 @@ TEST(RaceCli, TimeBudgetWithTheBuiltinEvaluator) {
 // (c: discarded by capping alone). Values from tests/data/race/capping/make.R.
 TEST(RaceCli, CappingAsIrace) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
-  std::map<std::string, std::map<std::string, std::string>> r_values;
-  {
-    std::ifstream in(data + "/r-values.tsv");
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
-      r_values[line.substr(0, a)][line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
-    }
-  }
+  const auto r_values = read_r_values(data + "/r-values.tsv");
   std::ifstream cases(data + "/cases.tsv");
   std::string line;
   std::getline(cases, line);  // header
@@ -1918,30 +1939,9 @@ TEST(RaceCli, CappingAsIrace) {
     ++n_cases;
     const std::size_t a = line.find('\t');
     const std::string name = line.substr(0, a);
-    std::string options;  // "\n" in the scenario column is a newline
-    for (std::size_t k = a + 1; k < line.size(); ++k) {
-      if (line[k] == '\\' && k + 1 < line.size() && line[k + 1] == 'n') {
-        options.push_back('\n');
-        ++k;
-      } else {
-        options.push_back(line[k]);
-      }
-    }
+    const std::string options = unescape_newlines(std::string_view(line).substr(a + 1));
     SCOPED_TRACE(name);
-    const std::string dir = temp_path("capping-" + name);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    {
-      std::ofstream instances(dir + "/instances.txt");
-      for (int i = 1; i <= 20; ++i) instances << i << '\n';
-      std::ofstream(dir + "/scenario.txt")
-          << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \"" << data
-          << "/parameters.txt\"\ntrainInstancesFile = \"instances.txt\"\n"
-          << "trainInstancesDir = \"\"\nexecDir = \"" << dir << "\"\nseed = 1\n"
-          << "maxExperiments = 300\nnbIterations = 3\ndeterministic = 1\nsampleInstances = 0\n"
-          << "softRestart = 0\ncapping = 1\n"
-          << options << "\n";
-    }
+    const std::string dir = capping_scenario("capping-" + name, options);
     const CliResult run = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
                                    "process", "--verbose", "--summary", dir + "/summary.json"});
     ASSERT_EQ(run.status, 0) << run.err;
@@ -1978,19 +1978,7 @@ TEST(RaceCli, CappingAsIrace) {
 // the IDs alone, so they are those of the median case.
 TEST(RaceCli, CappingResumesFromAJournalWithTheSameBounds) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
-  const std::string dir = temp_path("capping-journal");
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  {
-    std::ofstream instances(dir + "/instances.txt");
-    for (int i = 1; i <= 20; ++i) instances << i << '\n';
-    std::ofstream(dir + "/scenario.txt")
-        << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \"" << data
-        << "/parameters.txt\"\ntrainInstancesFile = \"instances.txt\"\n"
-        << "trainInstancesDir = \"\"\nexecDir = \"" << dir << "\"\nseed = 1\n"
-        << "maxExperiments = 300\nnbIterations = 3\ndeterministic = 1\nsampleInstances = 0\n"
-        << "softRestart = 0\ncapping = 1\nboundMax = 15\ndigits = 8\n";
-  }
+  const std::string dir = capping_scenario("capping-journal", "boundMax = 15\ndigits = 8");
   const std::string journal = dir + "/journal.jsonl";
   const CliResult whole = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
                                    "process", "--journal", journal});
