@@ -1725,15 +1725,17 @@ TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
       << costly.err;
 }
 
-// A run that printed its plan, then failed with one error line holding `needle`: the
-// time-budget errors come after the estimation has run.
-::testing::AssertionResult ends_with_error(const CliResult& r, const std::string& needle) {
+// A run that printed its plan (and, with `debug_lines`, its experiments' debug lines), then
+// failed with one error line holding `needle`: the time-budget errors come after the
+// estimation has run.
+::testing::AssertionResult ends_with_error(const CliResult& r, const std::string& needle,
+                                           bool debug_lines = false) {
   const std::vector<std::string> lines = lines_of(r.err);
   if (r.status != 1) return ::testing::AssertionFailure() << "status " << r.status;
   if (lines.empty() || lines.back().find(needle) == std::string::npos)
     return ::testing::AssertionFailure() << "last line is not the error: " << r.err;
   for (std::size_t k = 0; k + 1 < lines.size(); ++k)
-    if (lines[k].rfind("# ", 0) != 0)
+    if (lines[k].rfind("# ", 0) != 0 && !(debug_lines && lines[k].rfind("experiment: ", 0) == 0))
       return ::testing::AssertionFailure() << "not a plan line: " << lines[k];
   return ::testing::AssertionSuccess();
 }
@@ -1885,8 +1887,10 @@ TEST(RaceCli, TimeBudgetWithTheBuiltinEvaluator) {
     ASSERT_NE(at, std::string::npos) << line;
     EXPECT_GT(std::stod(line.substr(at + 7)), 0.0) << line;
   }
+  // A slow machine (or a sanitizer build) cannot race within 2 s: then the error, after the
+  // estimation's debug lines.
   if (timed.status != 0)
-    EXPECT_TRUE(ends_with_error(timed, ") the race requires maxTime of at least "));
+    EXPECT_TRUE(ends_with_error(timed, ") the race requires maxTime of at least ", true));
   else
     EXPECT_NE(timed.err.find("# time estimation: "), std::string::npos) << timed.err;
   // Without maxTime the builtin evaluator reports no time (results do not depend on speed).
