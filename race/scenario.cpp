@@ -621,6 +621,9 @@ void Scenario::validate() {
   at_least("testNbElites", test_nb_elites, 0);
   at_least("boundMax", bound_max, 0);
   at_least("boundPar", bound_par, 1);
+  // Capping rounds bounds up to boundDigits decimals: beyond 15 a double has none left.
+  if (bound_digits < 0 || bound_digits > 15)
+    fail(fmt::format("boundDigits ({}) must be between 0 and 15", bound_digits));
   at_least("debugLevel", debug_level, 0);
   if (seed && (*seed < 0 || *seed > 2147483647)) {
     fail(fmt::format("seed must be in 0..2147483647, not {}", *seed));

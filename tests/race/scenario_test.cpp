@@ -335,6 +335,10 @@ TEST(Scenario, ValidateChecksValuesTogether) {
             "t-test-holm");
   EXPECT_EQ(validate_error("maxExperiments = 100\ncapping = 1\n"),
             "/s/scenario.txt: capping needs elitist = 1 and boundMax > 0");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nboundDigits = 16\n"),
+            "/s/scenario.txt: boundDigits (16) must be between 0 and 15");
+  EXPECT_EQ(validate_error("maxExperiments = 100\nboundDigits = -1\n"),
+            "/s/scenario.txt: boundDigits (-1) must be between 0 and 15");
   EXPECT_EQ(validate_error("maxExperiments = 100\nexecDir = \"/nonexistent-dir\"\n"),
             "/s/scenario.txt: execDir '/nonexistent-dir' is not an existing directory");
 }
