@@ -9,6 +9,7 @@ add_library(automode_race
   sampler.cpp
   race.cpp
   capping.cpp
+  r_data.cpp
   testing.cpp
   postselection.cpp
   iterated_race.cpp
