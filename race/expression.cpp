@@ -331,7 +331,10 @@ class Parser {
         t.kind = Tok::kNumber;
         t.text = std::string(text_.substr(i, j - i));
         if (!r_parse_number(t.text, t.number)) fail_at(i, "malformed number '" + t.text + "'");
-        if (j < n && text_[j] == 'L') ++j;  // integer suffix
+        if (j < n && text_[j] == 'L') {  // integer suffix, kept in the spelling
+          ++j;
+          t.text.push_back('L');
+        }
         if (j < n && is_name_char(text_[j])) fail_at(j, "unexpected symbol after number");
         i = j;
       } else if (is_name_start(c)) {
@@ -537,26 +540,39 @@ class Parser {
       return n;
     };
     switch (t.kind) {
-      case Tok::kNumber:
-        return lit(Value::number(t.number));
+      case Tok::kNumber: {
+        auto n = std::make_shared<Node>();
+        n->kind = Node::Kind::kLiteral;
+        n->literal = Value::number(t.number);
+        n->op = t.text;  // R's parse keeps 2L an integer
+        return n;
+      }
       case Tok::kString:
         return lit(Value::string(t.text));
       case Tok::kLParen: {
         NodePtr inner = parse_or();
         if (peek().kind != Tok::kRParen) fail(peek(), "expected ')' but found " + describe(peek()));
         take();
-        return inner;
+        return make_unary("(", std::move(inner));  // R keeps it: a call of `(`
       }
       case Tok::kName: {
         if (peek().kind == Tok::kLParen) return parse_call(t);
-        if (t.text == "TRUE" || t.text == "T") return lit(Value::logical(true));
-        if (t.text == "FALSE" || t.text == "F") return lit(Value::logical(false));
-        if (t.text == "NA") return lit(Value::na());
-        if (t.text == "NULL") return lit(Value());
-        if (t.text == "Inf") return lit(Value::number(std::numeric_limits<double>::infinity()));
-        if (t.text == "NaN") return lit(Value::number(std::numeric_limits<double>::quiet_NaN()));
-        if (t.text == "NA_real_") return lit(Value::na(ValueType::kNumber));
-        if (t.text == "NA_character_") return lit(Value::na(ValueType::kString));
+        // The spelling stays in `op`: T and F are symbols in R's parse tree.
+        auto named = [&](Value v) {
+          auto n = std::make_shared<Node>();
+          n->kind = Node::Kind::kLiteral;
+          n->literal = std::move(v);
+          n->op = t.text;
+          return n;
+        };
+        if (t.text == "TRUE" || t.text == "T") return named(Value::logical(true));
+        if (t.text == "FALSE" || t.text == "F") return named(Value::logical(false));
+        if (t.text == "NA") return named(Value::na());
+        if (t.text == "NULL") return named(Value());
+        if (t.text == "Inf") return named(Value::number(std::numeric_limits<double>::infinity()));
+        if (t.text == "NaN") return named(Value::number(std::numeric_limits<double>::quiet_NaN()));
+        if (t.text == "NA_real_") return named(Value::na(ValueType::kNumber));
+        if (t.text == "NA_character_") return named(Value::na(ValueType::kString));
         auto n = std::make_shared<Node>();
         n->kind = Node::Kind::kVariable;
         n->op = t.text;
@@ -657,6 +673,7 @@ class Evaluator {
   }
 
   Value unary(const std::string& op, const Value& v) const {
+    if (op == "(") return v;
     if (op == "!") {
       if (v.type() == ValueType::kString) fail("invalid argument type to '!'");
       Value l = v.as(ValueType::kLogical);
@@ -975,6 +992,50 @@ Expression Expression::parse(std::string_view text) {
   e.root_ = parser.parse_all(e.variables_);
   return e;
 }
+
+namespace {
+
+rdata::Value literal_to_r(const Node& n) {
+  if (n.op == "T" || n.op == "F") return rdata::symbol(n.op);  // variables in R, not constants
+  const Value& v = n.literal;
+  if (v.size() == 0) return rdata::null();
+  const Scalar& x = v[0];
+  switch (v.type()) {
+    case ValueType::kLogical:
+      return rdata::logicals({x.na ? rdata::kNaInteger : static_cast<int>(x.number)});
+    case ValueType::kNumber:
+      if (x.na) return rdata::real(rdata::na_real());
+      if (!n.op.empty() && n.op.back() == 'L' && std::trunc(x.number) == x.number &&
+          std::abs(x.number) <= 2147483647.0)
+        return rdata::integers({static_cast<int>(x.number)});
+      return rdata::real(x.number);
+    case ValueType::kString:
+      return x.na ? rdata::strings({std::nullopt}) : rdata::string(x.string);
+  }
+  return rdata::null();
+}
+
+rdata::Value node_to_r(const Node& n) {
+  switch (n.kind) {
+    case Node::Kind::kLiteral:
+      return literal_to_r(n);
+    case Node::Kind::kVariable:
+      return rdata::symbol(n.op);
+    case Node::Kind::kUnary:
+    case Node::Kind::kBinary:
+    case Node::Kind::kCall: {
+      std::vector<std::pair<std::string, rdata::Value>> args;
+      for (std::size_t k = 0; k < n.args.size(); ++k)
+        args.emplace_back(k < n.arg_names.size() ? n.arg_names[k] : "", node_to_r(*n.args[k]));
+      return rdata::call(n.op, std::move(args));
+    }
+  }
+  return rdata::null();
+}
+
+}  // namespace
+
+rdata::Value Expression::to_r() const { return root_ ? node_to_r(*root_) : rdata::null(); }
 
 Value Expression::evaluate(const Resolver& resolve) const {
   if (!root_) return Value();

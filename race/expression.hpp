@@ -29,6 +29,8 @@
 #include <string_view>
 #include <vector>
 
+#include "race/r_data.hpp"
+
 namespace automode::race {
 
 enum class ValueType { kLogical, kNumber, kString };
@@ -110,6 +112,10 @@ class Expression {
   bool empty() const { return root_ == nullptr; }
 
   Value evaluate(const Resolver& resolve) const;
+
+  // The call R's parse() makes of the text (parentheses kept as calls of `(`; T and F as the
+  // symbols they are in R; 2L an integer), for R data files.
+  rdata::Value to_r() const;
 
  private:
   std::string text_;

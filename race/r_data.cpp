@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 
 namespace automode::race::rdata {
@@ -11,7 +12,8 @@ namespace {
 
 // SEXP types and flag bits of R's serialization (R Internals, "Serialization Formats").
 constexpr int kSymSxp = 1, kListSxp = 2, kLangSxp = 6, kCharSxp = 9, kLglSxp = 10, kIntSxp = 13,
-              kRealSxp = 14, kStrSxp = 16, kVecSxp = 19, kNilValue = 254;
+              kRealSxp = 14, kStrSxp = 16, kVecSxp = 19, kExprSxp = 20, kNilValue = 254,
+              kRefSxp = 255;
 constexpr int kIsObject = 1 << 8, kHasAttributes = 1 << 9, kHasTag = 1 << 10;
 constexpr int kUtf8 = 1 << 3, kAscii = 1 << 6;  // CHARSXP levels: the string's encoding
 
@@ -21,6 +23,10 @@ class Writer {
  public:
   std::string out;
 
+ private:
+  std::map<std::string, int> references_;
+
+ public:
   void integer(std::int32_t v) {
     const auto u = static_cast<std::uint32_t>(v);
     for (int shift = 24; shift >= 0; shift -= 8)
@@ -47,9 +53,16 @@ class Writer {
     length(s->size());
     out += *s;
   }
+  // A symbol is written once; later occurrences refer to it by its position in the stream's
+  // reference table (from 1), as R writes them.
   void symbol(const std::string& name) {
+    if (auto it = references_.find(name); it != references_.end()) {
+      integer((it->second << 8) | kRefSxp);
+      return;
+    }
     integer(kSymSxp);
     chars(name);
+    references_.emplace(name, static_cast<int>(references_.size()) + 1);
   }
   void attributes(const Value& v) {
     for (const auto& [name, value] : v.attributes) {
@@ -94,7 +107,8 @@ class Writer {
         for (const auto& s : v.strings) chars(s);
         break;
       case Type::kList:
-        integer(flags(kVecSxp, v));
+      case Type::kExpression:
+        integer(flags(v.type == Type::kList ? kVecSxp : kExprSxp, v));
         length(v.items.size());
         for (const Value& x : v.items) item(x);
         break;
@@ -141,6 +155,7 @@ std::size_t Value::size() const {
     case Type::kString:
       return strings.size();
     case Type::kList:
+    case Type::kExpression:
     case Type::kCall:
       return items.size();
     case Type::kSymbol:
@@ -213,6 +228,12 @@ Value symbol(const std::string& name) {
   Value x;
   x.type = Type::kSymbol;
   x.strings = {name};
+  return x;
+}
+
+Value expression(std::vector<Value> items) {
+  Value x = list(std::move(items));
+  x.type = Type::kExpression;
   return x;
 }
 

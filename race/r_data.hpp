@@ -13,7 +13,7 @@
 
 namespace automode::race::rdata {
 
-enum class Type { kNull, kLogical, kInteger, kReal, kString, kList, kSymbol, kCall };
+enum class Type { kNull, kLogical, kInteger, kReal, kString, kList, kSymbol, kCall, kExpression };
 
 inline constexpr int kNaInteger = INT_MIN;  // NA in logical and integer vectors
 // R's NA_real_ (a NaN with 1954 in its low word; other NaNs read back as NaN, not NA).
@@ -46,6 +46,8 @@ Value list(std::vector<Value> items);
 // A list with names.
 Value named_list(std::vector<std::pair<std::string, Value>> items);
 Value symbol(const std::string& name);
+// An expression vector (what R's parse() returns), e.g. expression(a == 1).
+Value expression(std::vector<Value> items);
 // A call: `function` (a symbol) applied to `arguments` (name "" when unnamed).
 Value call(const std::string& function, std::vector<std::pair<std::string, Value>> arguments);
 // A data frame of equally long columns, rows named 1..n (R's compact row names).

@@ -11,6 +11,8 @@
 #include <map>
 #include <string>
 
+#include "race/expression.hpp"
+
 namespace automode::race::rdata {
 namespace {
 
@@ -66,6 +68,23 @@ TEST(RData, SerializesAsR) {
     ASSERT_TRUE(r.count(name));
     EXPECT_EQ(hex(serialize(value)), r.at(name));
   }
+}
+
+// Conditions and forbidden expressions become the calls R's parse() makes of them
+// (expressions.tsv, from make.R): parentheses, T and Inf as symbols, 2L an integer.
+TEST(RData, ExpressionsAreTheCallsRParses) {
+  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/rdata/expressions.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  int n = 0;
+  while (std::getline(in, line)) {
+    const std::size_t tab = line.find('\t');
+    const std::string text = line.substr(0, tab);
+    SCOPED_TRACE(text);
+    EXPECT_EQ(hex(serialize(Expression::parse(text).to_r())), line.substr(tab + 1));
+    ++n;
+  }
+  EXPECT_EQ(n, 12);
 }
 
 TEST(RData, NaRealIsRsNaNotAnyNaN) {

@@ -18,3 +18,13 @@ hex <- vapply(cases, function(x) paste(as.character(serialize(x, NULL, xdr = TRU
                                        collapse = ""), "")
 write.table(data.frame(case = names(cases), hex = hex), "tests/data/race/rdata/serialized.tsv",
             sep = "\t", quote = FALSE, row.names = FALSE)
+# The calls R's parse() makes of condition and forbidden texts (race::Expression::to_r), one
+# per line of expressions.tsv: the text, then serialize(parse(text = ., keep.source = FALSE)[[1]]).
+texts <- c('algo %in% c("fast", "slow")', '(alpha == 0) & (beta == 0)', 'as.numeric(S0) == 0',
+           'x > -1 && !is.na(y)', 'T | F', 'n >= 2L', 'round(x, digits = 2) < Inf',
+           'NumStates-2', 'a^2 %% 3 != NA', 'NA_character_ == z', 'TRUE', '"s" == \'t\'')
+hex <- vapply(texts, function(t) paste(as.character(serialize(parse(text = t, keep.source = FALSE)[[1]],
+                                                              NULL, xdr = TRUE, version = 2)),
+                                       collapse = ""), "")
+write.table(data.frame(text = texts, hex = hex), "tests/data/race/rdata/expressions.tsv",
+            sep = "\t", quote = FALSE, row.names = FALSE)
