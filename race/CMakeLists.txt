@@ -10,6 +10,7 @@ add_library(automode_race
   race.cpp
   capping.cpp
   r_data.cpp
+  irace_log.cpp
   testing.cpp
   postselection.cpp
   iterated_race.cpp

@@ -104,7 +104,8 @@ TimeEstimation estimate_time(const Scenario& scenario, const ParameterSpace& spa
                              const std::vector<std::string>& instances,
                              const std::vector<InstanceSeed>& pairs, Evaluator& evaluator,
                              Random& rng, std::deque<Candidate>& all, ResultStore& store,
-                             Forbidden& forbidden, TimeAccount& time, std::size_t* initial_used) {
+                             Forbidden& forbidden, TimeAccount& time, std::size_t* initial_used,
+                             std::vector<LoggedExperiment>* log) {
   TimeEstimation e;
   const int ft = scenario.first_test;
   e.instances = ft;
@@ -150,6 +151,7 @@ TimeEstimation estimate_time(const Scenario& scenario, const ParameterSpace& spa
         store.set_time(batch[k].configuration_id, pair,
                        std::min(*results[k].time, static_cast<double>(s.capping.bound_max)));
       if (results[k].time) times.push_back(*results[k].time);
+      log->push_back({0, pair, batch[k].configuration_id, results[k].time, std::nullopt});
       if (std::isinf(cost) && std::find(e.rejected.begin(), e.rejected.end(),
                                         batch[k].configuration_id) == e.rejected.end())
         e.rejected.push_back(batch[k].configuration_id);
@@ -264,8 +266,9 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
   std::vector<const Candidate*> estimated;
   std::size_t initial_used = 0;  // configurations file rows already raced
   if (s.max_time > 0) {
-    TimeEstimation e = estimate_time(scenario, space, s, initial, instances, pairs, evaluator, rng,
-                                     all, store, active_forbidden, time, &initial_used);
+    TimeEstimation e =
+        estimate_time(scenario, space, s, initial, instances, pairs, evaluator, rng, all, store,
+                      active_forbidden, time, &initial_used, &result.experiment_log);
     used = e.experiments;
     for (int id : e.rejected) result.rejected.push_back(id);
     for (const Candidate& c : all)
@@ -443,6 +446,10 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
       remaining -= out.experiments;
     }
     result.rejected.insert(result.rejected.end(), out.rejected.begin(), out.rejected.end());
+    for (LoggedExperiment e : out.log) {
+      e.iteration = j;
+      result.experiment_log.push_back(e);
+    }
     // irace adds an exact-equality forbidden expression for each: never sampled again.
     for (int id : out.rejected)
       active_forbidden.add_configuration(all[static_cast<std::size_t>(id - 1)].configuration);
@@ -499,6 +506,10 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     result.elite_experiments.push_back(n);
   }
   result.configurations.assign(all.begin(), all.end());
+  result.costs.assign(store.pairs_used(), std::vector<double>(all.size(), kNaN));
+  for (std::size_t p = 0; p < store.pairs_used(); ++p)
+    for (std::size_t c = 0; c < all.size(); ++c)
+      result.costs[p][c] = store.get(static_cast<int>(c) + 1, p);
   result.plan.n_iterations = std::max(result.plan.n_iterations, n_iterations);
   return result;
 }

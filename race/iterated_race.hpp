@@ -101,6 +101,10 @@ struct IteratedRaceResult {
   // the race at once and is forbidden from then on (never sampled again); when every
   // configuration of a race is rejected the tuning stops with no elites.
   std::vector<int> rejected;
+  // irace's experimentLog (every experiment run, in order; the time estimation's as iteration
+  // 0) and experiments matrix: costs[pair][configuration ID - 1], NaN where not run.
+  std::vector<LoggedExperiment> experiment_log;
+  std::vector<std::vector<double>> costs;
 };
 
 // The plan without running anything (also checks the minimum budget: RaceError).

@@ -144,7 +144,10 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
             fmt::format("capping = 1: configuration {} on instance {} reported no "
                         "time (the target-runner prints 'cost time')",
                         batch[k].configuration_id, batch[k].instance));
-      if (!batch[k].known && results[k].time) out.times.push_back(*results[k].time);
+      if (!batch[k].known) {
+        if (results[k].time) out.times.push_back(*results[k].time);
+        out.log.push_back({0, pair, batch[k].configuration_id, results[k].time, batch[k].bound});
+      }
       if (std::isinf(results[k].cost)) {
         alive[cols[k]] = false;
         out.rejected.push_back(batch[k].configuration_id);

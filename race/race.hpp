@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,16 @@ struct RaceStep {
   std::vector<Rejection> rejected;  // configurations rejected at this step
 };
 
+// One experiment run (irace's experimentLog row): the pair, the configuration, the time the
+// target reported and the bound it ran with (capping's; unset = boundMax or none).
+struct LoggedExperiment {
+  int iteration = 0;  // set by the iterated race
+  std::size_t pair = 0;
+  int configuration_id = 0;
+  std::optional<double> time;
+  std::optional<double> bound;
+};
+
 struct RaceOutcome {
   std::vector<int> alive;       // IDs of the surviving configurations, best first
   std::vector<int> rejected;    // IDs rejected for an infinite cost (+-Inf: irace's immediate
@@ -104,6 +115,7 @@ struct RaceOutcome {
   // The times the target reported for the experiments run, in the order they were run
   // (irace's experimentLog times; an experiment without one is left out).
   std::vector<double> times;
+  std::vector<LoggedExperiment> log;  // every experiment run, in order
   int steps = 0;                // rows reached
   std::string stop;             // why the race ended
 };

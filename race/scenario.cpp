@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <type_traits>
 #include <variant>
 
 #include "base/numbers.hpp"
@@ -562,11 +563,6 @@ void check_race_support(const Scenario& s) {
     const Option* o = find_by_name(name);
     throw RaceError(fmt::format("race: irace option {} ({}) {}", name, o ? o->flag : "?", what));
   };
-  if (s.set_options.count("logFile") > 0 && !s.log_file.empty())
-    refuse("logFile",
-           "is set, but automode race does not write irace's Rdata log yet: remove "
-           "it or set it to \"\" (--journal FILE.jsonl keeps every experiment, "
-           "--summary FILE.json the result)");
   if (!s.recovery_file.empty())
     refuse("recoveryFile",
            "is set: automode resumes from its journal instead (start the run "
@@ -585,6 +581,37 @@ std::vector<ScenarioFlag> scenario_flag_table() {
   std::vector<ScenarioFlag> table;
   for (const Option& o : kOptions) table.push_back({o.name, o.flag, o.short_flag});
   return table;
+}
+
+std::vector<ScenarioValue> scenario_values(const Scenario& scenario) {
+  std::vector<ScenarioValue> values;
+  for (const Option& o : kOptions) {
+    ScenarioValue v;
+    v.name = o.name;
+    std::visit(
+        [&](auto member) {
+          const auto& x = scenario.*member;
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, std::string>) {
+            v.kind = ScenarioValue::Kind::kString;
+            v.text = x;
+          } else if constexpr (std::is_same_v<T, bool>) {
+            v.kind = ScenarioValue::Kind::kLogical;
+            v.logical = x;
+          } else if constexpr (std::is_same_v<T, std::optional<std::int64_t>> ||
+                               std::is_same_v<T, std::optional<double>>) {
+            v.kind = ScenarioValue::Kind::kNumber;
+            v.na = !x.has_value();
+            if (x) v.number = static_cast<double>(*x);
+          } else {
+            v.kind = ScenarioValue::Kind::kNumber;
+            v.number = static_cast<double>(x);
+          }
+        },
+        o.member);
+    values.push_back(std::move(v));
+  }
+  return values;
 }
 
 void Scenario::validate() {

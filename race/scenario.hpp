@@ -138,6 +138,20 @@ struct ScenarioFlag {
 // Every scenario option that has a command-line flag, in irace's order.
 std::vector<ScenarioFlag> scenario_flag_table();
 
+// One scenario option's value as R holds it in irace's scenario list (for the irace log): a
+// character string, a number or a logical; `na` for NA (a drawn seed, an unset threshold).
+struct ScenarioValue {
+  enum class Kind { kString, kNumber, kLogical };
+  std::string name;
+  Kind kind = Kind::kString;
+  std::string text;
+  double number = 0.0;
+  bool logical = false;
+  bool na = false;
+};
+// Every option of the table, in its order.
+std::vector<ScenarioValue> scenario_values(const Scenario& scenario);
+
 // Instances as irace 3.5 builds them (docs/race.md, "Scenario files"): with `file`, one instance
 // per line ('#' comments and leading whitespace removed, empty lines dropped), each prefixed by
 // `dir` + "/" when `dir` is not empty; without a file, every regular file under `dir`, recursively,

@@ -2,18 +2,21 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
 
 #include "race/error.hpp"
+#include "race/irace_log.hpp"
 #include "race/iterated_race.hpp"
 #include "race/postselection.hpp"
 #include "race/process_evaluator.hpp"
 #include "race/random.hpp"
 #include "race/sampler.hpp"
 #include "race/testing.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_init.hpp"
@@ -125,6 +128,7 @@ int cmd_race(const std::vector<std::string>& args) {
   race::IteratedRaceResult result;
   std::optional<race::PostselectionResult> postselection;
   std::optional<race::TestingResult> testing;
+  const auto started = std::chrono::steady_clock::now();
   try {
     result = race::iterated_race(
         setup.scenario, setup.space, setup.forbidden, setup.initial, setup.instances,
@@ -156,6 +160,17 @@ int cmd_race(const std::vector<std::string>& args) {
   }
   reporter.write_summary(result, postselection ? &*postselection : nullptr,
                          testing ? &*testing : nullptr);
+  if (!setup.scenario.log_file.empty()) {
+    // irace's log (docs/race.md, "The irace log"), for irace's own R functions.
+    race::IraceLogInput log{
+        &setup.scenario,
+        &setup.space,
+        &setup.instances,
+        setup.options.seed,
+        &result,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()};
+    write_file_atomically(setup.scenario.log_file, race::irace_log_file(log));
+  }
   return 0;
 }
 

@@ -133,6 +133,11 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   race::apply_overrides(s.scenario, o.overrides);
   s.scenario.validate();
   race::check_race_support(s.scenario);
+  // irace's log is written at the end: its path is checked now, before any experiment.
+  if (!s.scenario.log_file.empty())
+    if (const std::string problem = base::check_writable(s.scenario.log_file); !problem.empty())
+      throw race::RaceError(
+          fmt::format("race: logFile (--log-file) {}: {}", s.scenario.log_file, problem));
   // The level of stderr: --log-level, else irace's debugLevel (1: debug, 2 and above: trace)
   // when it asks for more than the level already set (AUTOMODE_LOG_LEVEL, default info), else
   // warn with irace's quiet.

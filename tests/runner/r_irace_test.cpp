@@ -3,10 +3,12 @@
 // If irace is missing the test fails (with CI=true always); AUTOMODE_SKIP_R=1 skips it
 // explicitly on a machine without R. Install R with `scripts/setup --with-r`.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,6 +67,41 @@ TEST(RIrace, VanillaAggregationBestBeatsExplorationAlone) {
   const double best = mean_score(pfsm);
   const double exploration = mean_score({"--nstates", "1", "--s0", "0", "--rwm0", "50"});
   EXPECT_GT(best, exploration) << "irace's best: " << ::testing::PrintToString(pfsm);
+}
+
+// `automode race --log-file` writes the irace.Rdata R reads (docs/race.md, "The irace log"):
+// tests/data/race/irace-log/check.R compares it with the log R irace 3.5 wrote for the same toy
+// scenario (the same fields and types, the parameters identical) and runs irace's
+// getFinalElites() (our best), getConfigurationById() and ablation() on it.
+TEST(RIrace, LogFileIsReadByIracesFunctions) {
+  AUTOMODE_REQUIRE_TOOL("/usr/bin/Rscript", "R");
+  AUTOMODE_REQUIRE_TOOL(kIrace, "R irace");
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/irace-log";
+  const TempDir dir("irace-log");
+  for (const char* f : {"scenario.txt", "parameters.txt", "instances.txt", "target-runner"})
+    std::filesystem::copy_file(data + "/" + f, dir.path() + "/" + f);
+  const std::string log = dir.path() + "/ours.Rdata", summary = dir.path() + "/summary.json";
+  RunOptions options;
+  options.cwd = dir.path();
+  const CliResult race = run_program(AUTOMODE_BINARY,
+                                     {"race", "--scenario", "scenario.txt", "--evaluator",
+                                      "process", "--log-file", log, "--summary", summary},
+                                     options);
+  ASSERT_EQ(race.status, 0) << race.err;
+  std::ifstream in(summary);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const int best = j.at("elites").at(0).at("id").get<int>();
+  RunOptions r_options;
+  r_options.cwd = dir.path();
+  r_options.merge_stderr = true;
+  const CliResult check =
+      run_program("/usr/bin/Rscript", {data + "/check.R", log, std::to_string(best)}, r_options);
+  EXPECT_EQ(check.status, 0) << check.out;
+  std::istringstream lines(check.out);
+  int ok = 0;
+  for (std::string line; std::getline(lines, line);) ok += line.rfind("ok ", 0) == 0 ? 1 : 0;
+  EXPECT_GE(ok, 100) << check.out;
+  EXPECT_NE(check.out.find("ok ablation()"), std::string::npos) << check.out;
 }
 
 }  // namespace

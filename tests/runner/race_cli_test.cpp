@@ -82,8 +82,6 @@ TEST(RaceCli, ErrorsAreOneLine) {
 // the next check: the bad --mode.
 TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
-      {{"--log-file", "out.Rdata"}, "race: irace option logFile (--log-file) is set"},
-      {{"-l", "out.Rdata"}, "race: irace option logFile (--log-file) is set"},
       {{"--recovery-file", "x.Rdata"},
        "irace option recoveryFile (--recovery-file) is set: "
        "automode resumes from its journal instead"},
@@ -1905,6 +1903,23 @@ TEST(RaceCli, TimeBudgetWithTheBuiltinEvaluator) {
       run_cli({"race", "--scenario", kScenario, "--mode", "frace", "--max-experiments", "0",
                "--max-time", "100"}),
       "F-Race mode needs maxExperiments (its candidates are a sixth of it), not maxTime"));
+}
+
+// --log-file (irace's logFile) writes R's .Rdata format (RIrace.LogFileIsReadByIracesFunctions
+// loads it in R); a path that cannot be written is a one-line error.
+TEST(RaceCli, LogFileIsAnRdataFile) {
+  const std::string log = temp_path("race-log.Rdata");
+  std::remove(log.c_str());
+  const CliResult r = run_cli({"race", "--scenario", kScenario, "--max-experiments", "60", "--seed",
+                               "3", "--log-file", log});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = read_all(log);
+  EXPECT_EQ(text.substr(0, 7), "RDX2\nX\n");
+  EXPECT_NE(text.find("iraceResults"), std::string::npos);
+  EXPECT_NE(text.find("allConfigurations"), std::string::npos);
+  EXPECT_TRUE(is_one_line_error(run_cli({"race", "--scenario", kScenario, "--max-experiments", "60",
+                                         "--seed", "3", "-l", "/no/such/dir/x.Rdata"}),
+                                "race: logFile (--log-file) /no/such/dir/x.Rdata: cannot write"));
 }
 
 // A fresh folder holding tests/data/race/capping's scenario (as make.R writes it for R) plus

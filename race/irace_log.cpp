@@ -1,0 +1,267 @@
+#include "race/irace_log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "race/race.hpp"
+
+namespace automode::race {
+
+namespace {
+
+using RValue = rdata::Value;
+using Names = std::vector<std::optional<std::string>>;
+
+Names names_of(const ParameterSpace& space) {
+  Names names;
+  for (const Parameter& p : space.parameters()) names.push_back(p.name);
+  return names;
+}
+
+RValue named(RValue v, const Names& names) {
+  return std::move(v).with("names", rdata::strings(names));
+}
+
+RValue strings_of(const std::vector<std::string>& v) {
+  return rdata::strings({v.begin(), v.end()});
+}
+
+double or_na(const std::optional<double>& x) { return x ? *x : rdata::na_real(); }
+
+const char* type_letter(ParameterType t) {
+  switch (t) {
+    case ParameterType::kCategorical:
+      return "c";
+    case ParameterType::kOrdinal:
+      return "o";
+    case ParameterType::kInteger:
+      return "i";
+    case ParameterType::kReal:
+      break;
+  }
+  return "r";
+}
+
+RValue bound_to_r(const Bound& b) {
+  return b.expression ? b.expression->to_r() : rdata::real(b.value);
+}
+
+// irace's testType as checkScenario stores it.
+std::string r_test_type(const std::string& name) {
+  if (name == "t-test" || name == "t.none") return "t.none";
+  if (name == "t-test-holm" || name == "t.holm") return "t.holm";
+  if (name == "t-test-bonferroni" || name == "t.bonferroni") return "t.bonferroni";
+  return "friedman";
+}
+
+RValue scenario_list(const IraceLogInput& in) {
+  const Scenario& s = *in.scenario;
+  std::vector<std::pair<std::string, RValue>> items;
+  items.emplace_back(
+      "scenarioFile",
+      rdata::string(s.scenario_file.empty() ? ""
+                                            : std::filesystem::absolute(s.scenario_file).string()));
+  for (const ScenarioValue& v : scenario_values(s)) {
+    // irace keeps no NULL option: targetEvaluator only when set; forbiddenExps is internal.
+    if (v.name == "forbiddenExps" || (v.name == "targetEvaluator" && v.text.empty())) continue;
+    // Without capping irace drops a boundMax <= 0.
+    if (v.name == "boundMax" && !s.capping && s.bound_max <= 0) continue;
+    if (v.name == "seed") {
+      items.emplace_back("seed", rdata::real(static_cast<double>(in.seed)));
+    } else if (v.name == "softRestartThreshold") {
+      items.emplace_back(v.name, rdata::real(s.effective_soft_restart_threshold()));
+    } else if (v.name == "testType") {
+      items.emplace_back("testType", rdata::string(r_test_type(v.text)));
+    } else if (v.kind == ScenarioValue::Kind::kString) {
+      items.emplace_back(v.name, rdata::string(v.text));
+    } else if (v.kind == ScenarioValue::Kind::kLogical) {
+      items.emplace_back(v.name, rdata::logical(v.logical));
+    } else {
+      items.emplace_back(v.name, rdata::real(v.na ? rdata::na_real() : v.number));
+    }
+  }
+  items.emplace_back("targetRunnerData", rdata::string(""));
+  items.emplace_back("instances", strings_of(*in.instances));
+  return rdata::named_list(std::move(items));
+}
+
+RValue all_configurations(const ParameterSpace& space, const IteratedRaceResult& r) {
+  std::vector<std::pair<std::string, RValue>> columns;
+  std::vector<double> ids, parents;
+  for (const Candidate& c : r.configurations) {
+    ids.push_back(c.id);
+    parents.push_back(c.parent > 0 ? c.parent : rdata::na_real());
+  }
+  columns.emplace_back(".ID.", rdata::reals(ids));
+  for (std::size_t p = 0; p < space.size(); ++p) {
+    if (space[p].is_numeric()) {
+      std::vector<double> v;
+      for (const Candidate& c : r.configurations)
+        v.push_back(c.configuration[p].na ? rdata::na_real() : c.configuration[p].number);
+      columns.emplace_back(space[p].name, rdata::reals(v));
+    } else {
+      Names v;
+      for (const Candidate& c : r.configurations)
+        v.push_back(c.configuration[p].na ? std::nullopt
+                                          : std::optional<std::string>(c.configuration[p].string));
+      columns.emplace_back(space[p].name, rdata::strings(v));
+    }
+  }
+  columns.emplace_back(".PARENT.", rdata::reals(parents));
+  return rdata::data_frame(std::move(columns));
+}
+
+RValue experiments_matrix(const IteratedRaceResult& r) {
+  const std::size_t rows = r.costs.size(), cols = r.configurations.size();
+  std::vector<double> v(rows * cols, rdata::na_real());
+  for (std::size_t p = 0; p < rows; ++p)
+    for (std::size_t c = 0; c < cols && c < r.costs[p].size(); ++c)
+      if (!std::isnan(r.costs[p][c])) v[c * rows + p] = r.costs[p][c];
+  Names row_names, col_names;
+  for (std::size_t p = 0; p < rows; ++p) row_names.push_back(std::to_string(p + 1));
+  for (std::size_t c = 0; c < cols; ++c) col_names.push_back(std::to_string(c + 1));
+  return rdata::matrix(rdata::reals(std::move(v)), static_cast<int>(rows), static_cast<int>(cols),
+                       row_names, col_names);
+}
+
+RValue experiment_log(const Scenario& s, const IteratedRaceResult& r) {
+  const std::vector<LoggedExperiment>& log = r.experiment_log;
+  const std::size_t n = log.size();
+  std::vector<double> v(n * 5);
+  for (std::size_t k = 0; k < n; ++k) {
+    const LoggedExperiment& e = log[k];
+    v[k] = e.iteration;
+    v[n + k] = static_cast<double>(e.pair + 1);
+    v[2 * n + k] = e.configuration_id;
+    v[3 * n + k] = or_na(e.time);
+    v[4 * n + k] = e.bound           ? *e.bound
+                   : s.bound_max > 0 ? static_cast<double>(s.bound_max)
+                                     : rdata::na_real();
+  }
+  RValue m = rdata::reals(std::move(v)).with("dim", rdata::integers({static_cast<int>(n), 5}));
+  return std::move(m).with(
+      "dimnames", rdata::list({rdata::null(), rdata::strings({"iteration", "instance",
+                                                              "configuration", "time", "bound"})}));
+}
+
+RValue state_list(const IraceLogInput& in) {
+  const IteratedRaceResult& r = *in.result;
+  double time_used = 0.0, bound_estimate = rdata::na_real();
+  std::int64_t remaining = in.scenario->max_experiments - r.experiments;
+  if (!r.iterations.empty() && in.scenario->max_time > 0) {
+    time_used = r.iterations.back().time_used;
+    bound_estimate = r.iterations.back().bound_estimate;
+    remaining = r.iterations.back().remaining;
+  }
+  return rdata::named_list(
+      {{"experimentsUsedSoFar", rdata::real(static_cast<double>(r.experiments))},
+       {"indexIteration", rdata::real(static_cast<double>(r.iterations.size() + 1))},
+       {"nbIterations", rdata::real(r.plan.n_iterations)},
+       {"minSurvival", rdata::real(r.plan.min_survivors)},
+       {"remainingBudget", rdata::real(static_cast<double>(remaining))},
+       {"timeUsed", rdata::real(time_used)},
+       {"boundEstimate", rdata::real(bound_estimate)},
+       {"rejectedIDs",
+        r.rejected.empty() ? rdata::null() : rdata::reals({r.rejected.begin(), r.rejected.end()})},
+       {"completed", rdata::string(r.stop_reason)},
+       {"elapsed", rdata::reals({rdata::na_real(), rdata::na_real(), in.elapsed})
+                       .with("names", rdata::strings({"user", "system", "wallclock"}))}});
+}
+
+}  // namespace
+
+RValue irace_parameters(const ParameterSpace& space) {
+  const Names names = names_of(space);
+  std::vector<std::string> types, switches;
+  std::vector<RValue> domain, transform, depends;
+  std::vector<int> fixed, dependent;
+  std::vector<double> hierarchy;
+  int n_fixed = 0;
+  for (const Parameter& p : space.parameters()) {
+    types.push_back(type_letter(p.type));
+    switches.push_back(p.label);
+    if (!p.is_numeric()) {
+      domain.push_back(strings_of(p.values));
+    } else if (p.is_dependent()) {
+      domain.push_back(rdata::expression({bound_to_r(p.lower), bound_to_r(p.upper)}));
+    } else {
+      domain.push_back(rdata::reals({p.lower.value, p.upper.value}));
+    }
+    if (p.log) {
+      const double upper = p.type == ParameterType::kInteger ? p.upper.value + 1 : p.upper.value;
+      transform.push_back(rdata::string("log")
+                              .with("lower", rdata::real(std::log(p.lower.value)))
+                              .with("upper", rdata::real(std::log(upper))));
+    } else {
+      transform.push_back(rdata::string(""));
+    }
+    fixed.push_back(p.fixed ? 1 : 0);
+    n_fixed += p.fixed ? 1 : 0;
+    dependent.push_back(p.is_dependent() ? 1 : 0);
+    // irace: the domain's variables, then the condition's, without duplicates.
+    std::vector<std::string> vars;
+    auto add = [&](const std::vector<std::string>& more) {
+      for (const std::string& v : more)
+        if (std::find(vars.begin(), vars.end(), v) == vars.end()) vars.push_back(v);
+    };
+    if (p.lower.expression) add(p.lower.expression->variables());
+    if (p.upper.expression) add(p.upper.expression->variables());
+    if (p.condition) add(p.condition->variables());
+    depends.push_back(strings_of(vars));
+    hierarchy.push_back(p.level);
+  }
+  // Conditions in hierarchy order (irace's conditions[order(hierarchyLevel)]).
+  std::vector<RValue> conditions;
+  Names condition_names;
+  for (std::size_t k : space.hierarchy()) {
+    const Parameter& p = space[k];
+    conditions.push_back(p.condition ? rdata::expression({p.condition->to_r()})
+                                     : rdata::logical(true));
+    condition_names.push_back(p.name);
+  }
+  const int n = static_cast<int>(space.size());
+  return rdata::named_list(
+      {{"names", rdata::strings(names)},
+       {"types", named(strings_of(types), names)},
+       {"switches", named(strings_of(switches), names)},
+       {"domain", named(rdata::list(std::move(domain)), names)},
+       {"conditions", named(rdata::list(std::move(conditions)), condition_names)},
+       {"isFixed", named(rdata::logicals(fixed), names)},
+       {"transform", named(rdata::list(std::move(transform)), names)},
+       {"isDependent", named(rdata::logicals(dependent), names)},
+       {"depends", named(rdata::list(std::move(depends)), names)},
+       {"hierarchy", named(rdata::reals(hierarchy), names)},
+       {"nbParameters", rdata::integers({n})},
+       {"nbFixed", rdata::integers({n_fixed})},
+       {"nbVariable", rdata::integers({n - n_fixed})}});
+}
+
+RValue irace_results(const IraceLogInput& in) {
+  const IteratedRaceResult& r = *in.result;
+  std::vector<RValue> all_elites;
+  std::vector<double> iteration_elites;
+  std::vector<int> soft_restarts;
+  for (const IterationRecord& it : r.iterations) {
+    all_elites.push_back(rdata::reals({it.elites.begin(), it.elites.end()}));
+    iteration_elites.push_back(it.elites.empty() ? rdata::na_real() : it.elites.front());
+    soft_restarts.push_back(it.soft_restart ? 1 : 0);
+  }
+  return rdata::named_list({{"scenario", scenario_list(in)},
+                            {"irace.version", rdata::string("3.5")},
+                            {"parameters", irace_parameters(*in.space)},
+                            {"allElites", rdata::list(std::move(all_elites))},
+                            {"experiments", experiments_matrix(r)},
+                            {"experimentLog", experiment_log(*in.scenario, r)},
+                            {"state", state_list(in)},
+                            {"allConfigurations", all_configurations(*in.space, r)},
+                            {"softRestart", rdata::logicals(soft_restarts)},
+                            {"iterationElites", rdata::reals(iteration_elites)}});
+}
+
+std::string irace_log_file(const IraceLogInput& input) {
+  return rdata::rdata_file({{"iraceResults", irace_results(input)}});
+}
+
+}  // namespace automode::race
