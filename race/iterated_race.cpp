@@ -217,7 +217,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
                                  const IteratedRaceOptions& options,
                                  const std::function<void(const RaceProgress&)>& on_step,
                                  const std::function<void(const IterationRecord&)>& on_iteration,
-                                 const std::function<void(const TimeEstimation&)>& on_estimation) {
+                                 const std::function<void(const TimeEstimation&)>& on_estimation,
+                                 const std::function<void(const IteratedRaceResult&)>& on_result) {
   if (instances.empty()) throw RaceError("no training instances");
   const Settings s = settings_of(scenario, space, options);
   const auto start = std::chrono::steady_clock::now();
@@ -285,6 +286,28 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     result.estimation = e;
     if (on_estimation) on_estimation(e);
   }
+
+  // The result's fields that follow from the state so far, with `best` as the elites.
+  auto fill = [&](IteratedRaceResult& r, const std::vector<const Candidate*>& best) {
+    r.experiments = used;
+    r.elite_ids.clear();
+    r.elites.clear();
+    r.elite_means.clear();
+    r.elite_experiments.clear();
+    for (const Candidate* e : best) {
+      int n = 0;
+      r.elite_ids.push_back(e->id);
+      r.elites.push_back(e->configuration);
+      r.elite_means.push_back(store.mean(e->id, &n));
+      r.elite_experiments.push_back(n);
+    }
+    r.configurations.assign(all.begin(), all.end());
+    r.costs.assign(store.pairs_used(), std::vector<double>(all.size(), kNaN));
+    for (std::size_t p = 0; p < store.pairs_used(); ++p)
+      for (std::size_t c = 0; c < all.size(); ++c)
+        r.costs[p][c] = store.get(static_cast<int>(c) + 1, p);
+    r.plan.n_iterations = std::max(r.plan.n_iterations, n_iterations);
+  };
 
   for (int j = 1;; ++j) {
     if (remaining <= 0) {
@@ -482,6 +505,11 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     }
     result.iterations.push_back(record);
     if (on_iteration) on_iteration(record);
+    if (on_result) {
+      IteratedRaceResult so_far = result;
+      fill(so_far, next);
+      on_result(so_far);
+    }
     if (next.empty()) {
       stop = "All configurations were rejected";
       elites.clear();
@@ -497,20 +525,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
   }
 
   result.stop_reason = stop;
-  result.experiments = used;
-  for (const Candidate* e : elites) {
-    int n = 0;
-    result.elite_ids.push_back(e->id);
-    result.elites.push_back(e->configuration);
-    result.elite_means.push_back(store.mean(e->id, &n));
-    result.elite_experiments.push_back(n);
-  }
-  result.configurations.assign(all.begin(), all.end());
-  result.costs.assign(store.pairs_used(), std::vector<double>(all.size(), kNaN));
-  for (std::size_t p = 0; p < store.pairs_used(); ++p)
-    for (std::size_t c = 0; c < all.size(); ++c)
-      result.costs[p][c] = store.get(static_cast<int>(c) + 1, p);
-  result.plan.n_iterations = std::max(result.plan.n_iterations, n_iterations);
+  fill(result, elites);
   return result;
 }
 

@@ -113,14 +113,17 @@ RacePlan plan_race(const Scenario& scenario, const ParameterSpace& space,
 
 // Runs the whole tuning. `initial` are the configurations file's rows (raced first);
 // `on_step` (optional) is called after every race step, `on_iteration` (optional) when an
-// iteration ends, with its record (the one also returned in `iterations`); an exception it
-// throws ends the tuning. Throws RaceError (budget too small, sampling, evaluator failures).
+// iteration ends, with its record (the one also returned in `iterations`), `on_result`
+// (optional) then with the result so far (that iteration's elites, no stop reason); an
+// exception they throw ends the tuning. Throws RaceError (budget too small, sampling, evaluator
+// failures).
 IteratedRaceResult iterated_race(
     const Scenario& scenario, const ParameterSpace& space, const Forbidden& forbidden,
     const std::vector<Configuration>& initial, const std::vector<std::string>& instances,
     Evaluator& evaluator, const IteratedRaceOptions& options,
     const std::function<void(const RaceProgress&)>& on_step = {},
     const std::function<void(const IterationRecord&)>& on_iteration = {},
-    const std::function<void(const TimeEstimation&)>& on_estimation = {});
+    const std::function<void(const TimeEstimation&)>& on_estimation = {},
+    const std::function<void(const IteratedRaceResult&)>& on_result = {});
 
 }  // namespace automode::race

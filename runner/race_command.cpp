@@ -129,12 +129,22 @@ int cmd_race(const std::vector<std::string>& args) {
   std::optional<race::PostselectionResult> postselection;
   std::optional<race::TestingResult> testing;
   const auto started = std::chrono::steady_clock::now();
+  // irace's log (docs/race.md, "The irace log"), for irace's own R functions: rewritten after
+  // every iteration, as irace does, and at the end.
+  const auto write_log = [&](const race::IteratedRaceResult& so_far) {
+    if (setup.scenario.log_file.empty()) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    race::IraceLogInput log{&setup.scenario,    &setup.space, &setup.instances,
+                            setup.options.seed, &so_far,      elapsed};
+    write_file_atomically(setup.scenario.log_file, race::irace_log_file(log));
+  };
   try {
     result = race::iterated_race(
         setup.scenario, setup.space, setup.forbidden, setup.initial, setup.instances,
         evaluators.used(), setup.options, [&](const race::RaceProgress& p) { reporter.step(p); },
         [&](const race::IterationRecord& r) { reporter.iteration(r); },
-        [&](const race::TimeEstimation& e) { reporter.estimation(e); });
+        [&](const race::TimeEstimation& e) { reporter.estimation(e); }, write_log);
     reporter.finish(result);
     if (setup.scenario.postselection > 0) {
       // Not journaled, like the testing; extra experiments beyond maxExperiments, as in irace.
@@ -160,17 +170,7 @@ int cmd_race(const std::vector<std::string>& args) {
   }
   reporter.write_summary(result, postselection ? &*postselection : nullptr,
                          testing ? &*testing : nullptr);
-  if (!setup.scenario.log_file.empty()) {
-    // irace's log (docs/race.md, "The irace log"), for irace's own R functions.
-    race::IraceLogInput log{
-        &setup.scenario,
-        &setup.space,
-        &setup.instances,
-        setup.options.seed,
-        &result,
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()};
-    write_file_atomically(setup.scenario.log_file, race::irace_log_file(log));
-  }
+  write_log(result);
   return 0;
 }
 
