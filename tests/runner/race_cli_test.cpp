@@ -686,6 +686,61 @@ TEST(RaceCli, InterruptedIteratedRaceResumesInALaterIteration) {
   std::remove(table.c_str());
 }
 
+// What tests/data/race/irace-log/contents.R prints about an irace log (R loads it).
+std::vector<std::string> r_log_contents(const std::string& log) {
+  RunOptions options;
+  options.merge_stderr = true;
+  const CliResult r = run_program(
+      "/usr/bin/Rscript",
+      {std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/irace-log/contents.R", log}, options);
+  EXPECT_EQ(r.status, 0) << r.out;
+  return lines_of(r.out);
+}
+
+// irace's log (--log-file) is rewritten after every iteration (docs/race.md, "The irace log"):
+// a race interrupted in iteration 2 leaves the log of iteration 1 (its elites those of the
+// whole run's iteration 1, its experiments those used by then), and the resumed race ends with
+// the log the uninterrupted run wrote. R reads each log (tests/data/race/irace-log/contents.R).
+TEST(RIrace, LogOfAnInterruptedRaceHoldsItsFinishedIterations) {
+  AUTOMODE_REQUIRE_TOOL("/usr/bin/Rscript", "R");
+  AUTOMODE_REQUIRE_TOOL("/usr/lib/R/site-library/irace/bin/irace", "R irace");
+  const int budget = 240, seed = 5;
+  const std::string whole_log = temp_path("whole-irace.Rdata");
+  const std::string log = temp_path("interrupted-irace.Rdata");
+  const std::string journal = temp_path("interrupted-irace.jsonl");
+  for (const std::string& f : {whole_log, log, journal}) std::remove(f.c_str());
+  const CliResult whole = run_cli(synthetic_race(budget, seed, 2, {"--log-file", whole_log}));
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const long first = used_after_iteration(whole.err, 1);
+  ASSERT_GT(first, 0) << whole.err;
+  const std::vector<std::string> all = r_log_contents(whole_log);
+  ASSERT_GE(all.size(), 7u);  // at least two iterations
+  EXPECT_NE(all[0], "iterations 1 ") << ::testing::PrintToString(all);
+
+  Interruption stopped;
+  ASSERT_NO_FATAL_FAILURE(interrupt_blocked_race(
+      synthetic_race(budget, seed, 2, {"--journal", journal, "--log-file", log}), journal,
+      kSynthetic + "/target-runner", first + 10, {}, &stopped));
+  ASSERT_TRUE(WIFEXITED(stopped.wstatus)) << stopped.err;
+  ASSERT_EQ(WEXITSTATUS(stopped.wstatus), 130) << stopped.err;
+  const std::vector<std::string> part = r_log_contents(log);
+  ASSERT_EQ(part.size(), 6u) << ::testing::PrintToString(part);
+  EXPECT_EQ(part[0], "iterations 1 ");
+  EXPECT_EQ(part[1], "experimentLog " + std::to_string(first) + " ");
+  EXPECT_EQ(part[2], "experiments " + std::to_string(first) + " ");
+  const auto elites_1 = std::find_if(all.begin(), all.end(), [](const std::string& line) {
+    return line.rfind("elites 1:", 0) == 0;
+  });
+  ASSERT_NE(elites_1, all.end());
+  EXPECT_EQ(part[4], *elites_1);
+
+  const CliResult resumed =
+      run_cli(synthetic_race(budget, seed, 2, {"--resume", journal, "--log-file", log}));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(r_log_contents(log), all);
+  for (const std::string& f : {whole_log, log, journal}) std::remove(f.c_str());
+}
+
 // ---------------------------------------------------------------------------------------------
 // Issue 17, class 4: target-runners. Every test below waits on a blocking target-runner or on
 // the race's own output, never on a sleep.
