@@ -9,6 +9,8 @@ add_library(automode_race
   sampler.cpp
   race.cpp
   capping.cpp
+  r_data.cpp
+  irace_log.cpp
   testing.cpp
   postselection.cpp
   iterated_race.cpp

@@ -104,7 +104,8 @@ TimeEstimation estimate_time(const Scenario& scenario, const ParameterSpace& spa
                              const std::vector<std::string>& instances,
                              const std::vector<InstanceSeed>& pairs, Evaluator& evaluator,
                              Random& rng, std::deque<Candidate>& all, ResultStore& store,
-                             Forbidden& forbidden, TimeAccount& time, std::size_t* initial_used) {
+                             Forbidden& forbidden, TimeAccount& time, std::size_t* initial_used,
+                             std::vector<LoggedExperiment>* log) {
   TimeEstimation e;
   const int ft = scenario.first_test;
   e.instances = ft;
@@ -150,6 +151,7 @@ TimeEstimation estimate_time(const Scenario& scenario, const ParameterSpace& spa
         store.set_time(batch[k].configuration_id, pair,
                        std::min(*results[k].time, static_cast<double>(s.capping.bound_max)));
       if (results[k].time) times.push_back(*results[k].time);
+      log->push_back({0, pair, batch[k].configuration_id, results[k].time, std::nullopt});
       if (std::isinf(cost) && std::find(e.rejected.begin(), e.rejected.end(),
                                         batch[k].configuration_id) == e.rejected.end())
         e.rejected.push_back(batch[k].configuration_id);
@@ -215,7 +217,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
                                  const IteratedRaceOptions& options,
                                  const std::function<void(const RaceProgress&)>& on_step,
                                  const std::function<void(const IterationRecord&)>& on_iteration,
-                                 const std::function<void(const TimeEstimation&)>& on_estimation) {
+                                 const std::function<void(const TimeEstimation&)>& on_estimation,
+                                 const std::function<void(const IteratedRaceResult&)>& on_result) {
   if (instances.empty()) throw RaceError("no training instances");
   const Settings s = settings_of(scenario, space, options);
   const auto start = std::chrono::steady_clock::now();
@@ -264,8 +267,9 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
   std::vector<const Candidate*> estimated;
   std::size_t initial_used = 0;  // configurations file rows already raced
   if (s.max_time > 0) {
-    TimeEstimation e = estimate_time(scenario, space, s, initial, instances, pairs, evaluator, rng,
-                                     all, store, active_forbidden, time, &initial_used);
+    TimeEstimation e =
+        estimate_time(scenario, space, s, initial, instances, pairs, evaluator, rng, all, store,
+                      active_forbidden, time, &initial_used, &result.experiment_log);
     used = e.experiments;
     for (int id : e.rejected) result.rejected.push_back(id);
     for (const Candidate& c : all)
@@ -282,6 +286,28 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     result.estimation = e;
     if (on_estimation) on_estimation(e);
   }
+
+  // The result's fields that follow from the state so far, with `best` as the elites.
+  auto fill = [&](IteratedRaceResult& r, const std::vector<const Candidate*>& best) {
+    r.experiments = used;
+    r.elite_ids.clear();
+    r.elites.clear();
+    r.elite_means.clear();
+    r.elite_experiments.clear();
+    for (const Candidate* e : best) {
+      int n = 0;
+      r.elite_ids.push_back(e->id);
+      r.elites.push_back(e->configuration);
+      r.elite_means.push_back(store.mean(e->id, &n));
+      r.elite_experiments.push_back(n);
+    }
+    r.configurations.assign(all.begin(), all.end());
+    r.costs.assign(store.pairs_used(), std::vector<double>(all.size(), kNaN));
+    for (std::size_t p = 0; p < store.pairs_used(); ++p)
+      for (std::size_t c = 0; c < all.size(); ++c)
+        r.costs[p][c] = store.get(static_cast<int>(c) + 1, p);
+    r.plan.n_iterations = std::max(r.plan.n_iterations, n_iterations);
+  };
 
   for (int j = 1;; ++j) {
     if (remaining <= 0) {
@@ -443,6 +469,10 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
       remaining -= out.experiments;
     }
     result.rejected.insert(result.rejected.end(), out.rejected.begin(), out.rejected.end());
+    for (LoggedExperiment e : out.log) {
+      e.iteration = j;
+      result.experiment_log.push_back(e);
+    }
     // irace adds an exact-equality forbidden expression for each: never sampled again.
     for (int id : out.rejected)
       active_forbidden.add_configuration(all[static_cast<std::size_t>(id - 1)].configuration);
@@ -475,6 +505,11 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     }
     result.iterations.push_back(record);
     if (on_iteration) on_iteration(record);
+    if (on_result) {
+      IteratedRaceResult so_far = result;
+      fill(so_far, next);
+      on_result(so_far);
+    }
     if (next.empty()) {
       stop = "All configurations were rejected";
       elites.clear();
@@ -490,16 +525,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
   }
 
   result.stop_reason = stop;
-  result.experiments = used;
-  for (const Candidate* e : elites) {
-    int n = 0;
-    result.elite_ids.push_back(e->id);
-    result.elites.push_back(e->configuration);
-    result.elite_means.push_back(store.mean(e->id, &n));
-    result.elite_experiments.push_back(n);
-  }
-  result.configurations.assign(all.begin(), all.end());
-  result.plan.n_iterations = std::max(result.plan.n_iterations, n_iterations);
+  fill(result, elites);
   return result;
 }
 

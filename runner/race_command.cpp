@@ -2,18 +2,21 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <optional>
 
 #include "race/error.hpp"
+#include "race/irace_log.hpp"
 #include "race/iterated_race.hpp"
 #include "race/postselection.hpp"
 #include "race/process_evaluator.hpp"
 #include "race/random.hpp"
 #include "race/sampler.hpp"
 #include "race/testing.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_init.hpp"
@@ -125,12 +128,23 @@ int cmd_race(const std::vector<std::string>& args) {
   race::IteratedRaceResult result;
   std::optional<race::PostselectionResult> postselection;
   std::optional<race::TestingResult> testing;
+  const auto started = std::chrono::steady_clock::now();
+  // irace's log (docs/race.md, "The irace log"), for irace's own R functions: rewritten after
+  // every iteration, as irace does, and at the end.
+  const auto write_log = [&](const race::IteratedRaceResult& so_far) {
+    if (setup.scenario.log_file.empty()) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    race::IraceLogInput log{&setup.scenario,    &setup.space, &setup.instances,
+                            setup.options.seed, &so_far,      elapsed};
+    write_file_atomically(setup.scenario.log_file, race::irace_log_file(log));
+  };
   try {
     result = race::iterated_race(
         setup.scenario, setup.space, setup.forbidden, setup.initial, setup.instances,
         evaluators.used(), setup.options, [&](const race::RaceProgress& p) { reporter.step(p); },
         [&](const race::IterationRecord& r) { reporter.iteration(r); },
-        [&](const race::TimeEstimation& e) { reporter.estimation(e); });
+        [&](const race::TimeEstimation& e) { reporter.estimation(e); }, write_log);
     reporter.finish(result);
     if (setup.scenario.postselection > 0) {
       // Not journaled, like the testing; extra experiments beyond maxExperiments, as in irace.
@@ -156,6 +170,7 @@ int cmd_race(const std::vector<std::string>& args) {
   }
   reporter.write_summary(result, postselection ? &*postselection : nullptr,
                          testing ? &*testing : nullptr);
+  write_log(result);
   return 0;
 }
 
