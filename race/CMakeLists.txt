@@ -22,3 +22,6 @@ add_library(automode_race
 target_include_directories(automode_race PUBLIC ${AUTOMODE_SOURCE_DIR})
 target_link_libraries(automode_race PUBLIC fmt::fmt Boost::boost Threads::Threads)
 target_link_libraries(automode_race PUBLIC nlohmann_json::nlohmann_json PRIVATE automode_base)
+# Gzip-compressed R data files (race/r_data.cpp: irace logs as R's save() writes them).
+find_package(ZLIB REQUIRED)
+target_link_libraries(automode_race PRIVATE ZLIB::ZLIB)

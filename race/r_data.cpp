@@ -1,8 +1,14 @@
 #include "race/r_data.hpp"
 
+#include <zlib.h>
+
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -112,6 +118,9 @@ class Writer {
         length(v.items.size());
         for (const Value& x : v.items) item(x);
         break;
+      case Type::kOpaque:
+        throw std::invalid_argument("an opaque R value (" + v.strings.at(0).value_or("") +
+                                    ") cannot be written");
     }
     if (!v.attributes.empty()) attributes(v);
   }
@@ -157,6 +166,7 @@ std::size_t Value::size() const {
     case Type::kList:
     case Type::kExpression:
     case Type::kCall:
+    case Type::kOpaque:
       return items.size();
     case Type::kSymbol:
       return 1;
@@ -172,6 +182,20 @@ Value Value::with(const std::string& name, Value value) && {
     }
   attributes.emplace_back(name, std::move(value));
   return std::move(*this);
+}
+
+const Value* Value::attribute(const std::string& name) const {
+  for (const auto& a : attributes)
+    if (a.first == name) return &a.second;
+  return nullptr;
+}
+
+const Value* Value::find(const std::string& name) const {
+  const Value* names = attribute("names");
+  if (names == nullptr || names->type != Type::kString) return nullptr;
+  for (std::size_t k = 0; k < names->strings.size() && k < items.size(); ++k)
+    if (names->strings[k] == name) return &items[k];
+  return nullptr;
 }
 
 Value null() { return {}; }
@@ -295,6 +319,491 @@ std::string rdata_file(const std::vector<std::pair<std::string, Value>>& objects
   }
   w.integer(kNilValue);
   return w.out;
+}
+
+namespace {
+
+// R's operator precedence (?Syntax), higher binds tighter; atoms and calls are above all.
+constexpr int kAtom = 100;
+
+int binary_precedence(const std::string& op) {
+  if (op == "^") return 14;
+  if (op == ":") return 12;
+  if (op.size() >= 2 && op.front() == '%' && op.back() == '%') return 11;
+  if (op == "*" || op == "/") return 10;
+  if (op == "+" || op == "-") return 9;
+  if (op == "<" || op == ">" || op == "<=" || op == ">=" || op == "==" || op == "!=") return 8;
+  if (op == "&" || op == "&&") return 6;
+  if (op == "|" || op == "||") return 5;
+  return 0;
+}
+
+int unary_precedence(const std::string& op) {
+  if (op == "-" || op == "+") return 13;
+  if (op == "!") return 7;
+  return 0;
+}
+
+const std::string* function_name(const Value& v) {
+  if (v.type != Type::kCall || v.items.empty() || v.items[0].type != Type::kSymbol) return nullptr;
+  return &*v.items[0].strings.at(0);
+}
+
+bool is_binary(const Value& v) {
+  const std::string* f = function_name(v);
+  return f != nullptr && v.items.size() == 3 && binary_precedence(*f) > 0;
+}
+
+bool is_unary(const Value& v) {
+  const std::string* f = function_name(v);
+  return f != nullptr && v.items.size() == 2 && unary_precedence(*f) > 0;
+}
+
+int precedence(const Value& v) {
+  if (is_binary(v)) return binary_precedence(*function_name(v));
+  if (is_unary(v)) return unary_precedence(*function_name(v));
+  return kAtom;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string constant(const Value& v) {
+  if (v.size() != 1 || !v.attributes.empty())
+    throw std::invalid_argument("R source has no constant of length " + std::to_string(v.size()));
+  switch (v.type) {
+    case Type::kLogical:
+      return v.ints[0] == kNaInteger ? "NA" : v.ints[0] != 0 ? "TRUE" : "FALSE";
+    case Type::kInteger:
+      return v.ints[0] == kNaInteger ? "NA_integer_" : std::to_string(v.ints[0]) + "L";
+    case Type::kReal: {
+      const double x = v.reals[0];
+      if (is_na_real(x)) return "NA_real_";
+      if (x != x) return "NaN";
+      if (x == std::numeric_limits<double>::infinity()) return "Inf";
+      if (x < 0 || std::signbit(x))
+        throw std::invalid_argument("R source has no negative constant");
+      // The shortest text that reads back as the same double.
+      char buffer[32];
+      for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+        if (std::strtod(buffer, nullptr) == x) break;
+      }
+      return buffer;
+    }
+    case Type::kString:
+      return v.strings[0] ? quoted(*v.strings[0]) : "NA_character_";
+    default:
+      throw std::invalid_argument("not an R constant");
+  }
+}
+
+std::string deparse_item(const Value& v) {
+  switch (v.type) {
+    case Type::kNull:
+      return "NULL";
+    case Type::kSymbol:
+      return *v.strings.at(0);
+    case Type::kCall:
+      break;
+    default:
+      return constant(v);
+  }
+  if (v.items.empty()) throw std::invalid_argument("an R call needs a function");
+  const std::string* f = function_name(v);
+  if (f != nullptr && *f == "(" && v.items.size() == 2) return "(" + deparse_item(v.items[1]) + ")";
+  if (is_binary(v)) {
+    const int p = binary_precedence(*f);
+    const bool right_assoc = *f == "^";
+    const int left = precedence(v.items[1]), right = precedence(v.items[2]);
+    std::string a = deparse_item(v.items[1]), b = deparse_item(v.items[2]);
+    if (left < p || (left == p && right_assoc)) a = "(" + a + ")";
+    if (right < p || (right == p && !right_assoc)) b = "(" + b + ")";
+    const bool tight = *f == "^" || *f == ":";
+    return a + (tight ? *f : " " + *f + " ") + b;
+  }
+  if (is_unary(v)) {
+    std::string a = deparse_item(v.items[1]);
+    if (precedence(v.items[1]) < unary_precedence(*f)) a = "(" + a + ")";
+    return *f + a;
+  }
+  std::string out = f != nullptr ? *f : "(" + deparse_item(v.items[0]) + ")";
+  out += '(';
+  for (std::size_t k = 1; k < v.items.size(); ++k) {
+    if (k > 1) out += ", ";
+    if (k < v.tags.size() && !v.tags[k].empty()) out += v.tags[k] + " = ";
+    out += deparse_item(v.items[k]);
+  }
+  return out + ")";
+}
+
+}  // namespace
+
+std::string deparse(const Value& value) { return deparse_item(value); }
+
+namespace {
+
+// The other SEXP types and special codes the reader meets (R Internals, "Serialization Formats").
+constexpr int kNilSxp = 0, kClosSxp = 3, kEnvSxp = 4, kPromSxp = 5, kSpecialSxp = 7,
+              kBuiltinSxp = 8, kCplxSxp = 15, kDotSxp = 17, kBcodeSxp = 21, kExtptrSxp = 22,
+              kWeakrefSxp = 23, kRawSxp = 24, kS4Sxp = 25, kGlobalEnv = 253, kUnboundValue = 252,
+              kMissingArg = 251, kBaseNamespace = 250, kNamespaceSxp = 249, kPackageSxp = 248,
+              kPersistSxp = 247, kEmptyEnv = 242, kBaseEnv = 241, kAltrepSxp = 238, kBcRepDef = 244,
+              kBcRepRef = 243, kAttrLangSxp = 240, kAttrListSxp = 239;
+constexpr int kMaxDepth = 2000;  // nesting beyond this is refused, not a stack overflow
+
+Value opaque(const std::string& kind) {
+  Value x;
+  x.type = Type::kOpaque;
+  x.strings = {kind};
+  return x;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
+
+  std::size_t at() const { return at_; }
+  bool done() const { return at_ == bytes_.size(); }
+
+  std::string_view take(std::size_t n) {
+    if (bytes_.size() - at_ < n) throw std::runtime_error("truncated R data");
+    const std::string_view out = bytes_.substr(at_, n);
+    at_ += n;
+    return out;
+  }
+  std::int32_t integer() {
+    const std::string_view b = take(4);
+    std::uint32_t u = 0;
+    for (char c : b) u = (u << 8) | static_cast<unsigned char>(c);
+    return static_cast<std::int32_t>(u);
+  }
+  double real() {
+    const std::string_view b = take(8);
+    std::uint64_t u = 0;
+    for (char c : b) u = (u << 8) | static_cast<unsigned char>(c);
+    return std::bit_cast<double>(u);
+  }
+  std::size_t length() {
+    const std::int32_t n = integer();
+    if (n < 0) throw std::runtime_error("R long vectors are not supported");
+    // Every element takes at least one byte: a longer length is a damaged stream.
+    if (static_cast<std::size_t>(n) > bytes_.size() - at_)
+      throw std::runtime_error("truncated R data");
+    return static_cast<std::size_t>(n);
+  }
+
+  // The header after "X\n": format version 2 or 3 (3 names the native encoding).
+  void header() {
+    if (take(2) != "X\n") throw std::runtime_error("not R's XDR serialization format");
+    const std::int32_t version = integer();
+    integer();  // written by R version
+    integer();  // readable by R version
+    if (version == 3) {
+      const std::size_t n = length();
+      take(n);  // native encoding
+    } else if (version != 2) {
+      throw std::runtime_error("R serialization version " + std::to_string(version) +
+                               " is not supported (2 and 3 are)");
+    }
+  }
+
+  Value item(int depth = 0) { return item_with_flags(integer(), depth); }
+
+  // A pairlist's nodes (LISTSXP), the first node's flags read: (tag, value) in order.
+  std::vector<std::pair<std::string, Value>> pairlist(int flags, int depth) {
+    std::vector<std::pair<std::string, Value>> out;
+    while ((flags & 0xFF) == kListSxp) {
+      if (flags & kHasAttributes) item(depth + 1);  // a pairlist node's own attributes
+      std::string tag;
+      if (flags & kHasTag) tag = symbol_name(item(depth + 1));
+      Value value = item(depth + 1);
+      out.emplace_back(std::move(tag), std::move(value));
+      flags = integer();
+    }
+    if ((flags & 0xFF) != kNilValue) throw std::runtime_error("a dotted R pairlist");
+    return out;
+  }
+
+ private:
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+  std::vector<Value> references_;
+
+  static std::string symbol_name(const Value& v) {
+    if (v.type != Type::kSymbol) throw std::runtime_error("an R tag that is not a symbol");
+    return *v.strings.at(0);
+  }
+
+  std::optional<std::string> chars() {
+    const std::int32_t flags = integer();
+    if ((flags & 0xFF) != kCharSxp) throw std::runtime_error("an R string that is not a CHARSXP");
+    const std::int32_t n = integer();
+    if (n == -1) return std::nullopt;
+    if (n < 0) throw std::runtime_error("a negative R string length");
+    return std::string(take(static_cast<std::size_t>(n)));
+  }
+
+  std::vector<std::pair<std::string, Value>> attributes(int depth) {
+    return pairlist(integer(), depth);
+  }
+
+  void read_attributes(int flags, Value* v, int depth) {
+    if (flags & kHasAttributes) v->attributes = attributes(depth);
+  }
+
+  // Compiled code (the functions of an environment R saved): read past, not modelled.
+  void byte_code(int depth) {
+    if (depth > kMaxDepth) throw std::runtime_error("R data nested too deeply");
+    item(depth + 1);  // the instructions
+    const std::size_t n = length();
+    for (std::size_t k = 0; k < n; ++k) {
+      const int type = integer();
+      if (type == kBcodeSxp)
+        byte_code(depth + 1);
+      else
+        byte_code_language(type, depth + 1);
+    }
+  }
+  void byte_code_language(int type, int depth) {
+    if (depth > kMaxDepth) throw std::runtime_error("R data nested too deeply");
+    if (type == kBcRepRef) {
+      integer();
+      return;
+    }
+    if (type != kBcRepDef && type != kLangSxp && type != kListSxp && type != kAttrLangSxp &&
+        type != kAttrListSxp) {
+      item(depth + 1);
+      return;
+    }
+    if (type == kBcRepDef) {
+      integer();  // position
+      type = integer();
+    }
+    if (type == kAttrLangSxp || type == kAttrListSxp) item(depth + 1);
+    item(depth + 1);                           // tag
+    byte_code_language(integer(), depth + 1);  // car
+    byte_code_language(integer(), depth + 1);  // cdr
+  }
+
+  Value item_with_flags(std::int32_t flags, int depth) {
+    if (depth > kMaxDepth) throw std::runtime_error("R data nested too deeply");
+    const int type = flags & 0xFF;
+    switch (type) {
+      case kNilValue:
+      case kNilSxp:
+        return null();
+      case kEmptyEnv:
+        return opaque("emptyenv");
+      case kBaseEnv:
+        return opaque("baseenv");
+      case kGlobalEnv:
+        return opaque("globalenv");
+      case kUnboundValue:
+        return opaque("unbound");
+      case kMissingArg:
+        return opaque("missing");
+      case kBaseNamespace:
+        return opaque("namespace:base");
+      case kRefSxp: {
+        int index = flags >> 8;
+        if (index == 0) index = integer();
+        if (index < 1 || static_cast<std::size_t>(index) > references_.size())
+          throw std::runtime_error("an R reference to nothing");
+        return references_[static_cast<std::size_t>(index) - 1];
+      }
+      case kPersistSxp:
+      case kNamespaceSxp:
+      case kPackageSxp: {
+        if (integer() != 0) throw std::runtime_error("a damaged R name vector");
+        const std::size_t n = length();
+        for (std::size_t k = 0; k < n; ++k) chars();
+        references_.push_back(opaque(type == kPackageSxp ? "package" : "namespace"));
+        return references_.back();
+      }
+      case kSymSxp: {
+        const std::optional<std::string> name = chars();
+        references_.push_back(symbol(name.value_or("NA")));
+        return references_.back();
+      }
+      case kEnvSxp: {
+        integer();  // locked
+        // Referred to before its contents are read; those are not modelled.
+        const std::size_t slot = references_.size();
+        references_.push_back(opaque("environment"));
+        for (int k = 0; k < 4; ++k) item(depth + 1);  // enclosure, frame, hash table, attributes
+        return references_[slot];
+      }
+      case kListSxp: {
+        std::vector<std::pair<std::string, Value>> nodes = pairlist(flags, depth);
+        Value v = named_list(std::move(nodes));
+        return v;
+      }
+      case kLangSxp: {
+        Value v;
+        v.type = Type::kCall;
+        if (flags & kHasAttributes) v.attributes = attributes(depth);
+        if (flags & kHasTag) item(depth + 1);
+        v.items.push_back(item(depth + 1));
+        v.tags.emplace_back();
+        const std::int32_t next = integer();
+        if ((next & 0xFF) == kListSxp) {
+          for (auto& [tag, value] : pairlist(next, depth)) {
+            v.tags.push_back(std::move(tag));
+            v.items.push_back(std::move(value));
+          }
+        } else if ((next & 0xFF) != kNilValue) {
+          throw std::runtime_error("a damaged R call");
+        }
+        return v;
+      }
+      case kClosSxp:
+      case kPromSxp:
+      case kDotSxp: {
+        if (flags & kHasAttributes) item(depth + 1);
+        if (flags & kHasTag) item(depth + 1);
+        item(depth + 1);
+        item(depth + 1);
+        return opaque(type == kClosSxp ? "closure" : type == kPromSxp ? "promise" : "...");
+      }
+      case kSpecialSxp:
+      case kBuiltinSxp: {
+        const std::size_t n = length();
+        take(n);
+        return opaque("builtin");
+      }
+      case kCharSxp:
+        throw std::runtime_error("an R CHARSXP outside a character vector");
+      case kLglSxp:
+      case kIntSxp: {
+        const std::size_t n = length();
+        std::vector<int> v(n);
+        for (int& x : v) x = integer();
+        Value out = type == kLglSxp ? logicals(std::move(v)) : integers(std::move(v));
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kRealSxp: {
+        const std::size_t n = length();
+        std::vector<double> v(n);
+        for (double& x : v) x = real();
+        Value out = reals(std::move(v));
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kCplxSxp:
+      case kRawSxp: {
+        const std::size_t n = length();
+        take(type == kCplxSxp ? 16 * n : n);
+        Value out = opaque(type == kCplxSxp ? "complex" : "raw");
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kStrSxp: {
+        const std::size_t n = length();
+        std::vector<std::optional<std::string>> v;
+        v.reserve(n);
+        for (std::size_t k = 0; k < n; ++k) v.push_back(chars());
+        Value out = strings(std::move(v));
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kVecSxp:
+      case kExprSxp: {
+        const std::size_t n = length();
+        std::vector<Value> v;
+        v.reserve(n);
+        for (std::size_t k = 0; k < n; ++k) v.push_back(item(depth + 1));
+        Value out = type == kVecSxp ? list(std::move(v)) : expression(std::move(v));
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kExtptrSxp: {
+        const std::size_t slot = references_.size();
+        references_.push_back(opaque("externalptr"));
+        item(depth + 1);  // protected value
+        item(depth + 1);  // tag
+        if (flags & kHasAttributes) attributes(depth);
+        return references_[slot];
+      }
+      case kWeakrefSxp: {
+        references_.push_back(opaque("weakref"));
+        if (flags & kHasAttributes) attributes(depth);
+        return references_.back();
+      }
+      case kS4Sxp: {
+        Value out = opaque("S4");
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kBcodeSxp: {
+        integer();  // the number of shared language cells
+        byte_code(depth + 1);
+        Value out = opaque("bytecode");
+        read_attributes(flags, &out, depth);
+        return out;
+      }
+      case kAltrepSxp:
+        throw std::runtime_error("R ALTREP objects are not supported (save with version = 2)");
+      default:
+        throw std::runtime_error("unknown R type " + std::to_string(type));
+    }
+  }
+};
+
+}  // namespace
+
+Value deserialize(std::string_view bytes) {
+  Reader r(bytes);
+  r.header();
+  Value v = r.item();
+  if (!r.done()) throw std::runtime_error("bytes after the R value");
+  return v;
+}
+
+std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes) {
+  if (bytes.substr(0, 5) != "RDX2\n" && bytes.substr(0, 5) != "RDX3\n")
+    throw std::runtime_error("not an R data file (.Rdata, as save() writes it)");
+  Reader r(bytes.substr(5));
+  r.header();
+  std::vector<std::pair<std::string, Value>> objects = r.pairlist(r.integer(), 0);
+  if (!r.done()) throw std::runtime_error("bytes after the R objects");
+  return objects;
+}
+
+std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path) {
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (in == nullptr) throw std::runtime_error(path + ": cannot read");
+  std::string bytes;
+  char buffer[1 << 16];
+  int n = 0;
+  while ((n = gzread(in, buffer, sizeof buffer)) > 0)
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  int code = 0;
+  const char* message = gzerror(in, &code);
+  const bool failed = n < 0 || (code != Z_OK && code != Z_STREAM_END);
+  const std::string reason = failed ? std::string(message) : std::string();
+  gzclose(in);
+  if (failed) throw std::runtime_error(path + ": " + reason);
+  try {
+    return read_rdata(bytes);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
 }
 
 }  // namespace automode::race::rdata

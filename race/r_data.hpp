@@ -4,16 +4,30 @@
 // (docs/race.md, "The irace log"): logical, integer, double and character vectors with NA,
 // lists, NULL, symbols, calls (language objects) and attributes (names, class, dim, dimnames,
 // row.names). A value with a "class" attribute is written as an R object (data frames and
-// factors dispatch as in R).
+// factors dispatch as in R). The reader takes back what the writer writes and what R's save()
+// writes in an irace log (gzip-compressed or not), modelling environments and functions only
+// as opaque values.
 #include <climits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace automode::race::rdata {
 
-enum class Type { kNull, kLogical, kInteger, kReal, kString, kList, kSymbol, kCall, kExpression };
+enum class Type {
+  kNull,
+  kLogical,
+  kInteger,
+  kReal,
+  kString,
+  kList,
+  kSymbol,
+  kCall,
+  kExpression,
+  kOpaque,  // read only: an environment, a function, ... (its R type name in strings[0])
+};
 
 inline constexpr int kNaInteger = INT_MIN;  // NA in logical and integer vectors
 // R's NA_real_ (a NaN with 1954 in its low word; other NaNs read back as NaN, not NA).
@@ -30,6 +44,10 @@ struct Value {
   std::vector<std::pair<std::string, Value>> attributes;
 
   std::size_t size() const;
+  // The attribute `name`, nullptr when there is none.
+  const Value* attribute(const std::string& name) const;
+  // A list's element `name` (by its "names" attribute), nullptr when there is none.
+  const Value* find(const std::string& name) const;
   // The value with one more attribute (replacing one of the same name).
   Value with(const std::string& name, Value value) &&;
 };
@@ -62,5 +80,21 @@ std::string serialize(const Value& value);
 // The contents of an .Rdata file holding `objects` (name, value) as R's
 // save(..., version = 2, compress = FALSE) writes it.
 std::string rdata_file(const std::vector<std::pair<std::string, Value>>& objects);
+
+// R source text for a call as R's parse() makes it (symbols, length-one constants, calls), that
+// parses back to the same call: infix and prefix operators by R's precedence, parentheses only
+// where the call has its own `(` nodes or the precedence needs them; other calls as f(x, n = 1).
+// Throws std::invalid_argument for a value no R source text gives.
+std::string deparse(const Value& value);
+
+// Reads what serialize() writes (version 2 or 3, XDR; "X\n" first). Throws std::runtime_error
+// naming what is wrong: not R's format, truncated, or an R type outside the reader's scope
+// (byte code, ALTREP).
+Value deserialize(std::string_view bytes);
+// Reads the objects (name, value) of an .Rdata file's contents ("RDX2\nX\n" or "RDX3\nX\n").
+std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes);
+// Reads the .Rdata file at `path`, gzip-compressed (as save() writes by default) or not.
+// Throws std::runtime_error "PATH: problem".
+std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path);
 
 }  // namespace automode::race::rdata

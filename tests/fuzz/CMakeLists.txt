@@ -24,6 +24,7 @@ automode_fuzz(configurations LIBS automode_race)
 automode_fuzz(expression LIBS automode_race)
 automode_fuzz(journal LIBS automode_race)
 automode_fuzz(runner_output LIBS automode_race)
+automode_fuzz(rdata LIBS automode_race)
 
 # `cmake --build <dir> --target fuzz` builds every target and nothing else.
 add_custom_target(fuzz DEPENDS ${AUTOMODE_FUZZ_TARGETS})
