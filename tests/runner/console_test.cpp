@@ -100,7 +100,7 @@ TEST(ConsoleCli, OnATerminalTheProgressLineIsRewrittenInPlace) {
   for (const std::string& a : race_args()) command += " '" + a + "'";
   const auto r = run_program(
       "/usr/bin/script", {"-q", "-e", "-c", std::string(AUTOMODE_BINARY) + command, "/dev/null"},
-      {.cwd = "", .env = {{"TERM", "xterm"}}, .merge_stderr = false});
+      {.cwd = testing::fresh_cwd(), .env = {{"TERM", "xterm"}}, .merge_stderr = false});
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   // Each step returns to the start of the line and erases it: many rewrites, each with the bar.
   const std::size_t rewrites = count(r.out, "\r\x1b[K");

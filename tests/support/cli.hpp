@@ -1,6 +1,7 @@
 #pragma once
 // Runs the built `automode` binary and captures its exit status, stdout and stderr.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -11,12 +12,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -69,9 +69,25 @@ struct RunOptions {
   bool merge_stderr = false;                              // stderr into out, like irace's logs
 };
 
+// A fresh folder inside the running test's own (test_dir()) for one command to run in.
+inline std::string fresh_cwd() {
+  std::string path = test_dir().path() + "/cwd-XXXXXX";
+  if (mkdtemp(path.data()) == nullptr) throw std::runtime_error("mkdtemp " + path);
+  return path;
+}
+
+// Whether `args` run a race of AUTOMODE_BINARY's, which writes irace.Rdata in its execDir
+// ("./" by default, as irace's): such a race runs in a fresh folder of its own (fresh_cwd())
+// unless told where, so that no two tests share that file; its inputs are absolute paths.
+inline bool is_race(const std::string& program, const std::vector<std::string>& args) {
+  return program == AUTOMODE_BINARY && !args.empty() && args[0] == "race";
+}
+
 // Runs `program` with `args` (no shell: arguments pass through unchanged).
 inline CliResult run_program(const std::string& program, const std::vector<std::string>& args,
-                             const RunOptions& options = {}) {
+                             const RunOptions& given = {}) {
+  RunOptions options = given;
+  if (options.cwd.empty() && is_race(program, args)) options.cwd = fresh_cwd();
   // The child's stdout and stderr go to files in a folder of this call's own.
   const TempDir files("cli");
   const std::string out_path = files.file("out"), err_path = files.file("err");
@@ -106,14 +122,14 @@ inline CliResult run_program(const std::string& program, const std::vector<std::
   return r;
 }
 
-// Runs AUTOMODE_BINARY with `args`.
+// Runs AUTOMODE_BINARY with `args` (a race in a fresh folder: is_race()).
 inline CliResult run_cli(const std::vector<std::string>& args) {
   return run_program(AUTOMODE_BINARY, args);
 }
 
 // Starts AUTOMODE_BINARY with `args` in the background, stdout to /dev/null, stderr to
-// `err_path`, with `env` added to the environment; the child is killed if the test process
-// dies. Returns its pid (-1 if it could not be started).
+// `err_path`, with `env` added to the environment (a race in a fresh folder: is_race()); the child
+// is killed if the test process dies. Returns its pid (-1 if it could not be started).
 inline pid_t start_cli(const std::vector<std::string>& args, const std::string& err_path,
                        const std::vector<std::pair<std::string, std::string>>& env = {}) {
   // Everything the child needs is built before fork(): after it, only async-signal-safe calls.
@@ -133,10 +149,12 @@ inline pid_t start_cli(const std::vector<std::string>& args, const std::string& 
   std::vector<char*> envp;
   for (auto& e : entries) envp.push_back(e.data());
   envp.push_back(nullptr);
+  const std::string cwd = is_race(AUTOMODE_BINARY, args) ? fresh_cwd() : std::string();
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
     if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
     const int out = open("/dev/null", O_WRONLY);
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(127);
