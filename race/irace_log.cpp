@@ -1,10 +1,14 @@
 #include "race/irace_log.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 
+#include "race/error.hpp"
 #include "race/race.hpp"
 
 namespace automode::race {
@@ -262,6 +266,218 @@ RValue irace_results(const IraceLogInput& in) {
 
 std::string irace_log_file(const IraceLogInput& input) {
   return rdata::rdata_file({{"iraceResults", irace_results(input)}});
+}
+
+namespace {
+
+[[noreturn]] void log_error(const std::string& path, const std::string& what) {
+  throw RaceError(path + ": " + what);
+}
+
+const RValue& field(const RValue& list, const std::string& name, const std::string& path,
+                    const std::string& where) {
+  const RValue* v = list.find(name);
+  if (v == nullptr) log_error(path, where + " has no " + name + " (not an irace log?)");
+  return *v;
+}
+
+// The text apply_override reads for one scenario value; nullopt for NULL or a value of
+// another shape (several elements, a list).
+std::optional<std::string> override_text(const RValue& v) {
+  if (v.size() != 1) return std::nullopt;
+  switch (v.type) {
+    case rdata::Type::kString:
+      return v.strings[0] ? *v.strings[0] : std::string("NA");
+    case rdata::Type::kLogical:
+      return v.ints[0] == rdata::kNaInteger ? "NA" : v.ints[0] != 0 ? "TRUE" : "FALSE";
+    case rdata::Type::kInteger:
+      return v.ints[0] == rdata::kNaInteger ? std::string("NA") : std::to_string(v.ints[0]);
+    case rdata::Type::kReal:
+      if (rdata::is_na_real(v.reals[0]) || std::isnan(v.reals[0])) return "NA";
+      return rdata::deparse(v);
+    default:
+      return std::nullopt;
+  }
+}
+
+// scenario files name testType as irace's documentation does; checkScenario stores R's names.
+std::string scenario_test_type(const std::string& r_name) {
+  if (r_name == "t.none") return "t-test";
+  if (r_name == "t.holm") return "t-test-holm";
+  if (r_name == "t.bonferroni") return "t-test-bonferroni";
+  return "F-test";
+}
+
+Scenario scenario_of(const RValue& list, const std::string& path) {
+  Scenario s;
+  // Options R keeps as R objects, or that ablation sets itself.
+  static const std::vector<std::string> kSkipped = {
+      "logFile", "instances", "targetRunnerData", "forbiddenExps", "recoveryFile", "seed"};
+  for (const ScenarioFlag& f : scenario_flag_table()) {
+    if (std::find(kSkipped.begin(), kSkipped.end(), f.name) != kSkipped.end()) continue;
+    const RValue* v = list.find(f.name);
+    if (v == nullptr || v->type == rdata::Type::kNull) continue;
+    std::optional<std::string> text = override_text(*v);
+    if (!text) log_error(path, "scenario$" + f.name + " is not one value");
+    if (f.name == "testType") text = scenario_test_type(*text);
+    try {
+      apply_override(s, f.flag, *text);
+    } catch (const RaceError& e) {
+      log_error(path, "scenario$" + f.name + ": " + e.what());
+    }
+  }
+  if (const RValue* file = list.find("scenarioFile");
+      file != nullptr && file->size() == 1 && file->type == rdata::Type::kString)
+    s.scenario_file = file->strings[0].value_or("");
+  s.log_file.clear();
+  return s;
+}
+
+std::string quoted_text(const std::string& text) { return rdata::deparse(rdata::string(text)); }
+
+// The parameters list as an irace parameter file: one `name "switch" type (domain) | condition`
+// line per parameter, in the list's order.
+std::string parameter_file_of(const RValue& p, const std::string& path) {
+  const std::string where = "parameters";
+  const RValue& names = field(p, "names", path, where);
+  const RValue& types = field(p, "types", path, where);
+  const RValue& switches = field(p, "switches", path, where);
+  const RValue& domain = field(p, "domain", path, where);
+  const RValue& conditions = field(p, "conditions", path, where);
+  const RValue* transform = p.find("transform");
+  if (names.type != rdata::Type::kString || types.type != rdata::Type::kString ||
+      switches.type != rdata::Type::kString || types.size() != names.size() ||
+      switches.size() != names.size() || domain.size() != names.size())
+    log_error(path, "parameters: names, types, switches and domain do not match");
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string name = names.strings[k].value_or("");
+    std::string type = types.strings[k].value_or("");
+    if (transform != nullptr && transform->type == rdata::Type::kList) {
+      const RValue* t = transform->find(name);
+      if (t != nullptr && t->type == rdata::Type::kString && t->size() == 1 &&
+          t->strings[0] == "log")
+        type += ",log";
+    }
+    const RValue& d = domain.items[k];
+    std::vector<std::string> bounds;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (d.type == rdata::Type::kString) {
+        bounds.push_back(quoted_text(d.strings[i].value_or("NA")));
+      } else if (d.type == rdata::Type::kReal || d.type == rdata::Type::kInteger) {
+        bounds.push_back(rdata::deparse(
+            d.type == rdata::Type::kReal ? rdata::real(d.reals[i]) : rdata::integers({d.ints[i]})));
+      } else if (d.type == rdata::Type::kExpression || d.type == rdata::Type::kList) {
+        const RValue& b = d.items[i];
+        bounds.push_back(b.type == rdata::Type::kReal ? rdata::deparse(b)
+                                                      : quoted_text(rdata::deparse(b)));
+      } else {
+        log_error(path, "parameters$domain$" + name + " is not a domain");
+      }
+    }
+    std::string line = name + " " + quoted_text(switches.strings[k].value_or("")) + " " + type +
+                       " (" + fmt::format("{}", fmt::join(bounds, ", ")) + ")";
+    const RValue* c = conditions.find(name);
+    if (c != nullptr && c->type == rdata::Type::kExpression && c->size() == 1)
+      line += " | " + rdata::deparse(c->items[0]);
+    else if (c != nullptr &&
+             !(c->type == rdata::Type::kLogical && c->size() == 1 && c->ints[0] == 1))
+      log_error(path, "parameters$conditions$" + name + " is not a condition");
+    text += line + "\n";
+  }
+  return text;
+}
+
+std::vector<Candidate> configurations_of(const RValue& frame, const ParameterSpace& space,
+                                         const std::string& path) {
+  const RValue& ids = field(frame, ".ID.", path, "allConfigurations");
+  const std::size_t rows = ids.size();
+  const auto number = [&](const RValue& column, std::size_t row, bool* na) {
+    if (column.type == rdata::Type::kReal) {
+      *na = std::isnan(column.reals[row]);
+      return column.reals[row];
+    }
+    if (column.type == rdata::Type::kInteger || column.type == rdata::Type::kLogical) {
+      *na = column.ints[row] == rdata::kNaInteger;
+      return static_cast<double>(column.ints[row]);
+    }
+    log_error(path, "allConfigurations: a column of numbers holds something else");
+  };
+  std::vector<Candidate> out(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    bool na = false;
+    out[r].id = static_cast<int>(number(ids, r, &na));
+    if (na) log_error(path, "allConfigurations: an NA .ID.");
+    if (const RValue* parent = frame.find(".PARENT.");
+        parent != nullptr && parent->size() == rows) {
+      const double x = number(*parent, r, &na);
+      out[r].parent = na ? 0 : static_cast<int>(x);
+    }
+    out[r].configuration = space.empty_configuration();
+  }
+  for (std::size_t p = 0; p < space.size(); ++p) {
+    const RValue& column = field(frame, space[p].name, path, "allConfigurations");
+    if (column.size() != rows)
+      log_error(path, "allConfigurations$" + space[p].name + ": wrong length");
+    for (std::size_t r = 0; r < rows; ++r) {
+      Scalar& x = out[r].configuration[p];
+      if (column.type == rdata::Type::kString) {
+        x.na = !column.strings[r].has_value();
+        if (!x.na) x.string = *column.strings[r];
+        if (!x.na && space[p].is_numeric()) {
+          x.na = !r_parse_number(x.string, x.number);
+          x.string.clear();
+        }
+      } else {
+        bool na = false;
+        const double v = number(column, r, &na);
+        x.na = na;
+        if (na) continue;
+        if (space[p].is_numeric())
+          x.number = v;
+        else
+          x.string = rdata::deparse(rdata::real(v));  // a categorical column R read as numbers
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+IraceLog read_irace_log(const std::string& path) {
+  std::vector<std::pair<std::string, RValue>> objects;
+  try {
+    objects = rdata::read_rdata_file(path);
+  } catch (const std::runtime_error& e) {
+    throw RaceError(e.what());
+  }
+  const RValue* results = nullptr;
+  for (const auto& [name, value] : objects)
+    if (name == "iraceResults") results = &value;
+  if (results == nullptr || results->type != rdata::Type::kList)
+    log_error(path, "holds no iraceResults list (not an irace log)");
+  IraceLog log;
+  const RValue& scenario = field(*results, "scenario", path, "iraceResults");
+  log.scenario = scenario_of(scenario, path);
+  const RValue& instances = field(scenario, "instances", path, "scenario");
+  if (instances.type != rdata::Type::kString || instances.size() == 0)
+    log_error(path, "scenario$instances is not a list of instances");
+  for (const auto& i : instances.strings) log.instances.push_back(i.value_or("NA"));
+  const std::string text =
+      parameter_file_of(field(*results, "parameters", path, "iraceResults"), path);
+  log.space = parse_parameters(text, path + " (parameters)", log.scenario.digits);
+  log.configurations = configurations_of(field(*results, "allConfigurations", path, "iraceResults"),
+                                         log.space, path);
+  if (const RValue* elites = results->find("iterationElites"); elites != nullptr) {
+    for (std::size_t k = 0; k < elites->size(); ++k) {
+      if (elites->type == rdata::Type::kReal && !std::isnan(elites->reals[k]))
+        log.iteration_elites.push_back(static_cast<int>(elites->reals[k]));
+      else if (elites->type == rdata::Type::kInteger && elites->ints[k] != rdata::kNaInteger)
+        log.iteration_elites.push_back(elites->ints[k]);
+    }
+  }
+  return log;
 }
 
 }  // namespace automode::race

@@ -4,6 +4,7 @@
 // irace's own functions read: scenario, parameters, allConfigurations, experiments,
 // experimentLog, iterationElites, allElites, softRestart and the state's counters, so that
 // irace::getFinalElites(), irace::getConfigurationById() and irace::ablation() work on it.
+// Read back (read_irace_log) from ours or R irace's, for automode ablation.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "race/iterated_race.hpp"
 #include "race/parameters.hpp"
 #include "race/r_data.hpp"
+#include "race/sampler.hpp"
 #include "race/scenario.hpp"
 
 namespace automode::race {
@@ -33,5 +35,20 @@ rdata::Value irace_results(const IraceLogInput& input);
 
 // The .Rdata file holding it, as irace's save(iraceResults, file = logFile, version = 2).
 std::string irace_log_file(const IraceLogInput& input);
+
+// What automode ablation takes from an irace log, ours or R irace's.
+struct IraceLog {
+  Scenario scenario;  // every option the log's scenario holds; logFile ""; not validated
+  std::vector<std::string> instances;     // scenario$instances
+  ParameterSpace space;                   // from the log's parameters
+  std::vector<Candidate> configurations;  // allConfigurations, by row
+  std::vector<int> iteration_elites;      // iterationElites
+};
+
+// Reads the iraceResults of the .Rdata file at `path` (RaceError "PATH: problem"): the
+// scenario's options applied as command-line overrides would be (testType named as in
+// scenario files), the parameter space rebuilt as a parameter file from the parameters list
+// (its conditions and dependent bounds deparsed), the configurations with their values.
+IraceLog read_irace_log(const std::string& path);
 
 }  // namespace automode::race
