@@ -152,6 +152,13 @@ bool is_na_real(double x) {
   return (std::bit_cast<std::uint64_t>(x) & 0xFFFFFFFFULL) == 1954 && x != x;
 }
 
+Value::Value() = default;
+Value::Value(const Value&) = default;
+Value::Value(Value&&) noexcept = default;
+Value& Value::operator=(const Value&) = default;
+Value& Value::operator=(Value&&) noexcept = default;
+Value::~Value() = default;
+
 std::size_t Value::size() const {
   switch (type) {
     case Type::kNull:

@@ -35,6 +35,15 @@ double na_real();
 bool is_na_real(double x);
 
 struct Value {
+  // Defined in r_data.cpp: `attributes` holds pairs of Value, which clang's libstdc++ cannot
+  // instantiate while Value is incomplete.
+  Value();
+  Value(const Value&);
+  Value(Value&&) noexcept;
+  Value& operator=(const Value&);
+  Value& operator=(Value&&) noexcept;
+  ~Value();
+
   Type type = Type::kNull;
   std::vector<int> ints;                            // logical (1, 0, kNaInteger) and integer
   std::vector<double> reals;                        // double
