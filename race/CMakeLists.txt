@@ -18,6 +18,7 @@ add_library(automode_race
   journal.cpp
   progress.cpp
   r_print.cpp
+  ablation.cpp
 )
 target_include_directories(automode_race PUBLIC ${AUTOMODE_SOURCE_DIR})
 target_link_libraries(automode_race PUBLIC fmt::fmt Boost::boost Threads::Threads)

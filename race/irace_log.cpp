@@ -60,8 +60,8 @@ std::string r_test_type(const std::string& name) {
   return "friedman";
 }
 
-RValue scenario_list(const IraceLogInput& in) {
-  const Scenario& s = *in.scenario;
+RValue scenario_of_run(const Scenario& s, const std::vector<std::string>& instances,
+                       std::uint64_t seed) {
   std::vector<std::pair<std::string, RValue>> items;
   items.emplace_back(
       "scenarioFile",
@@ -73,7 +73,7 @@ RValue scenario_list(const IraceLogInput& in) {
     // Without capping irace drops a boundMax <= 0.
     if (v.name == "boundMax" && !s.capping && s.bound_max <= 0) continue;
     if (v.name == "seed") {
-      items.emplace_back("seed", rdata::real(static_cast<double>(in.seed)));
+      items.emplace_back("seed", rdata::real(static_cast<double>(seed)));
     } else if (v.name == "softRestartThreshold") {
       items.emplace_back(v.name, rdata::real(s.effective_soft_restart_threshold()));
     } else if (v.name == "testType") {
@@ -87,14 +87,14 @@ RValue scenario_list(const IraceLogInput& in) {
     }
   }
   items.emplace_back("targetRunnerData", rdata::string(""));
-  items.emplace_back("instances", strings_of(*in.instances));
+  items.emplace_back("instances", strings_of(instances));
   return rdata::named_list(std::move(items));
 }
 
-RValue all_configurations(const ParameterSpace& space, const IteratedRaceResult& r) {
+RValue configurations_frame(const ParameterSpace& space, const std::vector<Candidate>& all) {
   std::vector<std::pair<std::string, RValue>> columns;
   std::vector<double> ids, parents;
-  for (const Candidate& c : r.configurations) {
+  for (const Candidate& c : all) {
     ids.push_back(c.id);
     parents.push_back(c.parent > 0 ? c.parent : rdata::na_real());
   }
@@ -102,12 +102,12 @@ RValue all_configurations(const ParameterSpace& space, const IteratedRaceResult&
   for (std::size_t p = 0; p < space.size(); ++p) {
     if (space[p].is_numeric()) {
       std::vector<double> v;
-      for (const Candidate& c : r.configurations)
+      for (const Candidate& c : all)
         v.push_back(c.configuration[p].na ? rdata::na_real() : c.configuration[p].number);
       columns.emplace_back(space[p].name, rdata::reals(v));
     } else {
       Names v;
-      for (const Candidate& c : r.configurations)
+      for (const Candidate& c : all)
         v.push_back(c.configuration[p].na ? std::nullopt
                                           : std::optional<std::string>(c.configuration[p].string));
       columns.emplace_back(space[p].name, rdata::strings(v));
@@ -175,6 +175,15 @@ RValue state_list(const IraceLogInput& in) {
 }
 
 }  // namespace
+
+RValue irace_scenario(const Scenario& scenario, const std::vector<std::string>& instances,
+                      std::uint64_t seed) {
+  return scenario_of_run(scenario, instances, seed);
+}
+
+RValue irace_configurations(const ParameterSpace& space, const std::vector<Candidate>& all) {
+  return configurations_frame(space, all);
+}
 
 RValue irace_parameters(const ParameterSpace& space) {
   const Names names = names_of(space);
@@ -252,16 +261,17 @@ RValue irace_results(const IraceLogInput& in) {
     iteration_elites.push_back(it.elites.empty() ? rdata::na_real() : it.elites.front());
     soft_restarts.push_back(it.soft_restart ? 1 : 0);
   }
-  return rdata::named_list({{"scenario", scenario_list(in)},
-                            {"irace.version", rdata::string("3.5")},
-                            {"parameters", irace_parameters(*in.space)},
-                            {"allElites", rdata::list(std::move(all_elites))},
-                            {"experiments", experiments_matrix(r)},
-                            {"experimentLog", experiment_log(*in.scenario, r)},
-                            {"state", state_list(in)},
-                            {"allConfigurations", all_configurations(*in.space, r)},
-                            {"softRestart", rdata::logicals(soft_restarts)},
-                            {"iterationElites", rdata::reals(iteration_elites)}});
+  return rdata::named_list(
+      {{"scenario", scenario_of_run(*in.scenario, *in.instances, in.seed)},
+       {"irace.version", rdata::string("3.5")},
+       {"parameters", irace_parameters(*in.space)},
+       {"allElites", rdata::list(std::move(all_elites))},
+       {"experiments", experiments_matrix(r)},
+       {"experimentLog", experiment_log(*in.scenario, r)},
+       {"state", state_list(in)},
+       {"allConfigurations", configurations_frame(*in.space, r.configurations)},
+       {"softRestart", rdata::logicals(soft_restarts)},
+       {"iterationElites", rdata::reals(iteration_elites)}});
 }
 
 std::string irace_log_file(const IraceLogInput& input) {

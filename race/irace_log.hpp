@@ -30,6 +30,14 @@ struct IraceLogInput {
 // isFixed, transform, isDependent, depends, hierarchy, nbParameters, nbFixed, nbVariable.
 rdata::Value irace_parameters(const ParameterSpace& space);
 
+// irace's `scenario` list as checkScenario leaves it (seed the run's, instances the training
+// instances).
+rdata::Value irace_scenario(const Scenario& scenario, const std::vector<std::string>& instances,
+                            std::uint64_t seed);
+
+// irace's allConfigurations data frame: .ID., one column per parameter, .PARENT.
+rdata::Value irace_configurations(const ParameterSpace& space, const std::vector<Candidate>& all);
+
 // The whole `iraceResults` list.
 rdata::Value irace_results(const IraceLogInput& input);
 

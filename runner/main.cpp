@@ -16,6 +16,7 @@
 #include "grammar/codec.hpp"
 #include "grammar/irace_parameters.hpp"
 #include "race/error.hpp"
+#include "runner/ablation_command.hpp"
 #include "runner/builtin_evaluator.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/console.hpp"
@@ -57,6 +58,7 @@ constexpr const char* kUsage =
     "  grammar        print the irace parameter file of the PFSM space\n"
     "  bench          time whole runs of the reference PFSMs\n"
     "  race           tune an irace scenario: iterated race or F-Race (--scenario FILE)\n"
+    "  ablation       irace's ablation between two configurations of an irace log\n"
     "  evostick       EvoStick, the neuro-evolution baseline: design, run, target-runner, ...\n"
     "  view           write one HTML page that plays a run back in the browser\n"
     "\n"
@@ -354,6 +356,7 @@ int dispatch(const Args& args) {
   if (cmd == "grammar") return cmd_grammar(rest);
   if (cmd == "bench") return cmd_bench(rest);
   if (cmd == "race") return cmd_race(rest);
+  if (cmd == "ablation") return cmd_ablation(rest);
   if (cmd == "evostick") return cmd_evostick(rest);
   if (cmd == "view") return cmd_view(rest);
   throw Error(fmt::format("unknown command \"{}\" (try automode --help)", cmd));

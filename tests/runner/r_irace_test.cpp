@@ -104,5 +104,39 @@ TEST(RIrace, LogFileIsReadByIracesFunctions) {
   EXPECT_NE(check.out.find("ok ablation()"), std::string::npos) << check.out;
 }
 
+// `automode ablation` against R irace's ablation() (docs/ablation.md, "Checked against R"):
+// on the log of a race on tests/data/race/irace-log's deterministic toy, both give the same
+// trajectory, changes and costs, and R's plotAblation() draws our ablation log
+// (tests/data/race/ablation/compare.R).
+TEST(RIrace, AblationAsIrace) {
+  AUTOMODE_REQUIRE_TOOL("/usr/bin/Rscript", "R");
+  AUTOMODE_REQUIRE_TOOL(kIrace, "R irace");
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race";
+  const TempDir dir("ablation");
+  for (const char* f : {"scenario.txt", "parameters.txt", "instances.txt", "target-runner"})
+    std::filesystem::copy_file(data + "/irace-log/" + f, dir.path() + "/" + f);
+  RunOptions options;
+  options.cwd = dir.path();
+  const CliResult race = run_program(
+      AUTOMODE_BINARY, {"race", "--scenario", "scenario.txt", "--evaluator", "process"}, options);
+  ASSERT_EQ(race.status, 0) << race.err;
+  const CliResult ablation =
+      run_program(AUTOMODE_BINARY, {"ablation", "-l", "irace.Rdata"}, options);
+  ASSERT_EQ(ablation.status, 0) << ablation.err;
+  RunOptions r_options;
+  r_options.cwd = dir.path();
+  r_options.merge_stderr = true;
+  const CliResult check =
+      run_program("/usr/bin/Rscript",
+                  {data + "/ablation/compare.R", "irace.Rdata", "log-ablation.Rdata"}, r_options);
+  EXPECT_EQ(check.status, 0) << check.out;
+  int ok = 0;
+  std::istringstream lines(check.out);
+  for (std::string line; std::getline(lines, line);) ok += line.rfind("ok ", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(ok, 7) << check.out;
+  EXPECT_NE(ablation.out.find("# Trajectory (configuration IDs): 1 -> "), std::string::npos)
+      << ablation.out;
+}
+
 }  // namespace
 }  // namespace automode::testing
