@@ -13,6 +13,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "race/expression.hpp"
@@ -28,6 +29,19 @@ std::map<std::string, std::string> r_serialized() {
   while (std::getline(in, line)) {
     const std::size_t tab = line.find('\t');
     out[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  return out;
+}
+
+// expressions.tsv (from make.R): each text and the hexadecimal of the call R's parse() makes.
+std::vector<std::pair<std::string, std::string>> r_expressions() {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/rdata/expressions.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const std::size_t tab = line.find('\t');
+    out.emplace_back(line.substr(0, tab), line.substr(tab + 1));
   }
   return out;
 }
@@ -88,18 +102,10 @@ TEST(RData, SerializesAsR) {
 // Conditions and forbidden expressions become the calls R's parse() makes of them
 // (expressions.tsv, from make.R): parentheses, T and Inf as symbols, 2L an integer.
 TEST(RData, ExpressionsAreTheCallsRParses) {
-  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/rdata/expressions.tsv");
-  std::string line;
-  std::getline(in, line);  // header
-  int n = 0;
-  while (std::getline(in, line)) {
-    const std::size_t tab = line.find('\t');
-    const std::string text = line.substr(0, tab);
-    SCOPED_TRACE(text);
-    EXPECT_EQ(hex(serialize(Expression::parse(text).to_r())), line.substr(tab + 1));
-    ++n;
-  }
-  EXPECT_EQ(n, 12);
+  const auto expressions = r_expressions();
+  for (const auto& [text, r_hex] : expressions)
+    EXPECT_EQ(hex(serialize(Expression::parse(text).to_r())), r_hex) << text;
+  EXPECT_EQ(expressions.size(), 12u);
 }
 
 TEST(RData, NaRealIsRsNaNotAnyNaN) {
@@ -129,15 +135,8 @@ TEST(RData, ReadsBackWhatRAndTheWriterSerialize) {
     SCOPED_TRACE(name);
     EXPECT_EQ(hex(serialize(deserialize(unhex(r_hex)))), r_hex);
   }
-  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/rdata/expressions.tsv");
-  std::string line;
-  std::getline(in, line);  // header
-  int n = 0;
-  for (; std::getline(in, line); ++n) {
-    const std::string r_hex = line.substr(line.find('\t') + 1);
-    EXPECT_EQ(hex(serialize(deserialize(unhex(r_hex)))), r_hex) << line;
-  }
-  EXPECT_EQ(n, 12);
+  for (const auto& [text, r_hex] : r_expressions())
+    EXPECT_EQ(hex(serialize(deserialize(unhex(r_hex)))), r_hex) << text;
   const Value a = deserialize(serialize(cases().at("named_list")));
   ASSERT_EQ(a.type, Type::kList);
   ASSERT_NE(a.find("c"), nullptr);
@@ -239,16 +238,10 @@ TEST(RData, ReadsTheLogRIraceWrote) {
 // deparse() gives R text that parses (race::Expression, as R's parse()) back to the same call:
 // every call R parsed in expressions.tsv, and calls built without their parentheses.
 TEST(RData, DeparseGivesTextThatParsesToTheSameCall) {
-  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/rdata/expressions.tsv");
-  std::string line;
-  std::getline(in, line);  // header
-  int n = 0;
-  for (; std::getline(in, line); ++n) {
-    const std::string r_hex = line.substr(line.find('\t') + 1);
-    const std::string text = deparse(deserialize(unhex(r_hex)));
-    EXPECT_EQ(hex(serialize(Expression::parse(text).to_r())), r_hex) << line << " -> " << text;
+  for (const auto& [text, r_hex] : r_expressions()) {
+    const std::string again = deparse(deserialize(unhex(r_hex)));
+    EXPECT_EQ(hex(serialize(Expression::parse(again).to_r())), r_hex) << text << " -> " << again;
   }
-  EXPECT_EQ(n, 12);
   const Value a = symbol("a"), b = symbol("b"), c = symbol("c");
   const auto op = [](const std::string& f, Value x, Value y) {
     return call(f, {{"", std::move(x)}, {"", std::move(y)}});
