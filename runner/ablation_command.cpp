@@ -29,21 +29,15 @@ void print(const std::string& text) {
   std::fflush(stdout);
 }
 
-std::string table(const race::ParameterSpace& space, const std::vector<race::Candidate>& all,
-                  const std::vector<int>& ids_shown) {
-  std::vector<int> ids;
-  std::vector<race::Configuration> configurations;
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    ids.push_back(ids_shown[k]);
-    configurations.push_back(all[k].configuration);
-  }
-  return race::configurations_table(space, ids, configurations, 9999);
-}
-
+// The configurations as irace prints them, row names their IDs.
 std::string table(const race::ParameterSpace& space, const std::vector<race::Candidate>& all) {
   std::vector<int> ids;
-  for (const race::Candidate& c : all) ids.push_back(c.id);
-  return table(space, all, ids);
+  std::vector<race::Configuration> configurations;
+  for (const race::Candidate& c : all) {
+    ids.push_back(c.id);
+    configurations.push_back(c.configuration);
+  }
+  return race::configurations_table(space, ids, configurations, 9999);
 }
 
 std::vector<std::string> split_names(const std::string& text) {
@@ -142,7 +136,9 @@ int cmd_ablation(const std::vector<std::string>& args) {
                                   &log.iteration_elites};
   race::AblationReport report;
   const std::string kind = options.type == race::AblationOptions::Type::kFull ? "full" : "racing";
+  std::size_t pairs = 0;
   report.started = [&](const race::AblationResult& r) {
+    pairs = r.pairs.size();
     print(fmt::format("# Starting ablation from {} to {}\n# Seed: {}\n", r.source_id, r.target_id,
                       options.seed));
     for (const auto& [what, id] : {std::pair<const char*, int>{"Source", r.source_id},
@@ -156,7 +152,6 @@ int cmd_ablation(const std::vector<std::string>& args) {
                     "({})...\n",
                     r.pairs.size()));
   };
-  std::size_t pairs = 0;
   report.generated = [&](const race::AblationStep& step) {
     print(fmt::format("# Generating configurations (row number is ID): {}\n{}",
                       fmt::join(step.parameters, " "), table(log.space, step.candidates)));
@@ -176,12 +171,6 @@ int cmd_ablation(const std::vector<std::string>& args) {
                           log.space.format_value(to.configuration, p));
     }
     print(text);
-  };
-  // The pairs are known once the ablation starts; the generated report needs their number.
-  const auto started = report.started;
-  report.started = [&](const race::AblationResult& r) {
-    pairs = r.pairs.size();
-    started(r);
   };
   // The ablation log is rewritten as the ablation goes (complete = FALSE), as irace does.
   report.progressed = [&](const race::AblationResult& so_far) {
