@@ -406,6 +406,13 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
     const std::size_t best = cols[order.front()];
     double sum = 0.0;
     for (std::size_t r = 0; r <= t; ++r) sum += store.get(candidates[best]->id, rows[r]);
+    if (step > 1 && cols.size() > 1) {
+      const CostMatrix seen = matrix(step, cols);
+      const Concordance c = concordance(seen);
+      report.rho = c.spearman_rho;
+      report.kendall_w = c.kendall_w;
+      report.qvar = data_variance(seen);
+    }
     report.alive = static_cast<int>(cols.size());
     report.best_id = candidates[best]->id;
     report.best_mean = sum / static_cast<double>(step);

@@ -94,6 +94,9 @@ struct RaceStep {
   std::int64_t experiments = 0;  // used by this race so far
   int run = 0;             // experiments run at this step
   double bound = kNaN;     // capping: the elites' bound the others ran with (NaN = none)
+  // irace's table columns over the alive configurations' results so far (NaN before the
+  // second row or with one alive): Spearman's rho, Kendall's W, Qvar (statistics.hpp).
+  double rho = kNaN, kendall_w = kNaN, qvar = kNaN;
   std::vector<Rejection> rejected;  // configurations rejected at this step
 };
 

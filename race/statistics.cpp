@@ -267,6 +267,63 @@ std::vector<double> average_ranks(std::span<const double> values) {
 
 // ---------------------------------------------------------------------------------------------
 
+Concordance concordance(const CostMatrix& costs) {
+  require_complete(costs, "concordance: missing result");
+  Concordance out;
+  const std::size_t n_rows = costs.rows(), k_cols = costs.cols();
+  if (n_rows <= 1 || k_cols <= 1) return out;
+  const double n = static_cast<double>(n_rows), k = static_cast<double>(k_cols);
+  std::vector<long double> rank_sums(k_cols, 0.0L);
+  long double ties = 0.0L;
+  bool all_tied = true;
+  for (std::size_t r = 0; r < n_rows; ++r) {
+    std::vector<double> row(k_cols);
+    for (std::size_t c = 0; c < k_cols; ++c) row[c] = costs(r, c);
+    std::vector<double> ranks = average_ranks(row);
+    for (std::size_t c = 0; c < k_cols; ++c) rank_sums[c] += ranks[c];
+    std::sort(ranks.begin(), ranks.end());
+    for (std::size_t i = 0; i < k_cols;) {
+      std::size_t j = i;
+      while (j < k_cols && ranks[j] == ranks[i]) ++j;
+      const double u = static_cast<double>(j - i);
+      ties += u * u * u - u;
+      if (j - i != k_cols) all_tied = false;
+      i = j;
+    }
+  }
+  if (all_tied) {
+    out.kendall_w = 1.0;
+  } else {
+    long double spread = 0.0L;
+    for (long double r : rank_sums) {
+      const double d = static_cast<double>(r) - n * (k + 1) / 2;
+      spread += d * d;
+    }
+    out.kendall_w = 12 * static_cast<double>(spread) /
+                    (n * n * (k * k * k - k) - n * static_cast<double>(ties));
+  }
+  out.spearman_rho = (n * out.kendall_w - 1) / (n - 1);
+  return out;
+}
+
+double data_variance(const CostMatrix& costs) {
+  require_complete(costs, "data_variance: missing result");
+  const std::size_t n_rows = costs.rows(), k_cols = costs.cols();
+  if (n_rows <= 1 || k_cols <= 1) return kNaN;
+  CostMatrix z(n_rows, k_cols);
+  for (std::size_t r = 0; r < n_rows; ++r) {
+    std::vector<double> row(k_cols);
+    for (std::size_t c = 0; c < k_cols; ++c) row[c] = costs(r, c);
+    const double mean = r_col_mean(row);  // R's rowMeans()
+    double sd = std::sqrt(r_var(row));
+    if (sd == 0) sd = 1;
+    for (std::size_t c = 0; c < k_cols; ++c) z(r, c) = (row[c] - mean) / sd;
+  }
+  std::vector<double> variances;
+  for (std::size_t c = 0; c < k_cols; ++c) variances.push_back(r_var(z.column(c)));
+  return r_mean(variances);
+}
+
 FriedmanResult friedman_test(const CostMatrix& costs, double alpha) {
   require(costs.rows() >= 1 && costs.cols() >= 2, "friedman_test: needs >= 1 row, >= 2 columns");
   require_complete(costs, "friedman_test: missing result");

@@ -158,6 +158,22 @@ struct TTestRaceResult {
 TTestRaceResult t_test_race(const CostMatrix& costs, double alpha, PAdjust adjust);
 
 // ---------------------------------------------------------------------------------------------
+// The race table's concordance columns (irace's concordance() and dataVariance()).
+
+// Kendall's W and Spearman's rho of a complete matrix, instances (judges) in rows and
+// configurations in columns, from the within-row average ranks: W = 1 when every row is
+// entirely tied; rho = (n W - 1) / (n - 1). Both NaN with fewer than 2 rows or columns.
+struct Concordance {
+  double kendall_w = kNaN;
+  double spearman_rho = kNaN;
+};
+Concordance concordance(const CostMatrix& costs);
+
+// irace's Qvar: each row standardised (its mean subtracted, divided by its sd, 1 when 0),
+// then the mean over columns of each column's variance; NaN with fewer than 2 rows or columns.
+double data_variance(const CostMatrix& costs);
+
+// ---------------------------------------------------------------------------------------------
 // After the race (irace's overall.ranks).
 
 enum class RankingTest { kFriedman, kTTest };

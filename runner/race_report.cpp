@@ -109,8 +109,10 @@ void RaceReporter::plan() const {
   }
   if (options_.verbose)
     say(setup_.scenario.capping
-            ? "# iteration step marker  alive  best  best-mean  experiments  elapsed  bound\n"
-            : "# iteration step marker  alive  best  best-mean  experiments  elapsed\n");
+            ? "# iteration step marker  alive  best  best-mean  experiments  elapsed  bound  "
+              "rho  KenW  Qvar\n"
+            : "# iteration step marker  alive  best  best-mean  experiments  elapsed  rho  KenW  "
+              "Qvar\n");
 }
 
 void RaceReporter::step(const race::RaceProgress& p) {
@@ -132,9 +134,15 @@ void RaceReporter::step(const race::RaceProgress& p) {
     const std::string bound = !setup_.scenario.capping   ? ""
                               : std::isnan(p.step.bound) ? "      NA|"
                                                          : fmt::format("{:8.2f}|", p.step.bound);
-    say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|{}\n", p.iteration, p.step.step,
-                    p.step.marker, p.step.alive, p.step.best_id, human_number(p.step.best_mean),
-                    p.step.experiments, duration_text(p.elapsed), bound));
+    // irace's last three columns, printed as irace prints them.
+    const std::string concordance =
+        std::isnan(p.step.kendall_w)
+            ? "   NA|  NA|    NA|"
+            : fmt::format("{:+4.2f}|{:.2f}|{:.4f}|", p.step.rho, p.step.kendall_w, p.step.qvar);
+    say(fmt::format("|{:>3}|{:>5}|{}|{:>6}|{:>6}|{:>12}|{:>8}|{:>8}|{}{}\n", p.iteration,
+                    p.step.step, p.step.marker, p.step.alive, p.step.best_id,
+                    human_number(p.step.best_mean), p.step.experiments, duration_text(p.elapsed),
+                    bound, concordance));
   }
   progress(
       fmt::format("iteration {} step {}: budget {}/{}, alive {}, best {} (mean {}), "

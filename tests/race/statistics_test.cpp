@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -261,6 +262,39 @@ TEST(CostMatrix, SubmatrixSelectsRowsAndColumns) {
 TEST(FinalOrder, MoreRowsRankFirst) {
   CostMatrix m = CostMatrix::from_rows({{5, 1, 2}, {5, 1, 2}, {5, kNaN, 2}});
   EXPECT_EQ(final_order(m, RankingTest::kFriedman), (std::vector<std::size_t>{2, 0, 1}));
+}
+
+// Kendall's W, Spearman's rho and Qvar as irace 3.5's concordance() and dataVariance() give
+// them (tests/data/race/concordance/make.R -> values.tsv), and as its race table prints them.
+TEST(Concordance, AsIrace) {
+  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/concordance/values.tsv");
+  std::string line;
+  std::getline(in, line);  // header
+  int cases = 0;
+  for (; std::getline(in, line); ++cases) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, '\t');) f.push_back(x);
+    ASSERT_EQ(f.size(), 8u) << line;
+    SCOPED_TRACE(f[0]);
+    const std::size_t rows = std::stoul(f[1]), cols = std::stoul(f[2]);
+    CostMatrix m(rows, cols);
+    std::stringstream values(f[3]);
+    std::size_t k = 0;
+    for (std::string x; std::getline(values, x, ','); ++k) m(k / cols, k % cols) = std::stod(x);
+    ASSERT_EQ(k, rows * cols);
+    const Concordance c = concordance(m);
+    const double qvar = data_variance(m);
+    EXPECT_NEAR(c.kendall_w, std::stod(f[4]), 1e-12);
+    EXPECT_NEAR(c.spearman_rho, std::stod(f[5]), 1e-12);
+    EXPECT_NEAR(qvar, std::stod(f[6]), 1e-12);
+    char printed[64];
+    std::snprintf(printed, sizeof printed, "|%+4.2f|%.2f|%.4f|", c.spearman_rho, c.kendall_w, qvar);
+    EXPECT_EQ(printed, f[7]);
+  }
+  EXPECT_EQ(cases, 7);
+  EXPECT_TRUE(std::isnan(concordance(CostMatrix(1, 3, 1.0)).kendall_w));
+  EXPECT_TRUE(std::isnan(data_variance(CostMatrix(3, 1, 1.0))));
 }
 
 }  // namespace

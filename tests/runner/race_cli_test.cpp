@@ -2001,7 +2001,8 @@ std::string capping_scenario(const std::string& name, const std::string& options
 // deterministic on 20 instances in file order, so that R's random numbers cannot matter. Every
 // call of the target-runner, with the BOUND it gets as text, is the one R irace made (in the same
 // order), and so are the experiments used, each iteration's elites and the race table's markers
-// (c: discarded by capping alone). Values from tests/data/race/capping/make.R.
+// (c: discarded by capping alone) and last columns (rho, KenW, Qvar). Values from
+// tests/data/race/capping/make.R.
 TEST(RaceCli, CappingAsIrace) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
   const auto r_values = read_r_values(data + "/r-values.tsv");
@@ -2031,16 +2032,27 @@ TEST(RaceCli, CappingAsIrace) {
       const std::string elites = fmt::format("{}", fmt::join(ids, " "));
       EXPECT_EQ(elites, r.at(fmt::format("elites{}", k + 1))) << k;
     }
-    // The markers of the verbose table ("|  1|    3|c|..."), a space before each race.
-    std::string markers;
+    // The markers of the verbose table ("|  1|    3|c|..."), a space before each race (the
+    // marker of R's header row), and its last three columns (rho, KenW, Qvar), R's header
+    // before each race.
+    std::string markers, concordance;
     std::string iteration;
     for (const std::string& row : lines_starting(run.err, "|")) {
       const std::string it = row.substr(1, row.find('|', 1) - 1);
-      if (it != iteration) markers += ' ';
+      const std::string last = row.substr(0, row.size() - 1);  // without the final '|'
+      std::size_t at = last.size();
+      for (int k = 0; k < 3; ++k) at = last.rfind('|', at - 1);
+      if (it != iteration) {
+        markers += ' ';
+        if (!concordance.empty()) concordance.append(";");
+        concordance.append("  rho|KenW|  Qvar");
+      }
       iteration = it;
       markers += row.at(row.find('|', row.find('|', 1) + 1) + 1);
+      concordance.append(";").append(last, at + 1);
     }
     EXPECT_EQ(markers, r.at("markers"));
+    EXPECT_EQ(concordance, r.at("concordance"));
   }
   EXPECT_GE(n_cases, 7);
 }

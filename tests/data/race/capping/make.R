@@ -5,7 +5,8 @@
 # R's random numbers do not matter) on instances 1..20 in file order, deterministic, with
 # maxExperiments = 300 over 3 iterations. Written per case: r-calls/CASE.txt, every call of the
 # target-runner in order ("ID IID BOUND", BOUND as irace passes it), and to r-values.tsv the
-# number of experiments, the best configuration and each iteration's elites.
+# number of experiments, the best configuration, each iteration's elites, the race table's
+# markers and its concordance columns.
 # Run from the repository root: Rscript tests/data/race/capping/make.R
 suppressMessages(library(irace))
 here <- normalizePath("tests/data/race/capping")
@@ -40,5 +41,9 @@ for (i in seq_len(nrow(cases))) {
   # The race table's markers, one string per race ("|c|  12|..." lines: the first column).
   markers <- sub("^\\|(.)\\|.*$", "\\1", grep("^\\|.\\|", lines, value = TRUE))
   add(case, "markers", paste(markers, collapse = ""))
+  # Each row's last three columns (Spearman's rho, Kendall's W, Qvar), rows separated by ";".
+  rows <- grep("^\\|.\\|", lines, value = TRUE)
+  add(case, "concordance", paste(sub("^.*\\|([^|]*\\|[^|]*\\|[^|]*)\\|$", "\\1", rows),
+                                 collapse = ";"))
 }
 write.table(out, file.path(here, "r-values.tsv"), sep = "\t", quote = FALSE, row.names = FALSE)
