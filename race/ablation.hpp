@@ -77,7 +77,8 @@ AblationResult run_ablation(const AblationInput& input, const AblationOptions& o
 
 // The ablation log irace's ablation() saves (ablationLogFile, log-ablation.Rdata): the list
 // `ablog` (changes, configurations, experiments, instances, scenario, trajectory, best,
-// complete) that irace's plotAblation() reads. `seed` is the ablation's; `complete` false for
+// complete) that irace's plotAblation() reads. `seed` goes into its scenario (irace keeps the
+// log's); `complete` false for
 // the log of an ablation still running (AblationReport::progressed).
 std::string ablation_log_file(const AblationResult& result, const AblationInput& input,
                               std::uint64_t seed, bool complete = true);

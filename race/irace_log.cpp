@@ -321,8 +321,8 @@ std::string scenario_test_type(const std::string& r_name) {
 Scenario scenario_of(const RValue& list, const std::string& path) {
   Scenario s;
   // Options R keeps as R objects, or that ablation sets itself.
-  static const std::vector<std::string> kSkipped = {
-      "logFile", "instances", "targetRunnerData", "forbiddenExps", "recoveryFile", "seed"};
+  static const std::vector<std::string> kSkipped = {"logFile", "instances", "targetRunnerData",
+                                                    "forbiddenExps", "recoveryFile"};
   for (const ScenarioFlag& f : scenario_flag_table()) {
     if (std::find(kSkipped.begin(), kSkipped.end(), f.name) != kSkipped.end()) continue;
     const RValue* v = list.find(f.name);
@@ -356,7 +356,8 @@ std::string parameter_file_of(const RValue& p, const std::string& path) {
   const RValue& conditions = field(p, "conditions", path, where);
   const RValue* transform = p.find("transform");
   if (names.type != rdata::Type::kString || types.type != rdata::Type::kString ||
-      switches.type != rdata::Type::kString || types.size() != names.size() ||
+      switches.type != rdata::Type::kString || domain.type != rdata::Type::kList ||
+      conditions.type != rdata::Type::kList || types.size() != names.size() ||
       switches.size() != names.size() || domain.size() != names.size())
     log_error(path, "parameters: names, types, switches and domain do not match");
   std::string text;
@@ -398,6 +399,13 @@ std::string parameter_file_of(const RValue& p, const std::string& path) {
   return text;
 }
 
+// A configuration ID: a whole number from 1 up (RaceError otherwise, NA included).
+int id_of(double x, bool na, const std::string& path, const std::string& where) {
+  if (na || !(x >= 1 && x <= 2147483647.0) || std::trunc(x) != x)
+    log_error(path, where + " holds something other than a configuration ID");
+  return static_cast<int>(x);
+}
+
 std::vector<Candidate> configurations_of(const RValue& frame, const ParameterSpace& space,
                                          const std::string& path) {
   const RValue& ids = field(frame, ".ID.", path, "allConfigurations");
@@ -416,12 +424,12 @@ std::vector<Candidate> configurations_of(const RValue& frame, const ParameterSpa
   std::vector<Candidate> out(rows);
   for (std::size_t r = 0; r < rows; ++r) {
     bool na = false;
-    out[r].id = static_cast<int>(number(ids, r, &na));
-    if (na) log_error(path, "allConfigurations: an NA .ID.");
+    const double id = number(ids, r, &na);
+    out[r].id = id_of(id, na, path, "allConfigurations$.ID.");
     if (const RValue* parent = frame.find(".PARENT.");
         parent != nullptr && parent->size() == rows) {
       const double x = number(*parent, r, &na);
-      out[r].parent = na ? 0 : static_cast<int>(x);
+      out[r].parent = na ? 0 : id_of(x, false, path, "allConfigurations$.PARENT.");
     }
     out[r].configuration = space.empty_configuration();
   }
@@ -455,7 +463,9 @@ std::vector<Candidate> configurations_of(const RValue& frame, const ParameterSpa
 
 }  // namespace
 
-IraceLog read_irace_log(const std::string& path) {
+namespace {
+
+IraceLog read_log(const std::string& path) {
   std::vector<std::pair<std::string, RValue>> objects;
   try {
     objects = rdata::read_rdata_file(path);
@@ -482,12 +492,25 @@ IraceLog read_irace_log(const std::string& path) {
   if (const RValue* elites = results->find("iterationElites"); elites != nullptr) {
     for (std::size_t k = 0; k < elites->size(); ++k) {
       if (elites->type == rdata::Type::kReal && !std::isnan(elites->reals[k]))
-        log.iteration_elites.push_back(static_cast<int>(elites->reals[k]));
+        log.iteration_elites.push_back(id_of(elites->reals[k], false, path, "iterationElites"));
       else if (elites->type == rdata::Type::kInteger && elites->ints[k] != rdata::kNaInteger)
-        log.iteration_elites.push_back(elites->ints[k]);
+        log.iteration_elites.push_back(id_of(elites->ints[k], false, path, "iterationElites"));
     }
   }
   return log;
+}
+
+}  // namespace
+
+IraceLog read_irace_log(const std::string& path) {
+  try {
+    return read_log(path);
+  } catch (const RaceError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A value no parameter file or scenario option could hold (deparse, sizes, ...).
+    throw RaceError(path + ": " + e.what());
+  }
 }
 
 }  // namespace automode::race

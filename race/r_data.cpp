@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -366,10 +367,49 @@ bool is_unary(const Value& v) {
   return f != nullptr && v.items.size() == 2 && unary_precedence(*f) > 0;
 }
 
+bool is_negative_constant(const Value& v) {
+  return (v.type == Type::kReal && v.reals.size() == 1 && std::signbit(v.reals[0]) &&
+          !std::isnan(v.reals[0])) ||
+         (v.type == Type::kInteger && v.ints.size() == 1 && v.ints[0] < 0 &&
+          v.ints[0] != kNaInteger);
+}
+
 int precedence(const Value& v) {
   if (is_binary(v)) return binary_precedence(*function_name(v));
   if (is_unary(v)) return unary_precedence(*function_name(v));
+  if (is_negative_constant(v)) return unary_precedence("-");  // written -x
   return kAtom;
+}
+
+bool is_comparison(const std::string& op) { return binary_precedence(op) == 8; }
+
+// A name R's parser reads as a symbol without backquotes.
+bool is_syntactic(const std::string& name) {
+  if (name.empty() || name == "...") return !name.empty();
+  const unsigned char first = static_cast<unsigned char>(name[0]);
+  if (!(std::isalpha(first) || first == '.')) return false;
+  if (first == '.' && name.size() > 1 && std::isdigit(static_cast<unsigned char>(name[1])))
+    return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_')) return false;
+  static const char* const kReserved[] = {
+      "if",   "else",  "repeat", "while",       "function", "for",
+      "next", "break", "in",     "TRUE",        "FALSE",    "NULL",
+      "Inf",  "NaN",   "NA",     "NA_integer_", "NA_real_", "NA_character_"};
+  for (const char* r : kReserved)
+    if (name == r) return false;
+  return true;
+}
+
+std::string symbol_text(const std::string& name) {
+  if (is_syntactic(name) || name == "Inf" || name == "NaN" || name == "T" || name == "F")
+    return name;
+  std::string out = "`";
+  for (char c : name) {
+    if (c == '`' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "`";
 }
 
 std::string quoted(const std::string& s) {
@@ -402,9 +442,9 @@ std::string constant(const Value& v) {
       if (is_na_real(x)) return "NA_real_";
       if (x != x) return "NaN";
       if (x == std::numeric_limits<double>::infinity()) return "Inf";
-      if (x < 0 || std::signbit(x))
-        throw std::invalid_argument("R source has no negative constant");
-      // The shortest text that reads back as the same double.
+      if (x == -std::numeric_limits<double>::infinity()) return "-Inf";
+      // The shortest text that reads back as the same double (a negative one reads back as
+      // R's call `-`(x), the same number).
       char buffer[32];
       for (int digits = 1; digits <= 17; ++digits) {
         std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
@@ -424,13 +464,16 @@ std::string deparse_item(const Value& v) {
     case Type::kNull:
       return "NULL";
     case Type::kSymbol:
-      return *v.strings.at(0);
+      return symbol_text(*v.strings.at(0));
     case Type::kCall:
       break;
     default:
       return constant(v);
   }
   if (v.items.empty()) throw std::invalid_argument("an R call needs a function");
+  const std::string* name = function_name(v);
+  if (name != nullptr && !is_syntactic(*name) && *name != "(" && !is_binary(v) && !is_unary(v))
+    throw std::invalid_argument("deparse: no R text for a call of " + *name);
   const std::string* f = function_name(v);
   if (f != nullptr && *f == "(" && v.items.size() == 2) return "(" + deparse_item(v.items[1]) + ")";
   if (is_binary(v)) {
@@ -438,7 +481,8 @@ std::string deparse_item(const Value& v) {
     const bool right_assoc = *f == "^";
     const int left = precedence(v.items[1]), right = precedence(v.items[2]);
     std::string a = deparse_item(v.items[1]), b = deparse_item(v.items[2]);
-    if (left < p || (left == p && right_assoc)) a = "(" + a + ")";
+    // Comparisons do not chain in R (a == b == c is an error): an equal one on the left too.
+    if (left < p || (left == p && (right_assoc || is_comparison(*f)))) a = "(" + a + ")";
     if (right < p || (right == p && !right_assoc)) b = "(" + b + ")";
     const bool tight = *f == "^" || *f == ":";
     return a + (tight ? *f : " " + *f + " ") + b;
@@ -505,11 +549,13 @@ class Reader {
     for (char c : b) u = (u << 8) | static_cast<unsigned char>(c);
     return std::bit_cast<double>(u);
   }
-  std::size_t length() {
+  // A length; every element takes at least `element_bytes` bytes of what is left, so a longer
+  // length is a damaged stream (and never a huge allocation).
+  std::size_t length(std::size_t element_bytes = 1) {
     const std::int32_t n = integer();
-    if (n < 0) throw std::runtime_error("R long vectors are not supported");
-    // Every element takes at least one byte: a longer length is a damaged stream.
-    if (static_cast<std::size_t>(n) > bytes_.size() - at_)
+    if (n == -1) throw std::runtime_error("R long vectors are not supported");
+    if (n < 0) throw std::runtime_error("a negative R length");
+    if (static_cast<std::size_t>(n) > (bytes_.size() - at_) / element_bytes)
       throw std::runtime_error("truncated R data");
     return static_cast<std::size_t>(n);
   }
@@ -577,7 +623,7 @@ class Reader {
   void byte_code(int depth) {
     if (depth > kMaxDepth) throw std::runtime_error("R data nested too deeply");
     item(depth + 1);  // the instructions
-    const std::size_t n = length();
+    const std::size_t n = length(4);
     for (std::size_t k = 0; k < n; ++k) {
       const int type = integer();
       if (type == kBcodeSxp)
@@ -637,7 +683,7 @@ class Reader {
       case kNamespaceSxp:
       case kPackageSxp: {
         if (integer() != 0) throw std::runtime_error("a damaged R name vector");
-        const std::size_t n = length();
+        const std::size_t n = length(8);
         for (std::size_t k = 0; k < n; ++k) chars();
         references_.push_back(opaque(type == kPackageSxp ? "package" : "namespace"));
         return references_.back();
@@ -691,13 +737,15 @@ class Reader {
       case kBuiltinSxp: {
         const std::size_t n = length();
         take(n);
-        return opaque("builtin");
+        Value out = opaque("builtin");
+        read_attributes(flags, &out, depth);
+        return out;
       }
       case kCharSxp:
         throw std::runtime_error("an R CHARSXP outside a character vector");
       case kLglSxp:
       case kIntSxp: {
-        const std::size_t n = length();
+        const std::size_t n = length(4);
         std::vector<int> v(n);
         for (int& x : v) x = integer();
         Value out = type == kLglSxp ? logicals(std::move(v)) : integers(std::move(v));
@@ -705,7 +753,7 @@ class Reader {
         return out;
       }
       case kRealSxp: {
-        const std::size_t n = length();
+        const std::size_t n = length(8);
         std::vector<double> v(n);
         for (double& x : v) x = real();
         Value out = reals(std::move(v));
@@ -714,14 +762,14 @@ class Reader {
       }
       case kCplxSxp:
       case kRawSxp: {
-        const std::size_t n = length();
+        const std::size_t n = length(type == kCplxSxp ? 16 : 1);
         take(type == kCplxSxp ? 16 * n : n);
         Value out = opaque(type == kCplxSxp ? "complex" : "raw");
         read_attributes(flags, &out, depth);
         return out;
       }
       case kStrSxp: {
-        const std::size_t n = length();
+        const std::size_t n = length(8);
         std::vector<std::optional<std::string>> v;
         v.reserve(n);
         for (std::size_t k = 0; k < n; ++k) v.push_back(chars());
@@ -731,7 +779,7 @@ class Reader {
       }
       case kVecSxp:
       case kExprSxp: {
-        const std::size_t n = length();
+        const std::size_t n = length(4);
         std::vector<Value> v;
         v.reserve(n);
         for (std::size_t k = 0; k < n; ++k) v.push_back(item(depth + 1));
@@ -783,8 +831,13 @@ Value deserialize(std::string_view bytes) {
 }
 
 std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes) {
+  if (bytes.substr(0, 5) == "RDA2\n" || bytes.substr(0, 5) == "RDA3\n" ||
+      bytes.substr(0, 5) == "RDB2\n" || bytes.substr(0, 5) == "RDB3\n")
+    throw std::runtime_error(
+        "an R data file saved with ascii = TRUE, which is not read: save it "
+        "with R's defaults");
   if (bytes.substr(0, 5) != "RDX2\n" && bytes.substr(0, 5) != "RDX3\n")
-    throw std::runtime_error("not an R data file (.Rdata, as save() writes it)");
+    throw std::runtime_error("not an R data file (.Rdata as save() writes it, gzip or plain)");
   Reader r(bytes.substr(5));
   r.header();
   std::vector<std::pair<std::string, Value>> objects = r.pairlist(r.integer(), 0);
@@ -793,6 +846,17 @@ std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes) {
 }
 
 std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path) {
+  {
+    std::ifstream head(path, std::ios::binary);
+    char magic[6] = {};
+    head.read(magic, sizeof magic);
+    if (std::string_view(magic, 3) == "BZh" || std::string_view(magic, 6) ==
+                                                   "\xfd"
+                                                   "7zXZ\0")
+      throw std::runtime_error(path +
+                               ": a bzip2 or xz-compressed R data file, which is not read: "
+                               "save it with R's default compress = TRUE (gzip)");
+  }
   gzFile in = gzopen(path.c_str(), "rb");
   if (in == nullptr) throw std::runtime_error(path + ": cannot read");
   std::string bytes;

@@ -92,17 +92,22 @@ std::string rdata_file(const std::vector<std::pair<std::string, Value>>& objects
 
 // R source text for a call as R's parse() makes it (symbols, length-one constants, calls), that
 // parses back to the same call: infix and prefix operators by R's precedence, parentheses only
-// where the call has its own `(` nodes or the precedence needs them; other calls as f(x, n = 1).
-// Throws std::invalid_argument for a value no R source text gives.
+// where the call has its own `(` nodes or the precedence needs them (and around a prefix
+// operator on an operator's right, where R would read an extra `(` node of the same value);
+// other calls as f(x, n = 1); negative numbers as -x (R reads `-`(x)). Throws
+// std::invalid_argument for what no R text gives here: vectors, `[`, `$` and other calls of
+// operator names.
 std::string deparse(const Value& value);
 
-// Reads what serialize() writes (version 2 or 3, XDR; "X\n" first). Throws std::runtime_error
-// naming what is wrong: not R's format, truncated, or an R type outside the reader's scope
-// (byte code, ALTREP).
+// Reads what serialize() writes (version 2 or 3, XDR; "X\n" first); environments, functions and
+// byte code are read past as opaque values. Throws std::runtime_error naming what is wrong: not
+// R's format, truncated, or an R type outside the reader's scope (ALTREP objects, which version 3
+// writes for compact sequences: irace 3.5 saves its log with version 2).
 Value deserialize(std::string_view bytes);
 // Reads the objects (name, value) of an .Rdata file's contents ("RDX2\nX\n" or "RDX3\nX\n").
 std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes);
-// Reads the .Rdata file at `path`, gzip-compressed (as save() writes by default) or not.
+// Reads the .Rdata file at `path`, gzip-compressed (as save() writes by default) or not; ascii,
+// bzip2 and xz files are refused by name.
 // Throws std::runtime_error "PATH: problem".
 std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path);
 

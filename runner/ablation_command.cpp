@@ -172,10 +172,13 @@ int cmd_ablation(const std::vector<std::string>& args) {
     }
     print(text);
   };
+  // The ablation log's scenario keeps the log's seed, as irace's does.
+  const std::uint64_t log_seed =
+      log.scenario.seed ? static_cast<std::uint64_t>(*log.scenario.seed) : options.seed;
   // The ablation log is rewritten as the ablation goes (complete = FALSE), as irace does.
   report.progressed = [&](const race::AblationResult& so_far) {
     if (!output.empty())
-      write_file_atomically(output, race::ablation_log_file(so_far, input, options.seed, false));
+      write_file_atomically(output, race::ablation_log_file(so_far, input, log_seed, false));
   };
   race::AblationResult result;
   try {
@@ -199,7 +202,7 @@ int cmd_ablation(const std::vector<std::string>& args) {
   for (int id : result.trajectory) path += (path.empty() ? "" : " -> ") + std::to_string(id);
   print("# Trajectory (configuration IDs): " + path + "\n");
   if (!output.empty()) {
-    write_file_atomically(output, race::ablation_log_file(result, input, options.seed));
+    write_file_atomically(output, race::ablation_log_file(result, input, log_seed));
     log_info(fmt::format("ablation: wrote {}", output));
   }
   return 0;

@@ -23,6 +23,8 @@ n "-n " i (1, 10)
 eps "--eps " r,log (0.001, 1) | algo == "fast"
 k "-k " i (0, "n - 1") | algo %in% c("slow") & n > 2
 fix "--fix " c (only)
+neg "--neg " r (-5.5, 5)
+dep "--dep " i (-3, "n")
 )";
 
 std::string temp_file(const std::string& name) {
@@ -52,8 +54,9 @@ TEST(IraceLog, ReadsBackWhatItWrites) {
       "/tmp/scenario.txt");
   const std::vector<std::string> instances = {"a", "b c", "d"};
   IteratedRaceResult result;
-  result.configurations = {{1, 0, configuration(space, {"fast", "mid", "3", "0.05", "NA", "only"})},
-                           {2, 1, configuration(space, {"slow", "low", "7", "NA", "4", "only"})}};
+  result.configurations = {
+      {1, 0, configuration(space, {"fast", "mid", "3", "0.05", "NA", "only", "-1.25", "-2"})},
+      {2, 1, configuration(space, {"slow", "low", "7", "NA", "4", "only", "4", "7"})}};
   IterationRecord it;
   it.elites = {2, 1};
   result.iterations = {it};
@@ -82,6 +85,7 @@ TEST(IraceLog, ReadsBackWhatItWrites) {
   EXPECT_EQ(log.scenario.target_runner, "/bin/true");
   EXPECT_EQ(log.scenario.scenario_file, "/tmp/scenario.txt");
   EXPECT_EQ(log.scenario.log_file, "");
+  EXPECT_EQ(log.scenario.seed, 7);  // the seed the run used
 }
 
 // R irace 3.5's log of the toy scenario of tests/data/race/irace-log (make.R): its parameters

@@ -259,7 +259,14 @@ TEST(RData, DeparseGivesTextThatParsesToTheSameCall) {
   EXPECT_EQ(deparse(call("f", {{"x", integers({2})}, {"", logicals({kNaInteger})}})),
             "f(x = 2L, NA)");
   EXPECT_EQ(deparse(string("say \"hi\"\\")), "\"say \\\"hi\\\"\\\\\"");
+  // Numbers R's parse() never makes a constant of: negative ones read back as `-`(x).
+  EXPECT_EQ(deparse(real(-5)), "-5");
+  EXPECT_EQ(deparse(op("^", real(-2), real(2))), "(-2)^2");
+  EXPECT_EQ(deparse(op("-", a, real(-0.5))), "a - -0.5");
+  EXPECT_EQ(deparse(op("==", op("==", a, b), c)), "(a == b) == c");
+  EXPECT_EQ(deparse(op("<", symbol("my var"), symbol("_x"))), "`my var` < `_x`");
   EXPECT_THROW(deparse(reals({1, 2})), std::invalid_argument);
+  EXPECT_THROW(deparse(op("[", a, real(1))), std::invalid_argument);
 }
 
 // Damaged data is an error naming what is wrong, never a crash (fuzzed too: fuzz/rdata).
@@ -273,7 +280,9 @@ TEST(RData, DamagedDataIsAnError) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message("hello"), "not an R data file (.Rdata, as save() writes it)");
+  EXPECT_EQ(message("hello"), "not an R data file (.Rdata as save() writes it, gzip or plain)");
+  EXPECT_EQ(message("RDA2\nA\n"),
+            "an R data file saved with ascii = TRUE, which is not read: save it with R's defaults");
   EXPECT_EQ(message("RDX2\nA\n"), "not R's XDR serialization format");
   for (std::size_t cut = 5; cut < good.size(); ++cut)
     EXPECT_EQ(message(good.substr(0, cut)), "truncated R data") << cut;
