@@ -146,6 +146,23 @@ TEST_F(AblationCli, BadInputIsAOneLineError) {
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "--bogus"}), "--bogus"));
 }
 
+// A space with negative bounds (tests/data/race/synthetic: y in [-5, 5]) reads back from its log:
+// the ablation runs to the target.
+TEST(AblationCliSpaces, NegativeBoundsReadBack) {
+  const TempDir dir("ablation-negative");
+  const std::string log = dir.file("irace.Rdata");
+  const CliResult race =
+      run_cli({"race", "--scenario",
+               std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/synthetic/scenario.txt",
+               "--max-experiments", "300", "--seed", "2", "--log-file", log});
+  ASSERT_EQ(race.status, 0) << race.err;
+  RunOptions options;
+  options.cwd = dir.path();
+  const CliResult r = run_program(AUTOMODE_BINARY, {"ablation", "-l", log, "-o", ""}, options);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines_starting(r.out, "# Trajectory (configuration IDs): 1 -> ").size(), 1u) << r.out;
+}
+
 // Ctrl-C during a step: the ablation log written after the source and target ran stays, marked
 // incomplete (complete = FALSE, as irace's), and the message says where it is. The log's
 // target-runner is tests/data/race/blocking-target-runner, which passes the race's calls and
