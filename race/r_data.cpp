@@ -515,7 +515,9 @@ constexpr int kNilSxp = 0, kClosSxp = 3, kEnvSxp = 4, kPromSxp = 5, kSpecialSxp 
               kMissingArg = 251, kBaseNamespace = 250, kNamespaceSxp = 249, kPackageSxp = 248,
               kPersistSxp = 247, kEmptyEnv = 242, kBaseEnv = 241, kAltrepSxp = 238, kBcRepDef = 244,
               kBcRepRef = 243, kAttrLangSxp = 240, kAttrListSxp = 239;
-constexpr int kMaxDepth = 2000;  // nesting beyond this is refused, not a stack overflow
+// Nesting beyond this is refused, not a stack overflow (a sanitizer build has large frames);
+// irace logs nest a few levels, a condition of 100 chained terms 100.
+constexpr int kMaxDepth = 400;
 
 Value opaque(const std::string& kind) {
   Value x;
