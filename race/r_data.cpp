@@ -412,6 +412,8 @@ std::string symbol_text(const std::string& name) {
   return out + "`";
 }
 
+// Only the escapes race::Expression reads back (quote, backslash, newline, tab): base::quoted
+// also writes \\r and \\xNN, which the expression parser would not read back as the same text.
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
