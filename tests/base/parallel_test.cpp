@@ -94,10 +94,12 @@ TEST_P(ParallelFor, ATaskFailureWinsOverAListenerFailure) {
 TEST_P(ParallelFor, AListenerFailureStopsTheLoopAndIsRethrown) {
   // Tasks from index 4 on wait until the listener has thrown (at index 3): by then at most
   // one waiting task per thread has started. After the throw the loop starts no new index
-  // once it has caught the exception (a few indices may start in between, so the bound
-  // below is loose: a loop that did not stop would run all 10^6).
+  // once it has caught the exception; in between the other threads run instant tasks, and on
+  // a busy machine that window has held over half a million (8 threads on 2 busy cores), so
+  // n is large enough that only a loop that does not stop reaches n / 2 (5 * 10^7 instant
+  // tasks: seconds, not milliseconds).
   const int threads = GetParam();
-  const std::size_t n = 1000000;
+  const std::size_t n = 50000000;
   std::atomic<bool> listener_threw{false};
   std::atomic<std::size_t> ran{0};
   ParallelOptions options;
