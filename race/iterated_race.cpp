@@ -218,7 +218,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
                                  const std::function<void(const RaceProgress&)>& on_step,
                                  const std::function<void(const IterationRecord&)>& on_iteration,
                                  const std::function<void(const TimeEstimation&)>& on_estimation,
-                                 const std::function<void(const IteratedRaceResult&)>& on_result) {
+                                 const std::function<void(const IteratedRaceResult&)>& on_result,
+                                 const std::function<void(const LoopState&)>& on_loop) {
   if (instances.empty()) throw RaceError("no training instances");
   const Settings s = settings_of(scenario, space, options);
   const auto start = std::chrono::steady_clock::now();
@@ -309,13 +310,38 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     r.plan.n_iterations = std::max(r.plan.n_iterations, n_iterations);
   };
 
+  // irace's currentBudget and nbConfigurations as last computed, for on_loop.
+  std::int64_t last_budget = 0, last_configurations = 0;
+  auto loop_event = [&](LoopState::Event event, int j, std::size_t preliminary_elites = 0,
+                        int preliminary_rows = 0) {
+    if (!on_loop) return;
+    LoopState state;
+    state.event = event;
+    state.iteration = j;
+    state.n_iterations = n_iterations;
+    state.experiments_used = used;
+    if (s.max_time > 0) {
+      state.time_used = time.used;
+      state.bound_estimate = time.bound_estimate(scenario);
+    }
+    state.remaining = remaining;
+    state.current_budget = last_budget;
+    state.elites = static_cast<std::int64_t>(elites.size());
+    state.configurations = last_configurations;
+    state.preliminary_elites = static_cast<std::int64_t>(preliminary_elites);
+    state.preliminary_rows = preliminary_rows;
+    state.stop_reason = stop;
+    on_loop(state);
+  };
   for (int j = 1;; ++j) {
     if (remaining <= 0) {
       stop = "Budget exhausted";
+      loop_event(LoopState::Event::kStop, j);
       break;
     }
     if (s.max_time > 0 && time.used >= static_cast<double>(s.max_time)) {
       stop = "Time budget exhausted";
+      loop_event(LoopState::Event::kStop, j);
       break;
     }
     if (j > n_iterations) {
@@ -323,6 +349,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
         n_iterations = j;
       } else {
         stop = "Limit of iterations reached";
+        loop_event(LoopState::Event::kStop, j);
         break;
       }
     }
@@ -336,13 +363,18 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     std::int64_t n_j = s.frace ? frace_candidates(s.total, s.budget)
                                : configurations_for_race(budget_j, j, first_race, n_elites,
                                                          t_old, s.budget, s.cap);
+    last_budget = budget_j;
+    last_configurations = n_j;
     if (scenario.nb_configurations > 0) {
       if (scenario.nb_configurations <= n_j) {
         n_j = scenario.nb_configurations;
+        last_configurations = n_j;
       } else if (budget_j < remaining) {
+        loop_event(LoopState::Event::kSkip, j);
         continue;
       } else {
         stop = "Not enough budget to enforce the value of nbConfigurations";
+        loop_event(LoopState::Event::kStop, j);
         break;
       }
     }
@@ -370,6 +402,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
                                   first_race ? static_cast<std::int64_t>(carried.size()) : n_elites,
                                   budget_j, s.min_survivors, s.budget)) {
       stop = *reason;
+      loop_event(LoopState::Event::kStop, j);
       break;
     }
     const int n_new = static_cast<int>(n_j - static_cast<std::int64_t>(carried.size()));
@@ -447,6 +480,8 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     if (s.capping.on && !first_race && !carried.empty())
       rs.preliminary_rows =
           static_cast<int>(std::min(pairs.size(), old + static_cast<std::size_t>(tn)) - old);
+    loop_event(LoopState::Event::kStart, j, rs.preliminary_rows > 0 ? carried.size() : 0,
+               rs.preliminary_rows);
     RaceContext context{&space, &instances, &pairs, &evaluator};
     const std::int64_t used_before = used;
     auto report = [&](const RaceStep& step) {
@@ -459,7 +494,20 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
       p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       on_step(p);
     };
-    const RaceOutcome out = run_race(rs, rows, racers, is_elite, store, context, report);
+    // A non-elitist race starts from nothing, as irace's (no elite data): its configurations
+    // run again on pairs they have results for (deterministic scenarios), and the new results
+    // replace the old ones.
+    ResultStore fresh_store;
+    ResultStore& race_store = s.budget.elitist ? store : fresh_store;
+    const RaceOutcome out = run_race(rs, rows, racers, is_elite, race_store, context, report);
+    if (!s.budget.elitist)
+      for (const Candidate* c : racers)
+        for (std::size_t p = 0; p < fresh_store.pairs_used(); ++p) {
+          if (!fresh_store.has(c->id, p)) continue;
+          store.set(c->id, p, fresh_store.get(c->id, p));
+          if (!std::isnan(fresh_store.time(c->id, p)))
+            store.set_time(c->id, p, fresh_store.time(c->id, p));
+        }
     first_race = false;
     used += out.experiments;
     if (s.max_time > 0) {
@@ -494,6 +542,7 @@ IteratedRaceResult iterated_race(const Scenario& scenario, const ParameterSpace&
     record.experiments = out.experiments;
     record.experiments_used = used;
     record.soft_restart = restarted;
+    record.race_best_mean = out.best_mean;
     if (s.max_time > 0) {
       record.time_used = time.used;
       record.bound_estimate = time.bound_estimate(scenario);

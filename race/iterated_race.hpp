@@ -69,6 +69,28 @@ struct IterationRecord {
   std::int64_t remaining = 0;
   std::vector<int> elites;          // IDs after the race, best first
   std::vector<double> elite_means;  // each elite's mean cost over all its experiments so far
+  double race_best_mean = kNaN;     // the best's mean over its race's rows (RaceOutcome)
+};
+
+// irace's state where its loop prints it (docs/race.md, "irace's standard output"): when an
+// iteration's race starts, when an iteration is skipped (nbConfigurations too large for its
+// budget) and when the tuning stops. The names are irace's variables.
+struct LoopState {
+  enum class Event { kStart, kSkip, kStop };
+  Event event = Event::kStart;
+  int iteration = 0;                  // indexIteration
+  int n_iterations = 0;               // nbIterations
+  std::int64_t experiments_used = 0;  // experimentsUsedSoFar
+  double time_used = 0.0;             // timeUsed (maxTime only)
+  double bound_estimate = 0.0;        // boundEstimate (maxTime only)
+  std::int64_t remaining = 0;         // remainingBudget
+  std::int64_t current_budget = 0;    // currentBudget (the last computed)
+  std::int64_t elites = 0;            // nrow(eliteConfigurations)
+  std::int64_t configurations = 0;    // nbConfigurations (the last computed)
+  // kStart under capping: the elites run first on the race's first `preliminary_rows` rows.
+  std::int64_t preliminary_elites = 0;
+  int preliminary_rows = 0;
+  std::string stop_reason;  // kStop: IteratedRaceResult::stop_reason
 };
 
 // irace's time estimation (maxTime > 0), before the first iteration: configurations run on the
@@ -115,7 +137,8 @@ RacePlan plan_race(const Scenario& scenario, const ParameterSpace& space,
 // `on_step` (optional) is called after every race step, `on_iteration` (optional) when an
 // iteration ends, with its record (the one also returned in `iterations`), `on_result`
 // (optional) then with the result so far (that iteration's elites, no stop reason); an
-// exception they throw ends the tuning. Throws RaceError (budget too small, sampling, evaluator
+// exception they throw ends the tuning. `on_loop` (optional) is called where irace's loop
+// prints its state (LoopState). Throws RaceError (budget too small, sampling, evaluator
 // failures).
 IteratedRaceResult iterated_race(
     const Scenario& scenario, const ParameterSpace& space, const Forbidden& forbidden,
@@ -124,6 +147,7 @@ IteratedRaceResult iterated_race(
     const std::function<void(const RaceProgress&)>& on_step = {},
     const std::function<void(const IterationRecord&)>& on_iteration = {},
     const std::function<void(const TimeEstimation&)>& on_estimation = {},
-    const std::function<void(const IteratedRaceResult&)>& on_result = {});
+    const std::function<void(const IteratedRaceResult&)>& on_result = {},
+    const std::function<void(const LoopState&)>& on_loop = {});
 
 }  // namespace automode::race

@@ -660,14 +660,20 @@ std::string experiment_table_path(const std::string& journal_path) {
 
 JournalEvaluator::JournalEvaluator(Evaluator& inner, JournalWriter& writer,
                                    const std::vector<JournalExperiment>& known)
-    : inner_(inner), writer_(writer) {
-  // Its records are the target-runner's results; re-evaluated scores are not replayable yet.
-  if (inner_.reevaluates())
-    throw RaceError("a journal cannot record a targetEvaluator's scores yet");
-  for (const auto& e : known) {
-    known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed, e.bound}] =
-        e.result;
-  }
+    : inner_(inner), writer_(writer), by_position_(inner.reevaluates()) {
+  for (const auto& e : known)
+    known_[key(e.command_line, e.instance_index, e.seed, e.bound, e.iteration, e.step)] = e.result;
+}
+
+JournalEvaluator::Key JournalEvaluator::key(const std::string& command_line, int instance_index,
+                                            std::uint32_t seed, std::optional<double> bound,
+                                            int iteration, int step) const {
+  return Key{by_position_ ? iteration : 0,
+             by_position_ ? step : 0,
+             normalize_command_line(command_line),
+             instance_index,
+             seed,
+             bound};
 }
 
 std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& batch,
@@ -675,18 +681,33 @@ std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& ba
   std::vector<Result> results(batch.size());
   std::vector<std::size_t> todo;
   std::vector<Experiment> to_run;
+  std::vector<bool> found(batch.size(), false);
   for (std::size_t i = 0; i < batch.size(); ++i) {
     const Experiment& e = batch[i];
-    const auto found =
-        known_.find(Key{normalize_command_line(e.command_line), e.instance_index, e.seed, e.bound});
-    if (found != known_.end()) {
-      results[i] = found->second;
-      ++answered_;
-      if (on_result) on_result(i, found->second);
+    const auto at =
+        known_.find(key(e.command_line, e.instance_index, e.seed, e.bound, iteration_, step_));
+    if (at != known_.end()) {
+      results[i] = at->second;
+      found[i] = true;
     } else {
       todo.push_back(i);
       to_run.push_back(e);
     }
+  }
+  // A targetEvaluator scores a step's experiments together: a step the journal holds only in
+  // part (a run killed while writing it) runs again whole.
+  if (by_position_ && !todo.empty() && todo.size() < batch.size()) {
+    todo.clear();
+    to_run = batch;
+    for (std::size_t i = 0; i < batch.size(); ++i) todo.push_back(i);
+  } else {
+    // Counted as answered (and as run, below): the experiments the target-runner runs, not
+    // those a targetEvaluator only scores again.
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      if (found[i]) {
+        if (!batch[i].known) ++answered_;
+        if (on_result) on_result(i, results[i]);
+      }
   }
   if (to_run.empty()) return results;
 
@@ -696,15 +717,15 @@ std::vector<Result> JournalEvaluator::evaluate(const std::vector<Experiment>& ba
     JournalExperiment entry{e.configuration_id, e.command_line, e.instance_index,
                             e.instance,         e.seed,         result,
                             iteration_,         step_,          e.bound};
-    // The race refuses a NaN cost: a journal holding one could not be resumed.
-    if (!std::isnan(result.cost)) {
+    // The race refuses a NaN cost: a journal holding one could not be resumed. A step run
+    // again whole writes only what the journal lacks.
+    if (!std::isnan(result.cost) && !found[todo[k]]) {
       writer_.write(entry);
-      known_[Key{normalize_command_line(e.command_line), e.instance_index, e.seed, e.bound}] =
-          result;
+      known_[key(e.command_line, e.instance_index, e.seed, e.bound, iteration_, step_)] = result;
     }
     results[todo[k]] = result;
     recorded[k] = true;
-    ++run_;
+    if (!e.known) ++run_;
     if (on_result) on_result(todo[k], result);
   };
   std::vector<Result> ran;

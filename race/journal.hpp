@@ -192,8 +192,11 @@ class JournalWriter {
 // instance index, seed and, under capping, the bound); runs the others with the wrapped evaluator
 // and appends each to the journal as soon as it finishes (at once when the wrapped evaluator
 // streams results, e.g. ProcessEvaluator; after its batch otherwise). A NaN cost is passed on (the
-// race stops on it) but not journaled, so a resume runs that experiment again. Both references must
-// outlive this.
+// race stops on it) but not journaled, so a resume runs that experiment again. With an evaluator
+// that scores a step's experiments again (a targetEvaluator: reevaluates()), every score is
+// journaled with the iteration and step that gave it and answered only at that position, a
+// step at a time: a step the journal holds in part runs again whole (docs/journals.md). Both
+// references must outlive this.
 class JournalEvaluator final : public StreamingEvaluator {
  public:
   JournalEvaluator(Evaluator& inner, JournalWriter& writer,
@@ -208,14 +211,21 @@ class JournalEvaluator final : public StreamingEvaluator {
   std::vector<Result> evaluate(const std::vector<Experiment>& batch,
                                const Listener& on_result) override;
 
+  bool reevaluates() const override { return inner_.reevaluates(); }
+
   std::size_t answered_from_journal() const { return answered_; }
   std::size_t run() const { return run_; }
 
  private:
-  // Command line, instance index, seed and (under capping) the bound.
-  using Key = std::tuple<std::string, int, std::uint32_t, std::optional<double>>;
+  // Command line, instance index, seed and (under capping) the bound; with an evaluator that
+  // scores again (a targetEvaluator), first the iteration and step that scored it, 0 and 0
+  // otherwise.
+  using Key = std::tuple<int, int, std::string, int, std::uint32_t, std::optional<double>>;
+  Key key(const std::string& command_line, int instance_index, std::uint32_t seed,
+          std::optional<double> bound, int iteration, int step) const;
   Evaluator& inner_;
   JournalWriter& writer_;
+  bool by_position_ = false;  // inner_.reevaluates()
   std::map<Key, Result> known_;
   int iteration_ = 0, step_ = 0;
   std::size_t answered_ = 0, run_ = 0;

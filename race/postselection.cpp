@@ -12,16 +12,22 @@
 
 namespace automode::race {
 
+std::vector<int> postselection_candidates(const IteratedRaceResult& result) {
+  std::vector<int> candidates;
+  for (const IterationRecord& r : result.iterations)
+    for (int id : r.elites)
+      if (std::find(candidates.begin(), candidates.end(), id) == candidates.end())
+        candidates.push_back(id);
+  return candidates;
+}
+
 PostselectionResult postselection_race(const Scenario& scenario, const ParameterSpace& space,
                                        const IteratedRaceResult& result,
                                        const std::vector<std::string>& instances,
                                        Evaluator& evaluator,
                                        const std::function<void(const RaceStep&)>& on_step) {
   PostselectionResult ps;
-  for (const IterationRecord& r : result.iterations)
-    for (int id : r.elites)
-      if (std::find(ps.candidates.begin(), ps.candidates.end(), id) == ps.candidates.end())
-        ps.candidates.push_back(id);
+  ps.candidates = postselection_candidates(result);
   if (ps.candidates.size() <= 1)
     throw RaceError(fmt::format(
         "postselection: the number of configurations should be > 1, but the iterations had {} "
@@ -65,14 +71,20 @@ PostselectionResult postselection_race(const Scenario& scenario, const Parameter
   return ps;
 }
 
-std::string postselection_report(const PostselectionResult& ps, const Scenario& scenario,
-                                 const ParameterSpace& space, const IteratedRaceResult& result) {
+std::string postselection_header(const PostselectionResult& ps, const Scenario& scenario,
+                                 const std::string& log_file) {
   // irace: irace.note, then cat() of each line (hence the blanks before some line ends).
-  std::string out = fmt::format(
-      "# Starting post-selection:\n# Seed:{}\n# configurations: {} \n# postselection % {} \n"
+  return fmt::format(
+      "# Starting post-selection:\n# Seed:{}\n{}# configurations: {} \n# postselection % {} \n"
       "# scenario experiments: {} \n# available experiments: {} \n# minSurvival: 1\n",
-      kPostselectionSeed, ps.candidates.size(), r_as_character(scenario.postselection),
-      scenario.max_experiments, ps.budget);
+      kPostselectionSeed, log_file.empty() ? "" : fmt::format("# Log file: {} \n", log_file),
+      ps.candidates.size(), r_as_character(scenario.postselection), scenario.max_experiments,
+      ps.budget);
+}
+
+std::string postselection_elites(const PostselectionResult& ps, const Scenario& scenario,
+                                 const ParameterSpace& space, const IteratedRaceResult& result) {
+  std::string out;
   const bool by_ranks = parse_test_type(scenario.test_type) == TestType::kFriedman;
   out += fmt::format(
       "# Elite configurations (first number is the configuration ID; listed from best to worst "
@@ -84,6 +96,11 @@ std::string postselection_report(const PostselectionResult& ps, const Scenario& 
       space, {best}, {result.configurations[static_cast<std::size_t>(best - 1)].configuration},
       9999);
   return out;
+}
+
+std::string postselection_report(const PostselectionResult& ps, const Scenario& scenario,
+                                 const ParameterSpace& space, const IteratedRaceResult& result) {
+  return postselection_header(ps, scenario) + postselection_elites(ps, scenario, space, result);
 }
 
 }  // namespace automode::race

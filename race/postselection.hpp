@@ -32,8 +32,16 @@ PostselectionResult postselection_race(const Scenario& scenario, const Parameter
                                        Evaluator& evaluator,
                                        const std::function<void(const RaceStep&)>& on_step = {});
 
+// The configurations the post-selection races: every iteration's elites, in order, once each.
+std::vector<int> postselection_candidates(const IteratedRaceResult& result);
+
 // What irace prints (without its time stamps): the settings, then "# Elite configurations
-// ..." and the post-selected configuration's table.
+// ..." and the post-selected configuration's table. irace prints its race table between the two
+// (runner/irace_output.hpp) and, reading its log file, names it in the settings.
+std::string postselection_header(const PostselectionResult& ps, const Scenario& scenario,
+                                 const std::string& log_file = "");
+std::string postselection_elites(const PostselectionResult& ps, const Scenario& scenario,
+                                 const ParameterSpace& space, const IteratedRaceResult& result);
 std::string postselection_report(const PostselectionResult& ps, const Scenario& scenario,
                                  const ParameterSpace& space, const IteratedRaceResult& result);
 

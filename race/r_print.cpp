@@ -176,12 +176,14 @@ std::string print_r_table(const std::vector<std::string>& row_names,
 }
 
 std::string configurations_table(const ParameterSpace& space, const std::vector<int>& ids,
-                                 const std::vector<Configuration>& configurations, int width) {
-  if (ids.size() != configurations.size())
+                                 const std::vector<Configuration>& configurations, int width,
+                                 const std::vector<int>* parents) {
+  if (ids.size() != configurations.size() || (parents && parents->size() != ids.size()))
     throw RaceError(fmt::format("{} IDs for {} configurations", ids.size(), configurations.size()));
   std::vector<std::string> row_names;
   for (int id : ids) row_names.push_back(std::to_string(id));
   std::vector<RColumn> columns;
+  if (parents) columns.push_back({".ID.", row_names});
   for (std::size_t p : space.hierarchy()) {
     const Parameter& parameter = space[p];
     RColumn column{parameter.name, {}};
@@ -194,6 +196,11 @@ std::string configurations_table(const ParameterSpace& space, const std::vector<
       for (const Configuration& c : configurations)
         column.cells.push_back(c[p].na ? "<NA>" : c[p].string);
     }
+    columns.push_back(std::move(column));
+  }
+  if (parents) {
+    RColumn column{".PARENT.", {}};
+    for (int parent : *parents) column.cells.push_back(parent > 0 ? std::to_string(parent) : "NA");
     columns.push_back(std::move(column));
   }
   return print_r_table(row_names, columns, width);

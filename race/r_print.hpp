@@ -39,8 +39,11 @@ struct RColumn {
 std::string print_r_table(const std::vector<std::string>& row_names,
                           const std::vector<RColumn>& columns, int width = 80);
 
-// irace's table of `configurations` (row names = `ids`), as configurations.print() shows it.
+// irace's table of `configurations` (row names = `ids`), as configurations.print() shows it;
+// with `parents` (0 = none, NA), as configurations.print(metadata = TRUE) shows it: the .ID.
+// column first and the .PARENT. column last.
 std::string configurations_table(const ParameterSpace& space, const std::vector<int>& ids,
-                                 const std::vector<Configuration>& configurations, int width = 80);
+                                 const std::vector<Configuration>& configurations, int width = 80,
+                                 const std::vector<int>* parents = nullptr);
 
 }  // namespace automode::race

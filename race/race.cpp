@@ -211,6 +211,15 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
       for (std::size_t r : rows)
         if (store.has(candidates[c]->id, r)) ++protection[c];
   auto is_protected = [&](std::size_t c) { return elite[c] && protection[c] > 0; };
+  // irace's is.elite: the rows still to come on which each elite has a result, counted down
+  // also for elites no longer alive (only a rejection zeroes it). While any is positive, a row
+  // where no alive configuration needs a run is a '.' row, before any stop rule.
+  std::vector<int> elite_rows(n, 0);
+  for (std::size_t c = 0; c < n; ++c)
+    if (elite[c] && alive[c])
+      for (std::size_t r : rows)
+        if (store.has(candidates[c]->id, r)) ++elite_rows[c];
+  int last_best = 0;  // the previous row's best, which irace's '.' rows print
 
   int no_elimination = 0;
   std::size_t t = 0;  // rows completed
@@ -223,7 +232,10 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
     for (std::size_t c : cols)
       if (!store.has(candidates[c]->id, pair)) to_run.push_back(c);
 
-    if (step > static_cast<std::size_t>(settings.first_test)) {
+    const bool dot_row =
+        settings.elitist && to_run.empty() &&
+        std::any_of(elite_rows.begin(), elite_rows.end(), [](int k) { return k > 0; });
+    if (step > static_cast<std::size_t>(settings.first_test) && !dot_row) {
       // In elitist races the stops wait until every old pair has a result of an alive
       // configuration (irace's all_elite_instances_evaluated).
       bool old_uncovered = false;
@@ -338,6 +350,11 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
       if (is_protected(c) && !ran(c)) --protection[c];
     for (std::size_t c : cols)
       if (!alive[c]) protection[c] = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      if (elite_rows[c] > 0 && !ran(c)) --elite_rows[c];
+      for (const Rejection& r : rejected)
+        if (r.configuration_id == candidates[c]->id) elite_rows[c] = 0;
+    }
 
     cols = alive_columns();
     report.rejected = std::move(rejected);
@@ -403,7 +420,12 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
     cols = alive_columns();
     const std::vector<std::size_t> order =
         final_order(matrix(step, cols), ranking_of(settings.test));
-    const std::size_t best = cols[order.front()];
+    std::size_t best = cols[order.front()];
+    // irace's '.' row prints the previous row's best.
+    if (dot_row && last_best > 0)
+      for (std::size_t c = 0; c < n; ++c)
+        if (candidates[c]->id == last_best) best = c;
+    last_best = candidates[best]->id;
     double sum = 0.0;
     for (std::size_t r = 0; r <= t; ++r) sum += store.get(candidates[best]->id, rows[r]);
     if (step > 1 && cols.size() > 1) {
@@ -439,6 +461,19 @@ RaceOutcome run_race(const RaceSettings& settings, const std::vector<std::size_t
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     if (m.rows() > 0) order = final_order(m, ranking_of(settings.test));
     for (std::size_t k : order) out.alive.push_back(candidates[cols[k]]->id);
+    // irace's footer: the best's mean over the race's rows that hold a result of any of its
+    // configurations (NA when the best lacks one of them).
+    const Candidate* best = candidates[cols[order.front()]];
+    double sum = 0.0;
+    std::size_t counted = 0;
+    for (std::size_t r : rows) {
+      bool any = false;
+      for (const Candidate* c : candidates) any = any || store.has(c->id, r);
+      if (!any) continue;
+      sum += store.get(best->id, r);
+      ++counted;
+    }
+    if (counted > 0) out.best_mean = sum / static_cast<double>(counted);
   }
   return out;
 }

@@ -119,6 +119,9 @@ struct RaceOutcome {
   // (irace's experimentLog times; an experiment without one is left out).
   std::vector<double> times;
   std::vector<LoggedExperiment> log;  // every experiment run, in order
+  // The best's mean over the rows of the race that hold any result, NaN where it has none
+  // (irace's "Best-so-far configuration" line after the race table).
+  double best_mean = kNaN;
   int steps = 0;                // rows reached
   std::string stop;             // why the race ended
 };

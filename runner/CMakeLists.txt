@@ -15,7 +15,7 @@ target_link_libraries(automode_runner_lib PUBLIC automode_grammar nlohmann_json:
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)
 
 add_executable(automode main.cpp cli_support.cpp race_command.cpp race_init.cpp race_options.cpp race_setup.cpp
-               race_report.cpp ablation_command.cpp builtin_evaluator.cpp evostick_command.cpp stop_signals.cpp view_command.cpp
+               race_report.cpp irace_output.cpp ablation_command.cpp builtin_evaluator.cpp evostick_command.cpp stop_signals.cpp view_command.cpp
                version.cpp)
 target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar automode_race automode_evostick
                       automode_base

@@ -144,7 +144,12 @@ int cmd_race(const std::vector<std::string>& args) {
         setup.scenario, setup.space, setup.forbidden, setup.initial, setup.instances,
         evaluators.used(), setup.options, [&](const race::RaceProgress& p) { reporter.step(p); },
         [&](const race::IterationRecord& r) { reporter.iteration(r); },
-        [&](const race::TimeEstimation& e) { reporter.estimation(e); }, write_log);
+        [&](const race::TimeEstimation& e) { reporter.estimation(e); },
+        [&](const race::IteratedRaceResult& so_far) {
+          reporter.race_end(so_far);
+          write_log(so_far);
+        },
+        [&](const race::LoopState& state) { reporter.loop(state); });
     reporter.finish(result);
     if (setup.scenario.postselection > 0) {
       // Not journaled, like the testing; extra experiments beyond maxExperiments, as in irace.
@@ -162,7 +167,9 @@ int cmd_race(const std::vector<std::string>& args) {
       testing = race::test_configurations(result, setup.space, setup.test_instances, ids,
                                           *evaluators.evaluator, testing_seed(setup.options.seed),
                                           race::capping_settings(setup.scenario));
-      reporter.testing(*testing, result);
+      reporter.testing(&*testing, result);
+    } else {
+      reporter.testing(nullptr, result);
     }
   } catch (const std::exception& error) {
     if (!StopSignals::stop_flag().load()) throw;
@@ -175,3 +182,4 @@ int cmd_race(const std::vector<std::string>& args) {
 }
 
 }  // namespace automode::runner
+      reporter.postselection_start(result, budget);

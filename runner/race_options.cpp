@@ -69,6 +69,9 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
                  "(one line per experiment) or trace (and each target-runner command); "
                  "above the scenario's debugLevel and AUTOMODE_LOG_LEVEL")
       ->type_name("LEVEL");
+  app.add_flag("--irace-output", o.irace_output,
+               "lay out stdout as R irace 3.5 does (its banner aside): iteration blocks, race "
+               "tables, elites, the stop reason");
   app.add_option("--summary", o.summary,
                  "write a JSON summary (elites, mean costs, stop reason, budget)")
       ->type_name("FILE.json");

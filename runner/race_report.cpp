@@ -53,7 +53,9 @@ RaceReporter::RaceReporter(const RaceCommandOptions& options, const RaceSetup& s
     : options_(options),
       setup_(setup),
       journaled_(journaled),
-      plan_(race::plan_race(setup.scenario, setup.space, setup.instances.size(), setup.options)) {}
+      plan_(race::plan_race(setup.scenario, setup.space, setup.instances.size(), setup.options)) {
+  if (options.irace_output) irace_.emplace(setup);
+}
 
 void RaceReporter::plan() const {
   const race::Scenario& scenario = setup_.scenario;
@@ -107,6 +109,7 @@ void RaceReporter::plan() const {
                     "replaying the race\n",
                     setup_.journal->experiments.size(), options_.resume, done));
   }
+  if (irace_) irace_->preamble();
   if (options_.verbose)
     say(setup_.scenario.capping
             ? "# iteration step marker  alive  best  best-mean  experiments  elapsed  bound  "
@@ -125,6 +128,7 @@ void RaceReporter::step(const race::RaceProgress& p) {
                     r.configuration_id, r.cost > 0 ? "Inf" : "-Inf", r.instance_index,
                     race::escape_control_characters(r.instance), r.seed));
   if (journaled_) journaled_->set_position(p.iteration, p.step.step + 1);
+  if (irace_) irace_->step(p.step);
   if (setup_.scenario.quiet) return;
   // Experiments answered from a journal take no time: the pace is that of those run.
   const std::int64_t run = journaled_ ? static_cast<std::int64_t>(journaled_->run()) : p.used;
@@ -152,7 +156,18 @@ void RaceReporter::step(const race::RaceProgress& p) {
       p.used, p.budget);
 }
 
+void RaceReporter::loop(const race::LoopState& state) {
+  if (journaled_ && state.event == race::LoopState::Event::kStart)
+    journaled_->set_position(state.iteration, 1);
+  if (irace_) irace_->loop(state);
+}
+
+void RaceReporter::race_end(const race::IteratedRaceResult& so_far) const {
+  if (irace_) irace_->race_end(so_far);
+}
+
 void RaceReporter::estimation(const race::TimeEstimation& e) const {
+  if (irace_) irace_->estimation(e);
   if (e.n_iterations < plan_.n_iterations)
     log_warn(fmt::format(
         "automode race: warning: with the estimated time per experiment ({} s) the budget is "
@@ -277,6 +292,7 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
   // irace's two final sections, worded as irace 3.5 words them.
   const bool by_ranks =
       race::parse_test_type(setup_.scenario.test_type) == race::TestType::kFriedman;
+  if (irace_) irace_->total_time();
   std::string out = fmt::format(
       "# Best configurations (first number is the configuration ID; listed from best to worst "
       "according to the {}):\n",
@@ -296,17 +312,28 @@ void RaceReporter::finish(const race::IteratedRaceResult& result) const {
                     human_number(result.elite_means[k]), result.elite_experiments[k]));
 }
 
-void RaceReporter::testing(const race::TestingResult& testing,
+void RaceReporter::testing(const race::TestingResult* testing,
                            const race::IteratedRaceResult& result) const {
   Console::err().end_progress();
-  std::fputs(race::testing_report(testing, setup_.space, result, setup_.scenario.test_nb_elites,
-                                  setup_.scenario.test_iteration_elites, setup_.scenario.quiet)
-                 .c_str(),
-             stdout);
+  const std::string report =
+      testing ? race::testing_report(*testing, setup_.space, result, setup_.scenario.test_nb_elites,
+                                     setup_.scenario.test_iteration_elites, setup_.scenario.quiet)
+              : std::string();
+  if (irace_) {
+    irace_->testing(testing ? &report : nullptr);
+    return;
+  }
+  std::fputs(report.c_str(), stdout);
   std::fflush(stdout);
 }
 
+void RaceReporter::postselection_start(const race::IteratedRaceResult& result,
+                                       std::int64_t budget) {
+  if (irace_) irace_->postselection_start(result, budget);
+}
+
 void RaceReporter::postselection_step(const race::RaceStep& step, std::int64_t budget) const {
+  if (irace_) irace_->postselection_step(step);
   if (setup_.scenario.quiet) return;
   progress(
       fmt::format("post-selection step {}: budget {}/{}, alive {}, best {} (mean {})", step.step,
@@ -317,6 +344,10 @@ void RaceReporter::postselection_step(const race::RaceStep& step, std::int64_t b
 void RaceReporter::postselection(const race::PostselectionResult& ps,
                                  const race::IteratedRaceResult& result) const {
   Console::err().end_progress();
+  if (irace_) {
+    irace_->postselection_end(ps, result);
+    return;
+  }
   std::fputs(race::postselection_report(ps, setup_.scenario, setup_.space, result).c_str(), stdout);
   std::fflush(stdout);
 }

@@ -3,12 +3,14 @@
 // per iteration on stderr, the journal's summary, and at the end irace's two final sections
 // on stdout and the --summary JSON (docs/race.md, "Output").
 #include <exception>
+#include <optional>
 #include <string>
 
 #include "race/iterated_race.hpp"
 #include "race/journal.hpp"
 #include "race/postselection.hpp"
 #include "race/testing.hpp"
+#include "runner/irace_output.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_setup.hpp"
 
@@ -35,9 +37,16 @@ class RaceReporter {
   // The race ended: the journal counts, the stop reason, irace's final sections on stdout and
   // the elites' means on stderr. Throws race::RaceError when no configuration survived.
   void finish(const race::IteratedRaceResult& result) const;
-  // The testing on the test instances (when the scenario has some), printed as irace prints it.
-  void testing(const race::TestingResult& testing, const race::IteratedRaceResult& result) const;
-  // A step of the post-selection race (stderr), and its report (stdout).
+  // The testing on the test instances (null when the scenario has none), printed as irace
+  // prints it.
+  void testing(const race::TestingResult* testing, const race::IteratedRaceResult& result) const;
+  // With --irace-output (runner/irace_output.hpp): irace's loop state, and a race's end with
+  // the result after its iteration.
+  void loop(const race::LoopState& state);
+  void race_end(const race::IteratedRaceResult& so_far) const;
+  // The post-selection race starts (with --irace-output, irace's settings and table header),
+  // a step of it (stderr), and its report (stdout).
+  void postselection_start(const race::IteratedRaceResult& result, std::int64_t budget);
   void postselection_step(const race::RaceStep& step, std::int64_t budget) const;
   void postselection(const race::PostselectionResult& ps,
                      const race::IteratedRaceResult& result) const;
@@ -53,6 +62,7 @@ class RaceReporter {
   race::RacePlan plan_;
   int current_iteration_ = 1;
   std::size_t iterations_confirmed_ = 0;
+  std::optional<IraceOutput> irace_;  // with --irace-output
 };
 
 }  // namespace automode::runner

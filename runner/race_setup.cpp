@@ -122,6 +122,11 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     throw race::RaceError("race: give --check or --only-test, not both");
   if (o.only_test_given && (o.journal_given || o.resume_given || o.summary_given))
     throw race::RaceError(
+  if (o.irace_output && (o.check || o.only_test_given))
+    throw race::RaceError(fmt::format(
+        "race: --irace-output lays out a race's output, and {} runs no race: give it without "
+        "--irace-output",
+        o.check ? "--check" : "--only-test"));
         "race: --only-test runs no race: give it without --journal, --resume and --summary");
   if (o.only_test_given && o.only_test.empty())
     throw race::RaceError("race: --only-test: empty path");
@@ -157,10 +162,6 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
       throw race::RaceError(
           "race: targetEvaluator is set, but the builtin evaluator runs no programs: give "
           "--evaluator process (or remove targetEvaluator)");
-    if (o.journal_given || o.resume_given)
-      throw race::RaceError(
-          "race: a journal cannot replay a targetEvaluator's scores yet: run without "
-          "--journal and --resume (or without targetEvaluator)");
   }
   if (s.scenario.capping) {
     if (s.evaluator_name == "builtin")
@@ -335,7 +336,9 @@ RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
     static const std::vector<race::JournalExperiment> kNone;
     e.journaled = std::make_unique<race::JournalEvaluator>(
         *e.evaluator, *setup.writer, setup.journal ? setup.journal->experiments : kNone);
-    e.journaled->set_position(1, 1);
+    // Until the first race starts: the time estimation's experiments (iteration 0, as in
+    // irace's experimentLog).
+    e.journaled->set_position(0, 0);
   }
   return e;
 }

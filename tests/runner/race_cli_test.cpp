@@ -20,6 +20,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -1164,6 +1165,10 @@ TEST(RaceCli, CheckRunsTheTargetRunnerOnSampledAndGivenConfigurations) {
 TEST(RaceCli, TestingRunsTheElitesOnTheTestInstancesAsIrace) {
   const std::string calls = temp_path("testing-calls.txt");
   const std::string runner = temp_path("testing-runner.sh");
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--check", "--irace-output"}),
+      "race: --irace-output lays out a race's output, and --check runs no race: give it "
+      "without --irace-output"));
   std::ofstream(runner) << "#!/bin/sh\necho \"$1 $2 $3 $4\" >> " << calls << "\nexec " << kSynthetic
                         << "/target-runner \"$@\"\n";
   std::filesystem::permissions(runner, std::filesystem::perms::owner_all);
@@ -1553,6 +1558,10 @@ TEST(RaceCli, OnlyTestRunsTheFilesConfigurationsOnTheTestInstances) {
   const std::string all_forbidden = temp_path("only-test-forbidden-rows.txt");
   std::ofstream(all_forbidden) << "x y algo z\n4.5 0 a NA\n";
   const CliResult none = run_cli({"race", "--scenario", scenario, "--only-test", all_forbidden});
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--only-test", file, "--irace-output"}),
+      "race: --irace-output lays out a race's output, and --only-test runs no race: give it "
+      "without --irace-output"));
   EXPECT_EQ(none.status, 1);
   EXPECT_NE(none.err.find("race: --only-test " + all_forbidden + ": no configuration to test"),
             std::string::npos)
@@ -1715,6 +1724,64 @@ TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
                                             "--test-num-elites", "2"};
   std::vector<std::string> args = split.flags(false);
   args.insert(args.end(), testing.begin(), testing.end());
+// "# Journal J: A experiments answered from the journal, R run..." as {A, R} ({-1, -1} if absent).
+std::pair<long, long> journal_counts(const std::string& err) {
+  const std::string key = " experiments answered from the journal, ";
+  const std::size_t at = err.find(key);
+  if (at == std::string::npos) return {-1, -1};
+  const std::size_t start = err.rfind(' ', at - 1) + 1;
+  return {std::strtol(err.c_str() + start, nullptr, 10),
+          std::strtol(err.c_str() + at + key.size(), nullptr, 10)};
+}
+
+// A targetEvaluator race journals every score with the iteration and step that gave it
+// (docs/journals.md): resumed from its whole journal it runs nothing, neither the runner nor
+// the evaluator, and ends as it did; cut after 40 experiments (what a kill leaves) and resumed,
+// it ends the same way again, running only what the journal lacks (a step held in part runs
+// again whole): the experiments answered and run add up to the budget used.
+TEST(RaceCli, TargetEvaluatorRaceResumesFromItsJournal) {
+  const SplitRunner split;
+  const std::string journal = split.dir + "/j.jsonl";
+  std::vector<std::string> args = split.flags(true);
+  args.insert(args.end(), {"--journal", journal, "--log-level", "trace"});
+  const CliResult whole = run_cli(synthetic_race(240, 6, 1, args));
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const long used = experiments_used(whole.err);
+  ASSERT_GT(used, 40);
+  const std::string full = read_all(journal);
+  std::vector<std::string> resume = split.flags(true);
+  resume.insert(resume.end(), {"--resume", journal, "--log-level", "trace"});
+  const std::string runner_line = "target-runner: " + split.runner + " ";
+  const std::size_t calls = lines_of(read_all(split.calls)).size();
+  const CliResult again = run_cli(synthetic_race(240, 6, 1, resume));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(again.out, whole.out);
+  EXPECT_TRUE(lines_starting(again.err, runner_line).empty());
+  EXPECT_EQ(lines_of(read_all(split.calls)).size(), calls);
+  EXPECT_EQ(journal_counts(again.err), std::make_pair(used, 0L));
+  EXPECT_EQ(read_all(journal), full);
+  // Cut after 40 experiments.
+  std::istringstream in(full);
+  std::string kept, line;
+  int experiments = 0;
+  while (std::getline(in, line)) {
+    const bool experiment = line.find("\"type\":\"experiment\"") != std::string::npos;
+    if (experiment && experiments == 40) break;
+    if (experiment) ++experiments;
+    kept.append(line).append("\n");
+  }
+  std::ofstream(journal, std::ios::trunc) << kept;
+  const CliResult resumed = run_cli(synthetic_race(240, 6, 1, resume));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(resumed.out, whole.out);
+  EXPECT_EQ(experiments_used(resumed.err), used);
+  const auto [answered, run] = journal_counts(resumed.err);
+  EXPECT_EQ(answered + run, used);
+  EXPECT_GT(answered, 0);
+  EXPECT_LE(answered, 40);
+  EXPECT_EQ(static_cast<long>(lines_starting(resumed.err, runner_line).size()), run);
+}
+
   const CliResult plain = run_cli(synthetic_race(240, 6, 2, args));
   ASSERT_EQ(plain.status, 0) << plain.err;
   ASSERT_NE(plain.out.find("# Testing results"), std::string::npos) << plain.out;
@@ -1756,12 +1823,7 @@ TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
   const CliResult checked = run_cli(synthetic_race(240, 6, 1, check));
   ASSERT_EQ(checked.status, 0) << checked.err;
   EXPECT_EQ(checked.out, run_cli(synthetic_race(240, 6, 1, plain_check)).out);
-  // A journal cannot replay the evaluator's scores; the builtin evaluator runs no programs.
-  args = split.flags(true);
-  args.insert(args.end(), {"--journal", split.dir + "/j.jsonl"});
-  EXPECT_TRUE(is_one_line_error(run_cli(synthetic_race(240, 6, 1, args)),
-                                "race: a journal cannot replay a targetEvaluator's scores yet"));
-  EXPECT_FALSE(std::filesystem::exists(split.dir + "/j.jsonl"));
+  // The builtin evaluator runs no programs.
   // A runner that prints a cost and a time is refused, as irace refuses it (one number would
   // be its time).
   const std::string costly_runner = split.dir + "/costly";
@@ -1829,6 +1891,20 @@ TEST(RaceCli, TimeBudgetsAsIrace) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/maxtime";
   const auto r_values = read_r_values(data + "/r-values.tsv");
   std::ifstream cases(data + "/cases.tsv");
+// The rows of a two-column cases.tsv (case, scenario) after its header: each case's name and
+// its scenario lines.
+std::vector<std::pair<std::string, std::string>> read_cases(const std::string& path) {
+  std::vector<std::pair<std::string, std::string>> cases;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find('\t');
+    cases.emplace_back(line.substr(0, a), unescape_newlines(std::string_view(line).substr(a + 1)));
+  }
+  return cases;
+}
+
   std::string line;
   std::getline(cases, line);  // header
   int n_cases = 0;
@@ -2006,15 +2082,9 @@ std::string capping_scenario(const std::string& name, const std::string& options
 TEST(RaceCli, CappingAsIrace) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
   const auto r_values = read_r_values(data + "/r-values.tsv");
-  std::ifstream cases(data + "/cases.tsv");
-  std::string line;
-  std::getline(cases, line);  // header
   int n_cases = 0;
-  while (std::getline(cases, line)) {
+  for (const auto& [name, options] : read_cases(data + "/cases.tsv")) {
     ++n_cases;
-    const std::size_t a = line.find('\t');
-    const std::string name = line.substr(0, a);
-    const std::string options = unescape_newlines(std::string_view(line).substr(a + 1));
     SCOPED_TRACE(name);
     const std::string dir = capping_scenario("capping-" + name, options);
     const CliResult run = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
@@ -2066,6 +2136,91 @@ TEST(RaceCli, CappingResumesFromAJournalWithTheSameBounds) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
   const std::string dir = capping_scenario("capping-journal", "boundMax = 15\ndigits = 8");
   const std::string journal = dir + "/journal.jsonl";
+// One case of tests/data/race/irace-output, in its own folder, as make.R writes it.
+std::string irace_output_scenario(const std::string& name, const std::string& options) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/irace-output";
+  const std::string dir = temp_path("irace-output-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream instances(dir + "/instances.txt");
+  for (int i = 1; i <= 20; ++i) instances << i << '\n';
+  std::filesystem::copy_file(data + "/configurations.txt", dir + "/configurations.txt");
+  std::ofstream(dir + "/scenario.txt")
+      << "targetRunner = \"" << data << "/target-runner\"\nparameterFile = \""
+      << AUTOMODE_SOURCE_DIR << "/tests/data/race/capping/parameters.txt\"\n"
+      << "trainInstancesFile = \"instances.txt\"\ntrainInstancesDir = \"\"\nexecDir = \"" << dir
+      << "\"\nseed = 1\nlogFile = \"\"\nmaxExperiments = 300\ndeterministic = 1\n"
+      << "sampleInstances = 0\nsoftRestart = 0\n"
+      << options << "\n";
+  return dir;
+}
+
+// irace's standard output with what its random numbers, its clock and its machine decide
+// taken out: dates, the race table's wall-clock column and the CPU-time line's numbers; in the
+// tables of configurations (and their command lines), which hold sampled values and parents,
+// only the row names (configuration IDs) and the column names stay.
+std::vector<std::string> irace_output_layout(const std::string& text) {
+  static const std::regex date(R"(^# \d{4}-\d\d-\d\d \d\d:\d\d:\d\d [A-Z]+: )");
+  static const std::regex wall_time(R"(\|\d\d:\d\d:\d\d\|)");
+  static const std::regex cpu(
+      R"(^# Total CPU user time: [0-9.e+-]+, CPU sys time: [0-9.e+-]+, Wall-clock time: [0-9.e+-]+$)");
+  std::vector<std::string> out;
+  int table = 0;  // lines of a table of configurations still to come (-1: up to the next '#')
+  for (std::string line : lines_of(text)) {
+    line = std::regex_replace(line, date, "# DATE: ");
+    line = std::regex_replace(line, wall_time, "|TIME|");
+    if (std::regex_match(line, cpu))
+      line = "# Total CPU user time: U, CPU sys time: S, Wall-clock time: W";
+    if (table == -1 && (line.empty() || line[0] == '#')) table = 0;
+    if (table != 0) {
+      std::istringstream words(line);
+      std::string first, names;
+      words >> first;
+      if (line[0] == ' ') {  // a header: the column names
+        names = first;
+        for (std::string w; words >> w;) names += " " + w;
+        line = "(columns) " + names;
+      } else {
+        line = "(row) " + first;
+      }
+      if (table > 0) --table;
+    }
+    out.push_back(line);
+    if (line == "Description of the best-so-far configuration:") table = 2;
+    if (line.find("(first number is the configuration ID") != std::string::npos) table = -1;
+  }
+  return out;
+}
+
+// --irace-output: stdout laid out line by line as R irace 3.5's (its banner aside) on the
+// cases of tests/data/race/irace-output (capping, Friedman, a non-elitist t-test race, a
+// configurations file, an iteration skipped for nbConfigurations, maxTime, post-selection;
+// stops with and without "Stopped because"), whose toy target makes every row of the race tables
+// independent of R's random numbers: the Initialization block, each iteration's header, the race
+// tables with their footers, the elites, the stop block and the final sections. Values from
+// tests/data/race/irace-output/make.R.
+TEST(RaceCli, IraceOutputAsR) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/irace-output";
+  int n_cases = 0;
+  for (const auto& [name, options] : read_cases(data + "/cases.tsv")) {
+    ++n_cases;
+    SCOPED_TRACE(name);
+    const std::string dir = irace_output_scenario(name, options);
+    const CliResult run = run_cli({"race", "--scenario", dir + "/scenario.txt", "--irace-output"});
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::string ours = run.out;
+    for (std::size_t at; (at = ours.find(dir)) != std::string::npos;)
+      ours.replace(at, dir.size(), "EXECDIR");
+    const std::vector<std::string> got = irace_output_layout(ours);
+    const std::vector<std::string> want =
+        irace_output_layout(read_all(data + "/r-stdout/" + name + ".txt"));
+    for (std::size_t k = 0; k < std::min(got.size(), want.size()); ++k)
+      ASSERT_EQ(got[k], want[k]) << "line " << k + 1;
+    EXPECT_EQ(got.size(), want.size());
+  }
+  EXPECT_GE(n_cases, 8);
+}
+
   const CliResult whole = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
                                    "process", "--journal", journal});
   ASSERT_EQ(whole.status, 0) << whole.err;
