@@ -14,6 +14,7 @@ option(AUTOMODE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(AUTOMODE_TSAN "Build with -fsanitize=thread (the tests that use threads)" OFF)
 option(AUTOMODE_BENCH "Build the benchmarks in bench/" ON)
 option(AUTOMODE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(AUTOMODE_MPI "Build the MPI evaluator (race/mpi_evaluator.hpp; needs MPI)" ON)
 
 # Determinism (docs/determinism.md): no fused multiply-add contraction, no -march=native,
 # no fast-math. multiply-add contraction, no -march=native, no fast-math.
@@ -52,6 +53,20 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Boost REQUIRED)
 find_package(Threads REQUIRED)
+# MPI (docs/mpi.md): optional; without it `--evaluator mpi` says this build has none. Under CI a
+# missing MPI is an error unless the build switches it off, so no MPI test is skipped silently.
+set(AUTOMODE_HAVE_MPI OFF)
+if(AUTOMODE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(AUTOMODE_HAVE_MPI ON)
+  elseif("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "MPI not found (scripts/setup installs openmpi-bin libopenmpi-dev); "
+                        "configure with -DAUTOMODE_MPI=OFF for a build without it")
+  else()
+    message(STATUS "MPI not found: building without the MPI evaluator")
+  endif()
+endif()
 
 # Bullet's headers warn under -Wpedantic: include them as system headers.
 get_target_property(_bullet_inc PkgConfig::BULLET INTERFACE_INCLUDE_DIRECTORIES)

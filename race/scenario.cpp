@@ -567,10 +567,6 @@ void check_race_support(const Scenario& s) {
     refuse("recoveryFile",
            "is set: automode resumes from its journal instead (start the run "
            "with --journal FILE.jsonl, continue it with --resume FILE.jsonl)");
-  if (s.mpi)
-    refuse("mpi",
-           "is 1, but this automode has no MPI evaluator: use --parallel N (threads, or "
-           "target-runner processes) on one machine");
   if (s.batchmode != "0")
     refuse("batchmode", fmt::format("is \"{}\", but automode race submits no cluster jobs: "
                                     "use --parallel N on one machine",

@@ -15,11 +15,14 @@ target_link_libraries(automode_runner_lib PUBLIC automode_grammar nlohmann_json:
 target_link_libraries(automode_runner_lib PUBLIC automode_evostick)
 
 add_executable(automode main.cpp cli_support.cpp race_command.cpp race_init.cpp race_options.cpp race_setup.cpp
-               race_report.cpp irace_output.cpp ablation_command.cpp builtin_evaluator.cpp evostick_command.cpp stop_signals.cpp view_command.cpp
+               race_report.cpp race_mpi.cpp irace_output.cpp ablation_command.cpp builtin_evaluator.cpp evostick_command.cpp stop_signals.cpp view_command.cpp
                version.cpp)
 target_link_libraries(automode PRIVATE automode_runner_lib automode_grammar automode_race automode_evostick
                       automode_base
                       nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt)
+if(TARGET automode_race_mpi)
+  target_link_libraries(automode PRIVATE automode_race_mpi)  # AUTOMODE_HAVE_MPI: runner/race_mpi.cpp
+endif()
 target_compile_definitions(automode PRIVATE AUTOMODE_VERSION="${PROJECT_VERSION}"
                            AUTOMODE_SOURCE_DIR="${AUTOMODE_SOURCE_DIR}")
 

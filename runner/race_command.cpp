@@ -20,6 +20,7 @@
 #include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_init.hpp"
+#include "runner/race_mpi.hpp"
 #include "runner/race_options.hpp"
 #include "runner/race_report.hpp"
 #include "runner/race_setup.hpp"
@@ -107,9 +108,35 @@ int cmd_race(const std::vector<std::string>& args) {
   const std::optional<RaceCommandOptions> options = parse_race_options(args);
   if (!options) return 0;  // --help or --version
   if (options->init) return init_race_folder(".");
-  const RaceSetup setup = set_up_race(*options);
+  // Under MPI (docs/mpi.md) every rank sets up the same race; rank 0 runs it, the others
+  // evaluate what it sends them. A worker whose set-up fails answers rank 0 with its error.
+  std::optional<RaceSetup> set_up;
   StopSignals stop_signals;
-  RaceEvaluators evaluators = make_race_evaluators(setup);
+  RaceEvaluators evaluators;
+  try {
+    set_up.emplace(set_up_race(*options));
+    evaluators = make_race_evaluators(*set_up);
+  } catch (const std::exception& error) {
+    if (mpi_started() && mpi_rank() > 0)
+      return serve_mpi(nullptr, error.what());  // rank 0 adds "(on MPI rank K)"
+    finish_mpi(evaluators.mpi);                 // rank 0: the workers stop
+    throw;
+  }
+  const RaceSetup& setup = *set_up;
+  if (setup.mpi && setup.mpi_rank > 0) return serve_mpi(evaluators.evaluator.get(), "");
+  // Rank 0: the workers stop when the run ends, however it ends.
+  struct MpiEnd {
+    const MpiStats& stats;
+    bool mpi;
+    ~MpiEnd() {
+      if (!mpi) return;
+      try {
+        finish_mpi(stats);
+      } catch (const std::exception&) {
+        // A send failed at exit: mpirun ends the job when rank 0 leaves.
+      }
+    }
+  } mpi_end{evaluators.mpi, setup.mpi};
   if (options->check || options->only_test_given) {
     const char* what = options->check ? "--check" : "--only-test";
     try {
@@ -155,6 +182,7 @@ int cmd_race(const std::vector<std::string>& args) {
       // Not journaled, like the testing; extra experiments beyond maxExperiments, as in irace.
       const std::int64_t budget = static_cast<std::int64_t>(std::ceil(
           setup.scenario.postselection * static_cast<double>(setup.scenario.max_experiments)));
+      reporter.postselection_start(result, budget);
       postselection = race::postselection_race(
           setup.scenario, setup.space, result, setup.instances, *evaluators.evaluator,
           [&](const race::RaceStep& step) { reporter.postselection_step(step, budget); });
@@ -175,11 +203,18 @@ int cmd_race(const std::vector<std::string>& args) {
     if (!StopSignals::stop_flag().load()) throw;
     return reporter.interrupted(error);
   }
+  std::vector<std::uint64_t> per_rank;
+  if (setup.mpi) {
+    per_rank = evaluators.mpi.per_rank();
+    std::string counts;
+    for (std::uint64_t n : per_rank) counts += fmt::format(" {}", n);
+    log_info(fmt::format("# MPI: {} ranks; experiments evaluated by rank 0, 1, ...:{}",
+                         per_rank.size(), counts));
+  }
   reporter.write_summary(result, postselection ? &*postselection : nullptr,
-                         testing ? &*testing : nullptr);
+                         testing ? &*testing : nullptr, setup.mpi ? &per_rank : nullptr);
   write_log(result);
   return 0;
 }
 
 }  // namespace automode::runner
-      reporter.postselection_start(result, budget);

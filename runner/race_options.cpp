@@ -59,19 +59,24 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
                  "the algorithm (default: the scenario's .automode_mode, else irace)")
       ->type_name("irace|frace");
   app.add_option("--evaluator", o.evaluator,
-                 "automode's PFSMs simulated in-process, or the scenario's targetRunner "
-                 "(default: .automode_evaluator, else process)")
-      ->type_name("builtin|process");
+                 "automode's PFSMs simulated in-process, or the scenario's targetRunner; mpi: "
+                 "spread over the ranks of `mpirun -np N` (docs/mpi.md), each simulating, or "
+                 "with mpi-process each calling the targetRunner (default: "
+                 ".automode_evaluator, else process)")
+      ->type_name("builtin|process|mpi|mpi-process");
+  app.add_flag("--mpi-target-runner", o.mpi_target_runner,
+               "with --evaluator mpi: the ranks call the scenario's targetRunner (as "
+               "mpi-process) instead of simulating");
   app.add_flag("--no-cap", o.no_cap, "lift irace's cap of 1024 configurations per iteration");
   app.add_flag("--verbose", o.verbose, "print irace's race table (one row per step) on stderr");
+  app.add_flag("--irace-output", o.irace_output,
+               "lay out stdout as R irace 3.5 does (its banner aside): iteration blocks, race "
+               "tables, elites, the stop reason");
   app.add_option("--log-level", log_level_text,
                  "what stderr shows: error, warn, info (the default: plans, progress), debug "
                  "(one line per experiment) or trace (and each target-runner command); "
                  "above the scenario's debugLevel and AUTOMODE_LOG_LEVEL")
       ->type_name("LEVEL");
-  app.add_flag("--irace-output", o.irace_output,
-               "lay out stdout as R irace 3.5 does (its banner aside): iteration blocks, race "
-               "tables, elites, the stop reason");
   app.add_option("--summary", o.summary,
                  "write a JSON summary (elites, mean costs, stop reason, budget)")
       ->type_name("FILE.json");

@@ -17,6 +17,7 @@ struct RaceCommandOptions {
   bool summary_given = false, journal_given = false, resume_given = false;
   std::optional<double> timeout, heartbeat;  // seconds, automode's grammar
   bool verbose = false, no_cap = false;
+  bool mpi_target_runner = false;  // --evaluator mpi: the workers run the process evaluator
   bool irace_output = false;  // stdout laid out as R irace's (runner/irace_output.hpp)
   // --log-level (runner/log.hpp), when given.
   std::optional<spdlog::level::level_enum> log_level;

@@ -61,34 +61,41 @@ void RaceReporter::plan() const {
   const race::Scenario& scenario = setup_.scenario;
   if (scenario.quiet) return;
   const int threads = std::max(1, scenario.parallel);
+  // "builtin evaluator, 2 threads"; under MPI "builtin evaluator on 3 MPI ranks, 1 thread each".
+  const std::string evaluator =
+      setup_.mpi
+          ? fmt::format("{} evaluator on {} MPI ranks, {} thread{} each", setup_.evaluator_name,
+                        setup_.mpi_size, threads, threads == 1 ? "" : "s")
+          : fmt::format("{} evaluator, {} thread{}", setup_.evaluator_name, threads,
+                        threads == 1 ? "" : "s");
   std::string budgets;
   for (std::int64_t b : plan_.iteration_budgets) budgets += fmt::format(" {}", b);
   if (plan_.max_time > 0) {
     // A time budget: the experiments follow from the estimation's times (docs/race.md).
     say(fmt::format(
-        "# automode race: iterated-race mode, seed {}, {} evaluator, {} thread{}\n"
+        "# automode race: iterated-race mode, seed {}, {}\n"
         "# plan: budget maxTime {} s (the first {} s, budgetEstimation {}, estimate the time "
         "per experiment), d = {} parameters, {} instance{}\n"
         "# plan: N_iter = {}{}, N_min = {}\n",
-        setup_.options.seed, setup_.evaluator_name, threads, threads == 1 ? "" : "s",
-        plan_.max_time, race::estimation_time(plan_.max_time, scenario.budget_estimation),
+        setup_.options.seed, evaluator, plan_.max_time,
+        race::estimation_time(plan_.max_time, scenario.budget_estimation),
         format_number(scenario.budget_estimation), plan_.dimension, plan_.instances,
         plan_.instances == 1 ? "" : "s", plan_.n_iterations,
         scenario.nb_iterations == 0 ? " (a minimum: iterations go on while the budget lasts)" : "",
         plan_.min_survivors));
   } else {
-    say(fmt::format(
-        "# automode race: {} mode, seed {}, {} evaluator, {} thread{}\n"
-        "# plan: budget {} experiments, d = {} parameters, {} instance{}\n"
-        "# plan: N_iter = {}{}, N_min = {}, B_j estimates:{}, N_1 = {}{}\n",
-        plan_.mode == race::Mode::kFRace ? "F-Race" : "iterated-race", setup_.options.seed,
-        setup_.evaluator_name, threads, threads == 1 ? "" : "s", plan_.budget, plan_.dimension,
-        plan_.instances, plan_.instances == 1 ? "" : "s", plan_.n_iterations,
-        plan_.mode == race::Mode::kIrace && scenario.nb_iterations == 0
-            ? " (a minimum: iterations go on while the budget lasts)"
-            : "",
-        plan_.min_survivors, budgets, plan_.first_configurations,
-        plan_.mode == race::Mode::kFRace ? " (B/6, no cap)" : ""));
+    say(
+        fmt::format("# automode race: {} mode, seed {}, {}\n"
+                    "# plan: budget {} experiments, d = {} parameters, {} instance{}\n"
+                    "# plan: N_iter = {}{}, N_min = {}, B_j estimates:{}, N_1 = {}{}\n",
+                    plan_.mode == race::Mode::kFRace ? "F-Race" : "iterated-race",
+                    setup_.options.seed, evaluator, plan_.budget, plan_.dimension, plan_.instances,
+                    plan_.instances == 1 ? "" : "s", plan_.n_iterations,
+                    plan_.mode == race::Mode::kIrace && scenario.nb_iterations == 0
+                        ? " (a minimum: iterations go on while the budget lasts)"
+                        : "",
+                    plan_.min_survivors, budgets, plan_.first_configurations,
+                    plan_.mode == race::Mode::kFRace ? " (B/6, no cap)" : ""));
   }
   if (setup_.evaluator_name == "process")
     say(fmt::format(
@@ -354,7 +361,8 @@ void RaceReporter::postselection(const race::PostselectionResult& ps,
 
 void RaceReporter::write_summary(const race::IteratedRaceResult& result,
                                  const race::PostselectionResult* postselection,
-                                 const race::TestingResult* testing) const {
+                                 const race::TestingResult* testing,
+                                 const std::vector<std::uint64_t>* mpi_per_rank) const {
   if (options_.summary.empty()) return;
   const race::ParameterSpace& space = setup_.space;
   std::size_t from_journal = 0, run_now = static_cast<std::size_t>(result.experiments);
@@ -433,6 +441,8 @@ void RaceReporter::write_summary(const race::IteratedRaceResult& result,
                     {"instances", testing->instances},
                     {"seeds", testing->seeds},
                     {"costs", testing->costs}};
+  if (mpi_per_rank)
+    j["mpi"] = {{"ranks", mpi_per_rank->size()}, {"experiments_per_rank", *mpi_per_rank}};
   write_file_atomically(options_.summary, j.dump(2) + "\n");
 }
 

@@ -50,19 +50,21 @@ class RaceReporter {
   void postselection_step(const race::RaceStep& step, std::int64_t budget) const;
   void postselection(const race::PostselectionResult& ps,
                      const race::IteratedRaceResult& result) const;
-  // The --summary file, when asked for (with the post-selection and the testing, when run).
+  // The --summary file, when asked for (with the post-selection and the testing, when run,
+  // and under MPI the experiments each rank evaluated).
   void write_summary(const race::IteratedRaceResult& result,
                      const race::PostselectionResult* postselection,
-                     const race::TestingResult* testing) const;
+                     const race::TestingResult* testing,
+                     const std::vector<std::uint64_t>* mpi_per_rank = nullptr) const;
 
  private:
   const RaceCommandOptions& options_;
   const RaceSetup& setup_;
   race::JournalEvaluator* journaled_;
   race::RacePlan plan_;
+  std::optional<IraceOutput> irace_;  // with --irace-output
   int current_iteration_ = 1;
   std::size_t iterations_confirmed_ = 0;
-  std::optional<IraceOutput> irace_;  // with --irace-output
 };
 
 }  // namespace automode::runner

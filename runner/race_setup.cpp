@@ -13,6 +13,7 @@
 #include "runner/builtin_evaluator.hpp"
 #include "runner/log.hpp"
 #include "runner/numbers.hpp"
+#include "runner/race_mpi.hpp"
 #include "runner/stop_signals.hpp"
 
 namespace automode::runner {
@@ -80,8 +81,9 @@ race::Mode mode_of(const RaceCommandOptions& o, const race::Scenario& scenario) 
 std::string evaluator_of(const RaceCommandOptions& o, const race::Scenario& scenario) {
   std::string name = !o.evaluator.empty() ? o.evaluator : extra(scenario, ".automode_evaluator");
   if (name.empty()) name = "process";
-  if (name != "builtin" && name != "process")
-    throw race::RaceError(fmt::format("race: evaluator \"{}\" is not builtin or process", name));
+  if (name != "builtin" && name != "process" && name != "mpi" && name != "mpi-process")
+    throw race::RaceError(
+        fmt::format("race: evaluator \"{}\" is not builtin, process, mpi or mpi-process", name));
   return name;
 }
 
@@ -120,13 +122,13 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
         "race: --check runs no race: give it without --journal, --resume and --summary");
   if (o.only_test_given && o.check)
     throw race::RaceError("race: give --check or --only-test, not both");
-  if (o.only_test_given && (o.journal_given || o.resume_given || o.summary_given))
-    throw race::RaceError(
   if (o.irace_output && (o.check || o.only_test_given))
     throw race::RaceError(fmt::format(
         "race: --irace-output lays out a race's output, and {} runs no race: give it without "
         "--irace-output",
         o.check ? "--check" : "--only-test"));
+  if (o.only_test_given && (o.journal_given || o.resume_given || o.summary_given))
+    throw race::RaceError(
         "race: --only-test runs no race: give it without --journal, --resume and --summary");
   if (o.only_test_given && o.only_test.empty())
     throw race::RaceError("race: --only-test: empty path");
@@ -157,6 +159,31 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   s.options.mode = mode_of(o, s.scenario);
   s.options.lift_cap = o.no_cap;
   s.evaluator_name = evaluator_of(o, s.scenario);
+  // MPI (docs/mpi.md): --evaluator mpi or mpi-process, or irace's mpi = 1 (whose workers run
+  // the evaluator the scenario or --evaluator names, the process evaluator by default).
+  if (s.evaluator_name == "mpi" || s.evaluator_name == "mpi-process" || s.scenario.mpi) {
+    const std::string why =
+        s.scenario.mpi && s.evaluator_name != "mpi" && s.evaluator_name != "mpi-process"
+            ? "mpi = 1"
+            : "--evaluator " + s.evaluator_name;
+    if (s.evaluator_name == "mpi")
+      s.evaluator_name = o.mpi_target_runner ? "process" : "builtin";
+    else if (s.evaluator_name == "mpi-process")
+      s.evaluator_name = "process";
+    if (!s.scenario.target_evaluator.empty())
+      throw race::RaceError(fmt::format(
+          "race: {}: a targetEvaluator scores a whole race step at once, which MPI would split "
+          "over ranks: run it with --parallel N (threads), or remove targetEvaluator",
+          why));
+    start_mpi("race: " + why, "race");
+    s.mpi = true;
+    s.mpi_rank = mpi_rank();
+    s.mpi_size = mpi_size();
+  } else if (o.mpi_target_runner) {
+    throw race::RaceError(
+        "race: --mpi-target-runner has the MPI workers run the target-runner: give it with "
+        "--evaluator mpi");
+  }
   if (!s.scenario.target_evaluator.empty()) {
     if (s.evaluator_name == "builtin")
       throw race::RaceError(
@@ -207,6 +234,15 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
           fmt::format("race: --only-test {}: no configuration to test", o.only_test));
   }
 
+  // The timeout and the heartbeat: the command line, else the scenario's variables (read
+  // before any file is written, so a bad value leaves nothing behind).
+  s.timeout =
+      o.timeout ? *o.timeout : race::extra_seconds(s.scenario, ".automode_timeout").value_or(0.0);
+  s.heartbeat = o.heartbeat ? *o.heartbeat
+                            : race::extra_seconds(s.scenario, ".automode_heartbeat").value_or(60.0);
+  // An MPI worker evaluates what rank 0 sends: it reads no journal and writes nothing.
+  if (s.mpi && s.mpi_rank > 0) return s;
+
   // Resuming: read the journal first (a seed drawn at random is taken from its header).
   if (!o.resume.empty()) {
     s.journal = race::read_journal(o.resume);
@@ -222,12 +258,6 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   s.options.seed = s.scenario.seed
                        ? static_cast<std::uint64_t>(*s.scenario.seed)
                        : static_cast<std::uint64_t>(std::random_device{}() & 0x7fffffff);
-  // The timeout and the heartbeat: the command line, else the scenario's variables (read
-  // before any file is written, so a bad value leaves nothing behind).
-  s.timeout =
-      o.timeout ? *o.timeout : race::extra_seconds(s.scenario, ".automode_timeout").value_or(0.0);
-  s.heartbeat = o.heartbeat ? *o.heartbeat
-                            : race::extra_seconds(s.scenario, ".automode_heartbeat").value_or(60.0);
 
   s.journal_path = !o.resume.empty() ? o.resume : o.journal;
   if (!s.journal_path.empty()) {
@@ -329,6 +359,10 @@ RaceEvaluators make_race_evaluators(const RaceSetup& setup) {
       e.evaluator =
           std::make_unique<race::ReevaluatingEvaluator>(std::move(process), std::move(evaluator));
     }
+  }
+  if (setup.mpi && setup.mpi_rank == 0) {
+    e.local = std::move(e.evaluator);
+    e.evaluator = make_mpi_evaluator(*e.local, e.mpi);
   }
   if (log_enabled(spdlog::level::debug))
     e.evaluator = std::make_unique<LoggingEvaluator>(std::move(e.evaluator));

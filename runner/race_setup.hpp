@@ -12,6 +12,7 @@
 #include "race/journal.hpp"
 #include "race/parameters.hpp"
 #include "race/scenario.hpp"
+#include "runner/race_mpi.hpp"
 #include "runner/race_options.hpp"
 
 namespace automode::runner {
@@ -19,7 +20,11 @@ namespace automode::runner {
 struct RaceSetup {
   race::Scenario scenario;            // overrides applied, validated
   race::IteratedRaceOptions options;  // mode, seed (drawn when the scenario has none), cap
-  std::string evaluator_name;         // "builtin" or "process"
+  // "builtin" or "process": the evaluator of every rank when `mpi`.
+  std::string evaluator_name;
+  // MPI (docs/mpi.md): spread over the ranks of an mpirun job; rank 0 runs the race.
+  bool mpi = false;
+  int mpi_rank = 0, mpi_size = 1;
   race::ParameterSpace space;
   race::Forbidden forbidden;
   std::vector<race::Configuration> initial;  // the configurations file, forbidden rows dropped
@@ -47,8 +52,10 @@ RaceSetup set_up_race(const RaceCommandOptions& given);
 // The evaluator the race calls: the builtin or process evaluator, behind a JournalEvaluator
 // when there is a journal. Both stop on StopSignals (runner/stop_signals.hpp).
 struct RaceEvaluators {
+  std::unique_ptr<race::Evaluator> local;  // under MPI: the evaluator behind the MPI one
   std::unique_ptr<race::Evaluator> evaluator;
   std::unique_ptr<race::JournalEvaluator> journaled;
+  MpiStats mpi;  // under MPI, on rank 0
   race::Evaluator& used() { return journaled ? *journaled : *evaluator; }
 };
 RaceEvaluators make_race_evaluators(const RaceSetup& setup);

@@ -54,6 +54,11 @@ if(RUNNER_TESTS AND TARGET automode)
                 SOURCES ${RUNNER_TESTS} ${AUTOMODE_SOURCE_DIR}/tests/support/browser.cpp
                 LIBS automode_runner_lib nlohmann_json::nlohmann_json PNG::PNG)
   add_dependencies(runner_tests automode)
+  if(AUTOMODE_HAVE_MPI)
+    # tests/runner/race_mpi_test.cpp runs `automode race` under this mpirun.
+    target_compile_definitions(runner_tests PRIVATE AUTOMODE_TEST_HAVE_MPI=1
+                               AUTOMODE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
 endif()
 
 # tests/runner/svg_test.cpp reads the SVG drawings with libxml2 (Debian libxml2-dev).

@@ -37,6 +37,12 @@ namespace {
 
 const std::string kScenario =
     std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/vanilla-aggregation/scenario.txt";
+// Whether automode was built with the MPI evaluator (docs/mpi.md).
+#ifdef AUTOMODE_TEST_HAVE_MPI
+constexpr bool kHaveMpi = true;
+#else
+constexpr bool kHaveMpi = false;
+#endif
 
 TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
   const std::string summary = test_dir().file("summary.json");
@@ -89,7 +95,10 @@ TEST(RaceCli, IraceOptionsNotRunAreRefusedByName) {
       {{"--target-evaluator", "./eval"},
        "race: targetEvaluator is set, but the builtin evaluator runs no programs: give "
        "--evaluator process"},
-      {{"--mpi", "1"}, "irace option mpi (--mpi) is 1, but this automode has no MPI"},
+      {{"--mpi", "1"},
+       kHaveMpi ? "race: mpi = 1: this process was not started by mpirun: run `mpirun -np N "
+                  "automode race ...`"
+                : "race: mpi = 1: this build of automode has no MPI"},
       {{"--batchmode", "slurm", "--target-evaluator", "./eval"},
        "irace option batchmode (--batchmode) is \"slurm\""},
   };
@@ -1156,6 +1165,10 @@ TEST(RaceCli, CheckRunsTheTargetRunnerOnSampledAndGivenConfigurations) {
   EXPECT_TRUE(is_one_line_error(
       run_cli({"race", "--scenario", scenario, "--check", "--journal", temp_path("check.jsonl")}),
       "race: --check runs no race: give it without --journal"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--check", "--irace-output"}),
+      "race: --irace-output lays out a race's output, and --check runs no race: give it "
+      "without --irace-output"));
 }
 
 // irace's testing (docs/race.md, "Testing"): with testIterationElites the first testNbElites
@@ -1165,10 +1178,6 @@ TEST(RaceCli, CheckRunsTheTargetRunnerOnSampledAndGivenConfigurations) {
 TEST(RaceCli, TestingRunsTheElitesOnTheTestInstancesAsIrace) {
   const std::string calls = temp_path("testing-calls.txt");
   const std::string runner = temp_path("testing-runner.sh");
-  EXPECT_TRUE(is_one_line_error(
-      run_cli({"race", "--scenario", scenario, "--check", "--irace-output"}),
-      "race: --irace-output lays out a race's output, and --check runs no race: give it "
-      "without --irace-output"));
   std::ofstream(runner) << "#!/bin/sh\necho \"$1 $2 $3 $4\" >> " << calls << "\nexec " << kSynthetic
                         << "/target-runner \"$@\"\n";
   std::filesystem::permissions(runner, std::filesystem::perms::owner_all);
@@ -1549,6 +1558,10 @@ TEST(RaceCli, OnlyTestRunsTheFilesConfigurationsOnTheTestInstances) {
       run_cli({"race", "--scenario", scenario, "--only-test", file, "--journal",
                temp_path("only-test.jsonl")}),
       "race: --only-test runs no race: give it without --journal, --resume and --summary"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"race", "--scenario", scenario, "--only-test", file, "--irace-output"}),
+      "race: --irace-output lays out a race's output, and --only-test runs no race: give it "
+      "without --irace-output"));
   EXPECT_TRUE(
       is_one_line_error(run_cli({"race", "--scenario", scenario, "--only-test", file, "--check"}),
                         "race: give --check or --only-test, not both"));
@@ -1558,10 +1571,6 @@ TEST(RaceCli, OnlyTestRunsTheFilesConfigurationsOnTheTestInstances) {
   const std::string all_forbidden = temp_path("only-test-forbidden-rows.txt");
   std::ofstream(all_forbidden) << "x y algo z\n4.5 0 a NA\n";
   const CliResult none = run_cli({"race", "--scenario", scenario, "--only-test", all_forbidden});
-  EXPECT_TRUE(is_one_line_error(
-      run_cli({"race", "--scenario", scenario, "--only-test", file, "--irace-output"}),
-      "race: --irace-output lays out a race's output, and --only-test runs no race: give it "
-      "without --irace-output"));
   EXPECT_EQ(none.status, 1);
   EXPECT_NE(none.err.find("race: --only-test " + all_forbidden + ": no configuration to test"),
             std::string::npos)
@@ -1715,15 +1724,6 @@ struct SplitRunner {
   }
 };
 
-// irace's targetEvaluator: the runner runs, the evaluator scores every alive configuration of
-// each step again (N and the IDs of the step's configurations after the instance).
-TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
-  const SplitRunner split;
-  // With testing: the evaluator scores each test instance's configurations together.
-  const std::vector<std::string> testing = {"--test-instances-file", split.dir + "/tests.txt",
-                                            "--test-num-elites", "2"};
-  std::vector<std::string> args = split.flags(false);
-  args.insert(args.end(), testing.begin(), testing.end());
 // "# Journal J: A experiments answered from the journal, R run..." as {A, R} ({-1, -1} if absent).
 std::pair<long, long> journal_counts(const std::string& err) {
   const std::string key = " experiments answered from the journal, ";
@@ -1782,6 +1782,15 @@ TEST(RaceCli, TargetEvaluatorRaceResumesFromItsJournal) {
   EXPECT_EQ(static_cast<long>(lines_starting(resumed.err, runner_line).size()), run);
 }
 
+// irace's targetEvaluator: the runner runs, the evaluator scores every alive configuration of
+// each step again (N and the IDs of the step's configurations after the instance).
+TEST(RaceCli, TargetEvaluatorScoresTheStepsAsTheRunnerWould) {
+  const SplitRunner split;
+  // With testing: the evaluator scores each test instance's configurations together.
+  const std::vector<std::string> testing = {"--test-instances-file", split.dir + "/tests.txt",
+                                            "--test-num-elites", "2"};
+  std::vector<std::string> args = split.flags(false);
+  args.insert(args.end(), testing.begin(), testing.end());
   const CliResult plain = run_cli(synthetic_race(240, 6, 2, args));
   ASSERT_EQ(plain.status, 0) << plain.err;
   ASSERT_NE(plain.out.find("# Testing results"), std::string::npos) << plain.out;
@@ -1882,15 +1891,6 @@ std::string unescape_newlines(std::string_view text) {
   return out;
 }
 
-// irace's time budgets (docs/race.md, "Time budgets") against R irace 3.5: every case of
-// tests/data/race/maxtime/cases.tsv (a target whose runs cost 1 and take a fixed time, so
-// the counts follow from the arithmetic alone) gives the time estimation, each iteration's
-// header values, the final state and the stop reason that tests/data/race/maxtime/make.R
-// recorded from R in r-values.tsv (numbers as R's cat prints them, 7 significant digits).
-TEST(RaceCli, TimeBudgetsAsIrace) {
-  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/maxtime";
-  const auto r_values = read_r_values(data + "/r-values.tsv");
-  std::ifstream cases(data + "/cases.tsv");
 // The rows of a two-column cases.tsv (case, scenario) after its header: each case's name and
 // its scenario lines.
 std::vector<std::pair<std::string, std::string>> read_cases(const std::string& path) {
@@ -1905,6 +1905,15 @@ std::vector<std::pair<std::string, std::string>> read_cases(const std::string& p
   return cases;
 }
 
+// irace's time budgets (docs/race.md, "Time budgets") against R irace 3.5: every case of
+// tests/data/race/maxtime/cases.tsv (a target whose runs cost 1 and take a fixed time, so
+// the counts follow from the arithmetic alone) gives the time estimation, each iteration's
+// header values, the final state and the stop reason that tests/data/race/maxtime/make.R
+// recorded from R in r-values.tsv (numbers as R's cat prints them, 7 significant digits).
+TEST(RaceCli, TimeBudgetsAsIrace) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/maxtime";
+  const auto r_values = read_r_values(data + "/r-values.tsv");
+  std::ifstream cases(data + "/cases.tsv");
   std::string line;
   std::getline(cases, line);  // header
   int n_cases = 0;
@@ -2127,15 +2136,6 @@ TEST(RaceCli, CappingAsIrace) {
   EXPECT_GE(n_cases, 7);
 }
 
-// A capped race resumed from a cut journal (what an interruption leaves) runs exactly the calls
-// R irace made after those journaled, each with its BOUND: the replayed times make the same
-// bounds. digits = 8 keeps the sampled configurations apart (the journal answers a configuration
-// sampled twice from its first run, and this toy's times depend on the ID); R's calls depend on
-// the IDs alone, so they are those of the median case.
-TEST(RaceCli, CappingResumesFromAJournalWithTheSameBounds) {
-  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
-  const std::string dir = capping_scenario("capping-journal", "boundMax = 15\ndigits = 8");
-  const std::string journal = dir + "/journal.jsonl";
 // One case of tests/data/race/irace-output, in its own folder, as make.R writes it.
 std::string irace_output_scenario(const std::string& name, const std::string& options) {
   const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/irace-output";
@@ -2221,6 +2221,15 @@ TEST(RaceCli, IraceOutputAsR) {
   EXPECT_GE(n_cases, 8);
 }
 
+// A capped race resumed from a cut journal (what an interruption leaves) runs exactly the calls
+// R irace made after those journaled, each with its BOUND: the replayed times make the same
+// bounds. digits = 8 keeps the sampled configurations apart (the journal answers a configuration
+// sampled twice from its first run, and this toy's times depend on the ID); R's calls depend on
+// the IDs alone, so they are those of the median case.
+TEST(RaceCli, CappingResumesFromAJournalWithTheSameBounds) {
+  const std::string data = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/capping";
+  const std::string dir = capping_scenario("capping-journal", "boundMax = 15\ndigits = 8");
+  const std::string journal = dir + "/journal.jsonl";
   const CliResult whole = run_cli({"race", "--scenario", dir + "/scenario.txt", "--evaluator",
                                    "process", "--journal", journal});
   ASSERT_EQ(whole.status, 0) << whole.err;

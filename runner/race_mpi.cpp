@@ -1,0 +1,90 @@
+#include "runner/race_mpi.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+
+#include "race/error.hpp"
+#include "runner/stop_signals.hpp"
+
+#ifdef AUTOMODE_HAVE_MPI
+#include "race/mpi_evaluator.hpp"
+#endif
+
+namespace automode::runner {
+
+#ifdef AUTOMODE_HAVE_MPI
+
+namespace {
+// Whether an MPI launcher started this process: Open MPI's mpirun, or a PMI/PMIx launcher
+// (MPICH's mpiexec, Slurm's srun).
+bool started_by_launcher() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
+}
+}  // namespace
+
+bool mpi_in_build() { return true; }
+
+void start_mpi(const std::string& why, const std::string& command) {
+  if (!started_by_launcher())
+    throw race::RaceError(fmt::format(
+        "{}: this process was not started by mpirun: run `mpirun -np N automode {} ...` (or "
+        "srun), or use --parallel N for threads on one machine",
+        why, command));
+  race::mpi::start();
+}
+
+bool mpi_started() { return race::mpi::started(); }
+int mpi_rank() { return race::mpi::rank(); }
+int mpi_size() { return race::mpi::size(); }
+
+std::unique_ptr<race::Evaluator> make_mpi_evaluator(race::Evaluator& local, MpiStats& stats) {
+  auto mpi = std::make_unique<race::mpi::MpiEvaluator>(local, &StopSignals::stop_flag());
+  race::mpi::MpiEvaluator* raw = mpi.get();
+  stats.per_rank = [raw] { return raw->experiments_per_rank(); };
+  stats.abandoned = [raw] { return raw->abandoned_work(); };
+  return mpi;
+}
+
+int serve_mpi(race::Evaluator* local, const std::string& setup_error) {
+  race::mpi::serve(local, setup_error, &StopSignals::stop_flag());
+  if (StopSignals::stop_flag().load()) return StopSignals::exit_status(StopSignals::received());
+  race::mpi::finish();
+  return local == nullptr ? 1 : 0;
+}
+
+void finish_mpi(const MpiStats& stats) {
+  if (!race::mpi::started()) return;
+  if (stats.abandoned && stats.abandoned()) return;
+  race::mpi::release_workers();
+  race::mpi::finish();
+}
+
+#else
+
+bool mpi_in_build() { return false; }
+
+void start_mpi(const std::string& why, const std::string&) {
+  throw race::RaceError(fmt::format(
+      "{}: this build of automode has no MPI (configure it where MPI is installed: "
+      "scripts/setup installs openmpi-bin and libopenmpi-dev); use --parallel N for threads",
+      why));
+}
+
+bool mpi_started() { return false; }
+int mpi_rank() { return 0; }
+int mpi_size() { return 1; }
+
+std::unique_ptr<race::Evaluator> make_mpi_evaluator(race::Evaluator&, MpiStats&) {
+  throw race::RaceError("race: this build of automode has no MPI");
+}
+
+int serve_mpi(race::Evaluator*, const std::string&) { return 1; }
+
+void finish_mpi(const MpiStats&) {}
+
+#endif
+
+}  // namespace automode::runner
