@@ -302,7 +302,7 @@ std::string write_file_atomically(const std::string& path, std::string_view cont
   return "cannot write";
 }
 
-int open_output_stream(const std::string& path, std::string& problem) {
+int open_output_stream(const std::string& path, std::string& problem, bool append) {
   const Destination d = destination(path);
   int fd = -1;
   switch (d.kind) {
@@ -316,7 +316,8 @@ int open_output_stream(const std::string& path, std::string& problem) {
       fd = ::open(d.path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
       break;
     case Destination::Kind::kFile:
-      fd = ::open(d.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOCTTY, 0666);
+      fd = ::open(d.path.c_str(),
+                  O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC) | O_CLOEXEC | O_NOCTTY, 0666);
       break;
   }
   if (fd < 0) problem = "cannot write (" + system_reason(errno) + ")";

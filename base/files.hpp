@@ -71,9 +71,9 @@ std::string file_problem(const std::string& path, const FileText& file, std::str
 
 // Opens `path` to stream an output into, line by line (a log): a descriptor of this process is
 // duplicated (the lines land after what was already printed there), a character device or a
-// fifo is opened for writing, a regular file is created or emptied (through symbolic links);
-// a directory, a block device or a socket is refused. Returns the open descriptor (the caller
-// closes it), or -1 with `problem` set as above.
-int open_output_stream(const std::string& path, std::string& problem);
+// fifo is opened for writing, a regular file is created or emptied (through symbolic links;
+// with `append`, created or appended to); a directory, a block device or a socket is refused.
+// Returns the open descriptor (the caller closes it), or -1 with `problem` set as above.
+int open_output_stream(const std::string& path, std::string& problem, bool append = false);
 
 }  // namespace automode::base

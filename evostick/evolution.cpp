@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 #include "base/parallel.hpp"
@@ -69,25 +70,66 @@ std::vector<double> block_means(const std::vector<double>& scores, std::size_t p
 
 }  // namespace
 
-Outcome Evolution::run(const Listener& on_generation) {
+// Scores of `runs` in order, with the batch evaluator when there is one, else the Fitness on
+// the settings' threads; false when interrupted.
+bool Evolution::evaluate(const std::vector<GenomeRun>& runs, std::vector<double>& scores) const {
+  scores.assign(runs.size(), 0.0);
+  if (settings_.batch) {
+    std::vector<double> got = settings_.batch(runs);
+    if (got.size() < runs.size()) return false;
+    scores = std::move(got);
+    scores.resize(runs.size());
+    return true;
+  }
+  return base::parallel_for(
+             runs.size(), settings_.threads,
+             [&](std::size_t t) { scores[t] = fitness_(*runs[t].first, runs[t].second); },
+             {.stop = settings_.stop, .on_done = {}}) == runs.size();
+}
+
+Outcome Evolution::run(const Listener& on_generation, const CheckpointListener& on_checkpoint,
+                       const Checkpoint* resume) {
   Outcome out;
   out.split = split_;
   sim::Rng rng(settings_.seed, kEvolutionStream);
   std::vector<Genome> population(kPopulation);
-  for (Genome& g : population) g = random_genome(rng);
+  std::vector<double> last_fitness;
+  int first_generation = 1;
+  if (resume != nullptr) {
+    if (resume->generations_done < 1 || resume->generations_done > split_.generations ||
+        resume->population.size() != static_cast<std::size_t>(kPopulation) ||
+        resume->last_fitness.size() != static_cast<std::size_t>(kPopulation) ||
+        resume->best_per_generation.size() != static_cast<std::size_t>(resume->generations_done) ||
+        resume->mean_per_generation.size() != static_cast<std::size_t>(resume->generations_done))
+      throw Error(fmt::format("the checkpoint does not fit a design of {} generations",
+                              split_.generations));
+    try {
+      rng = sim::Rng::from_state(resume->rng_state);
+    } catch (const std::invalid_argument&) {
+      throw Error("the checkpoint's random number generator state is not one");
+    }
+    population = resume->population;
+    first_generation = resume->generations_done + 1;
+    out.generations_done = resume->generations_done;
+    out.runs = resume->runs;
+    out.best_per_generation = resume->best_per_generation;
+    out.mean_per_generation = resume->mean_per_generation;
+    out.has_best = true;
+    out.best = resume->best;
+    out.best_fitness = resume->best_fitness;
+    last_fitness = resume->last_fitness;
+  } else {
+    for (Genome& g : population) g = random_genome(rng);
+  }
 
   const auto pop = static_cast<std::size_t>(kPopulation);
   const auto per = static_cast<std::size_t>(kRunsPerGeneration);
-  std::vector<double> scores(pop * per);
-  std::vector<double> last_fitness;
-  for (int gen = 1; gen <= split_.generations; ++gen) {
+  std::vector<double> scores;
+  std::vector<GenomeRun> runs(pop * per);
+  for (int gen = first_generation; gen <= split_.generations; ++gen) {
     const std::vector<std::uint32_t> seeds = draw_seeds(rng);
-    const bool finished =
-        base::parallel_for(
-            scores.size(), settings_.threads,
-            [&](std::size_t t) { scores[t] = fitness_(population[t / per], seeds[t % per]); },
-            {.stop = settings_.stop, .on_done = {}}) == scores.size();
-    if (!finished) {
+    for (std::size_t t = 0; t < runs.size(); ++t) runs[t] = {&population[t / per], seeds[t % per]};
+    if (!evaluate(runs, scores)) {
       out.interrupted = true;
       return out;
     }
@@ -115,19 +157,33 @@ Outcome Evolution::run(const Listener& on_generation) {
     last_fitness = report.fitness;
     if (on_generation) on_generation(report);
 
-    if (gen == split_.generations) break;
-    // Elites first, in rank order, unchanged; then the offspring.
-    std::vector<Genome> next;
-    next.reserve(pop);
-    for (int e = 0; e < kElite; ++e)
-      next.push_back(population[static_cast<std::size_t>(ranking[static_cast<std::size_t>(e)])]);
-    while (next.size() < pop) {
-      const auto parent = ranking[rng.uniform_int(static_cast<std::uint32_t>(kElite))];
-      Genome child = population[static_cast<std::size_t>(parent)];
-      mutate(child, rng);
-      next.push_back(child);
+    if (gen < split_.generations) {
+      // Elites first, in rank order, unchanged; then the offspring.
+      std::vector<Genome> next;
+      next.reserve(pop);
+      for (int e = 0; e < kElite; ++e)
+        next.push_back(population[static_cast<std::size_t>(ranking[static_cast<std::size_t>(e)])]);
+      while (next.size() < pop) {
+        const auto parent = ranking[rng.uniform_int(static_cast<std::uint32_t>(kElite))];
+        Genome child = population[static_cast<std::size_t>(parent)];
+        mutate(child, rng);
+        next.push_back(child);
+      }
+      population = std::move(next);
     }
-    population = std::move(next);
+    if (on_checkpoint) {
+      Checkpoint c;
+      c.generations_done = gen;
+      c.population = population;
+      c.rng_state = rng.state();
+      c.runs = out.runs;
+      c.best_per_generation = out.best_per_generation;
+      c.mean_per_generation = out.mean_per_generation;
+      c.best = out.best;
+      c.best_fitness = out.best_fitness;
+      c.last_fitness = last_fitness;
+      on_checkpoint(c);
+    }
   }
 
   // Post-evaluation of the last population on P common fresh seeds.
@@ -135,16 +191,11 @@ Outcome Evolution::run(const Listener& on_generation) {
   const std::uint32_t offset =
       rng.uniform_int(static_cast<std::uint32_t>((std::uint64_t{1} << 31) - p + 1));
   out.post_first_seed = static_cast<std::uint32_t>((std::uint64_t{1} << 31) + offset);
-  std::vector<double> post(pop * p);
-  const bool finished =
-      base::parallel_for(
-          post.size(), settings_.threads,
-          [&](std::size_t t) {
-            post[t] = fitness_(population[t / p],
-                               out.post_first_seed + static_cast<std::uint32_t>(t % p));
-          },
-          {.stop = settings_.stop, .on_done = {}}) == post.size();
-  if (!finished) {
+  std::vector<GenomeRun> post_runs(pop * p);
+  for (std::size_t t = 0; t < post_runs.size(); ++t)
+    post_runs[t] = {&population[t / p], out.post_first_seed + static_cast<std::uint32_t>(t % p)};
+  std::vector<double> post;
+  if (!evaluate(post_runs, post)) {
     out.interrupted = true;
     return out;
   }

@@ -20,6 +20,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "evostick/genome.hpp"
@@ -64,6 +66,27 @@ void mutate(Genome& genome, sim::Rng& rng);
 // several threads: it must depend only on its arguments.
 using Fitness = std::function<double(const Genome& genome, std::uint32_t seed)>;
 
+// The scores of a list of runs (a genome and a seed each), in order: one generation's
+// evaluations, or the post-evaluation's. For evaluators that take a whole batch at once (MPI,
+// docs/mpi.md). Returns fewer scores than runs when interrupted; throws on a failure.
+using GenomeRun = std::pair<const Genome*, std::uint32_t>;
+using BatchFitness = std::function<std::vector<double>(const std::vector<GenomeRun>& runs)>;
+
+// Where a design stands after a finished generation: all a resumed design needs to go on as if
+// it had never stopped (docs/evostick.md, "Resuming").
+struct Checkpoint {
+  int generations_done = 0;
+  // What comes next: the population of generation generations_done + 1, or, after the last
+  // generation, the population to post-evaluate; and the generator as it is then.
+  std::vector<Genome> population;
+  std::string rng_state;  // sim::Rng::state()
+  std::int64_t runs = 0;  // runs done
+  std::vector<double> best_per_generation, mean_per_generation;
+  Genome best{};  // the best genome of the last finished generation
+  double best_fitness = 0.0;
+  std::vector<double> last_fitness;  // the last finished generation's fitness, by genome
+};
+
 struct EvolutionSettings {
   std::int64_t budget = 10000;  // simulation runs, split by split_budget
   std::uint32_t seed = 0;       // the design seed
@@ -71,6 +94,9 @@ struct EvolutionSettings {
   // When given and raised (e.g. by a SIGINT handler), no new run starts and run() returns
   // with Outcome::interrupted. Must outlive run().
   const std::atomic<bool>* stop = nullptr;
+  // When set, evaluates each generation (and the post-evaluation) as one batch instead of
+  // calling the Fitness on `threads` threads; results must be the Fitness's.
+  BatchFitness batch;
 };
 
 // What a generation found, reported after its evaluations.
@@ -115,10 +141,17 @@ class Evolution {
   const BudgetSplit& split() const { return split_; }
 
   // Runs the whole design. `on_generation` (optional) is called on the calling thread after
-  // every generation's evaluations. Rethrows an exception of the fitness function.
-  Outcome run(const Listener& on_generation = {});
+  // every generation's evaluations, then `on_checkpoint` (optional) with the state to resume
+  // from. With `resume`, continues from that checkpoint (of a design with the same settings)
+  // to the outcome the uninterrupted design gives. Rethrows an exception of the fitness
+  // function; throws automode::Error for a checkpoint that does not fit the settings.
+  using CheckpointListener = std::function<void(const Checkpoint&)>;
+  Outcome run(const Listener& on_generation = {}, const CheckpointListener& on_checkpoint = {},
+              const Checkpoint* resume = nullptr);
 
  private:
+  bool evaluate(const std::vector<GenomeRun>& runs, std::vector<double>& scores) const;
+
   EvolutionSettings settings_;
   Fitness fitness_;
   BudgetSplit split_;

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
@@ -22,16 +23,20 @@
 
 #include "base/files.hpp"
 #include "base/numbers.hpp"
+#include "base/parallel.hpp"
 #include "evostick/evolution.hpp"
 #include "evostick/genome.hpp"
 #include "evostick/irace_parameters.hpp"
 #include "evostick/perceptron.hpp"
+#include "race/error.hpp"
+#include "race/evaluator.hpp"
 #include "race/progress.hpp"
 #include "runner/cli_support.hpp"
 #include "runner/console.hpp"
 #include "runner/evaluate.hpp"
 #include "runner/log.hpp"
 #include "runner/numbers.hpp"
+#include "runner/race_mpi.hpp"
 #include "runner/stop_signals.hpp"
 #include "runner/view_command.hpp"
 #include "sim/error.hpp"
@@ -93,10 +98,11 @@ nlohmann::json genome_json(const evostick::Genome& g) { return nlohmann::json(g)
 // naming the file.
 class GenerationLog {
  public:
-  explicit GenerationLog(const std::string& path) : path_(path) {
+  // `append`: a resumed design adds its lines to the log of its first part.
+  explicit GenerationLog(const std::string& path, bool append = false) : path_(path) {
     if (path.empty()) throw Error("--log: empty path");
     std::string problem;
-    fd_ = base::open_output_stream(path, problem);
+    fd_ = base::open_output_stream(path, problem, append);
     if (fd_ < 0) throw Error(fmt::format("--log: {}: {}", path, problem));
   }
   ~GenerationLog() { ::close(fd_); }
@@ -120,6 +126,124 @@ class GenerationLog {
   int fd_ = -1;
 };
 
+// --- design over MPI, and its checkpoints (docs/evostick.md, "MPI" and "Resuming")
+
+// The cost of each experiment of a batch: one run of the genome its command line holds
+// (format_genome's text) with its seed on the design's mission and model, negated as the
+// race's costs are. EvoStick's evaluations as the MPI evaluator ships them (docs/mpi.md); the
+// score is the Fitness's, so a design gives the same genome over MPI as on threads.
+class GenomeEvaluator final : public race::Evaluator {
+ public:
+  GenomeEvaluator(const sim::Mission& mission, const sim::Model& model, int threads)
+      : mission_(mission), model_(model), threads_(threads) {}
+  std::vector<race::Result> evaluate(const std::vector<race::Experiment>& batch) override {
+    std::vector<evostick::Genome> genomes;
+    genomes.reserve(batch.size());
+    for (const race::Experiment& e : batch)
+      genomes.push_back(evostick::parse_genome(e.command_line, "MPI experiment"));
+    std::vector<race::Result> results(batch.size());
+    const std::size_t done = base::parallel_for(
+        batch.size(), threads_,
+        [&](std::size_t k) {
+          results[k].cost =
+              -sim::run(mission_, model_, evostick::perceptron_factory(genomes[k]), batch[k].seed)
+                   .score;
+        },
+        {.stop = &StopSignals::stop_flag(), .on_done = {}});
+    if (done != batch.size()) throw race::RaceError("interrupted");
+    return results;
+  }
+
+ private:
+  const sim::Mission& mission_;
+  const sim::Model& model_;
+  int threads_;
+};
+
+// FNV-1a of a file's bytes: a checkpoint names the mission and model it was made with.
+std::uint64_t file_hash(const std::string& path) {
+  const base::FileText file = base::read_regular_file(path, std::size_t{64} << 20);
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : file.text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// What a checkpoint must match to be resumed: the design's seed, budget, mission and model.
+nlohmann::json design_identity(std::uint32_t seed, std::int64_t budget,
+                               const std::string& mission_path, const std::string& model_path) {
+  return {{"seed", seed},
+          {"budget", budget},
+          {"mission", mission_path},
+          {"mission_fnv1a", fmt::format("{:016x}", file_hash(mission_path))},
+          {"model", model_path.empty() ? "reference" : model_path},
+          {"model_fnv1a",
+           model_path.empty() ? std::string() : fmt::format("{:016x}", file_hash(model_path))}};
+}
+
+std::string checkpoint_text(const evostick::Checkpoint& c, const nlohmann::json& identity) {
+  nlohmann::json population = nlohmann::json::array();
+  for (const evostick::Genome& g : c.population) population.push_back(genome_json(g));
+  const nlohmann::json j = {{"format", "automode evostick checkpoint 1"},
+                            {"design", identity},
+                            {"generations_done", c.generations_done},
+                            {"runs", c.runs},
+                            {"rng", c.rng_state},
+                            {"best", genome_json(c.best)},
+                            {"best_fitness", c.best_fitness},
+                            {"best_per_generation", c.best_per_generation},
+                            {"mean_per_generation", c.mean_per_generation},
+                            {"last_fitness", c.last_fitness},
+                            {"population", population}};
+  return j.dump() + "\n";
+}
+
+// Reads a checkpoint written by checkpoint_text for the design `identity`; throws Error naming
+// the file for anything else.
+evostick::Checkpoint read_checkpoint(const std::string& path, const nlohmann::json& identity) {
+  constexpr std::size_t kMaxBytes = std::size_t{16} << 20;
+  const base::FileText file = base::read_regular_file(path, kMaxBytes);
+  if (file.problem == base::FileText::Problem::kMissing)
+    throw Error(fmt::format(
+        "--resume: {}: no checkpoint (a design writes it after its first generation, and "
+        "removes it when it finishes)",
+        path));
+  if (const std::string problem = base::file_problem(path, file, "checkpoint", kMaxBytes);
+      !problem.empty())
+    throw Error(fmt::format("--resume: {}", problem));
+  const nlohmann::json j = nlohmann::json::parse(file.text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() ||
+      j.value("format", "") != "automode evostick checkpoint 1")
+    throw Error(fmt::format("--resume: {}: not an automode evostick checkpoint", path));
+  if (j["design"] != identity) {
+    std::string what;
+    for (const auto& [key, value] : identity.items())
+      if (!j["design"].contains(key) || j["design"][key] != value) {
+        what = key;
+        break;
+      }
+    throw Error(fmt::format(
+        "--resume: {}: made by another design (its {} differs): give the same --mission, "
+        "--model, --budget and --seed",
+        path, what.empty() ? "settings" : what));
+  }
+  evostick::Checkpoint c;
+  try {
+    c.generations_done = j.at("generations_done").get<int>();
+    c.runs = j.at("runs").get<std::int64_t>();
+    c.rng_state = j.at("rng").get<std::string>();
+    c.best = j.at("best").get<evostick::Genome>();
+    c.best_fitness = j.at("best_fitness").get<double>();
+    c.best_per_generation = j.at("best_per_generation").get<std::vector<double>>();
+    c.mean_per_generation = j.at("mean_per_generation").get<std::vector<double>>();
+    c.last_fitness = j.at("last_fitness").get<std::vector<double>>();
+    c.population = j.at("population").get<std::vector<evostick::Genome>>();
+  } catch (const nlohmann::json::exception&) {
+    throw Error(
+        fmt::format("--resume: {}: a field of the checkpoint is missing or malformed", path));
+  }
+  return c;
+}
+
 int cmd_design(const Args& args) {
   CLI::App app(
       "Evolves an EvoStick genome for a mission (docs/evostick.md): population 100, 20 elites, "
@@ -133,8 +257,8 @@ int cmd_design(const Args& args) {
       "(exit status 130) leaving the best genome so far in --out.",
       "automode evostick design");
   std::string mission_path, model_path, budget_text, seed_text, out_path, parallel_text, log_path;
-  std::string log_level;
-  bool quiet = false;
+  std::string log_level, evaluator = "threads", checkpoint_path;
+  bool quiet = false, resume = false;
   app.add_option("--mission", mission_path, "mission file (TOML)")->required();
   app.add_option("--model", model_path, "robot model file (default: the reference model)");
   app.add_option("--budget", budget_text, "simulation runs, at least 1100")->required();
@@ -142,6 +266,17 @@ int cmd_design(const Args& args) {
   app.add_option("--out", out_path, "genome file to write")->required();
   app.add_option("--parallel", parallel_text, "threads (default: all hardware threads)");
   app.add_option("--log", log_path, "write one JSON line per generation to this file");
+  app.add_option("--evaluator", evaluator,
+                 "threads (the default), or mpi: spread each generation's runs over the ranks "
+                 "of `mpirun -np N` (docs/mpi.md), --parallel threads each (default 1)")
+      ->check(CLI::IsMember({"threads", "mpi"}))
+      ->type_name("threads|mpi");
+  app.add_option("--checkpoint", checkpoint_path,
+                 "the state written after every generation, to --resume from (default: "
+                 "OUT.checkpoint.json; removed when the design finishes)");
+  app.add_flag("--resume", resume,
+               "continue the design from its checkpoint (the last finished generation), with "
+               "the same --mission, --model, --budget and --seed");
   app.add_flag("--quiet", quiet, "the log level warn: no plan or progress on stderr");
   app.add_option("--log-level", log_level,
                  "what stderr shows: error, warn, info (the default: the plan and progress), "
@@ -158,23 +293,104 @@ int cmd_design(const Args& args) {
     set_log_level(spdlog::level::warn);
   const std::uint32_t seed = parse_seed(seed_text, "--seed");
   const std::int64_t budget = parse_budget(budget_text);
+  const bool mpi = evaluator == "mpi";
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads =
-      parallel_text.empty() ? hardware : parse_count(parallel_text, "--parallel", 4096);
+      parallel_text.empty() ? (mpi ? 1 : hardware) : parse_count(parallel_text, "--parallel", 4096);
+  // Under MPI every rank reads the same mission and model; ranks 1.. only evaluate
+  // (docs/mpi.md). A worker whose set-up fails answers rank 0 with its error.
+  if (mpi) start_mpi("evostick design: --evaluator mpi", "evostick design");
+  if (mpi && mpi_rank() > 0) {
+    StopSignals worker_signals;
+    std::optional<sim::Mission> worker_mission;
+    std::optional<sim::Model> worker_model;
+    try {
+      worker_mission.emplace(sim::load_mission(mission_path));
+      worker_model.emplace(load_model_or_reference(model_path));
+    } catch (const std::exception& error) {
+      return serve_mpi(nullptr, error.what());
+    }
+    GenomeEvaluator local(*worker_mission, *worker_model, threads);
+    return serve_mpi(&local, "");
+  }
+  MpiStats mpi_stats;
+  // Rank 0: the workers stop when the design ends, however it ends.
+  struct MpiEnd {
+    const MpiStats& stats;
+    bool mpi;
+    ~MpiEnd() {
+      if (!mpi) return;
+      try {
+        finish_mpi(stats);
+      } catch (const std::exception&) {
+        // A send failed at exit: mpirun ends the job when rank 0 leaves.
+      }
+    }
+  } mpi_end{mpi_stats, mpi};
   const sim::Mission mission = sim::load_mission(mission_path);
   const sim::Model model = load_model_or_reference(model_path);
   // Fail now, not after the first generation, when --out or --log cannot be written.
   if (out_path.empty()) throw Error("--out: empty path");
   if (const std::string problem = base::check_writable(out_path); !problem.empty())
     throw Error(fmt::format("--out: {}: {}", out_path, problem));
+  // The checkpoint: --checkpoint, else beside a regular --out (none beside a device or fifo).
+  if (app.count("--checkpoint") > 0 && checkpoint_path.empty())
+    throw Error("--checkpoint: empty path");
+  const base::FileKind out_kind = base::file_kind(out_path);
+  if (checkpoint_path.empty() &&
+      (out_kind == base::FileKind::kMissing || out_kind == base::FileKind::kRegular))
+    checkpoint_path = out_path + ".checkpoint.json";
+  if (resume && checkpoint_path.empty())
+    throw Error(
+        fmt::format("--resume: --out {} is not a regular file: give --checkpoint FILE", out_path));
+  const nlohmann::json identity = design_identity(seed, budget, mission_path, model_path);
+  std::optional<evostick::Checkpoint> resumed;
+  if (resume) {
+    resumed = read_checkpoint(checkpoint_path, identity);
+  } else if (!checkpoint_path.empty() &&
+             base::file_kind(checkpoint_path) != base::FileKind::kMissing) {
+    throw Error(fmt::format(
+        "--checkpoint {}: exists (an unfinished design): continue it with --resume, or remove "
+        "it",
+        checkpoint_path));
+  }
+  if (!checkpoint_path.empty())
+    if (const std::string problem = base::check_writable(checkpoint_path); !problem.empty())
+      throw Error(fmt::format("--checkpoint: {}: {}", checkpoint_path, problem));
   std::optional<GenerationLog> log;
-  if (app.count("--log") > 0) log.emplace(log_path);
+  if (app.count("--log") > 0) log.emplace(log_path, resume);
 
   evostick::EvolutionSettings settings;
   settings.budget = budget;
   settings.seed = seed;
   settings.threads = threads;
   settings.stop = &StopSignals::stop_flag();
+  std::unique_ptr<GenomeEvaluator> local;
+  std::unique_ptr<race::Evaluator> spread;
+  if (mpi) {
+    local = std::make_unique<GenomeEvaluator>(mission, model, threads);
+    spread = make_mpi_evaluator(*local, mpi_stats);
+    const std::string genome_mission = mission_path;
+    settings.batch = [&spread, genome_mission](const std::vector<evostick::GenomeRun>& runs) {
+      std::vector<race::Experiment> batch(runs.size());
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        batch[k].configuration_id = static_cast<int>(k) + 1;
+        batch[k].instance_index = 1;
+        batch[k].instance = genome_mission;
+        batch[k].seed = runs[k].second;
+        batch[k].command_line = evostick::format_genome(*runs[k].first);
+        batch[k].command_line.pop_back();  // the line's newline
+      }
+      std::vector<double> scores;
+      try {
+        for (const race::Result& r : spread->evaluate(batch)) scores.push_back(-r.cost);
+      } catch (const race::RaceError&) {
+        if (!StopSignals::stop_flag().load()) throw;
+        scores.clear();  // interrupted
+      }
+      return scores;
+    };
+  }
   evostick::Evolution evolution(settings, [&](const evostick::Genome& g, std::uint32_t s) {
     return sim::run(mission, model, evostick::perceptron_factory(g), s).score;
   });
@@ -182,63 +398,75 @@ int cmd_design(const Args& args) {
   auto say = [&](const std::string& line) {
     if (!quiet) log_info(line);
   };
-  say(
-      fmt::format("# automode evostick design: budget {} runs = {} generations x 100 genomes x "
-                  "10 seeds + post-evaluation of 100 genomes x {} seeds ({} runs); seed {}; {} "
-                  "thread{}\n",
-                  budget, split.generations, split.post_runs, split.runs(), seed, threads,
-                  threads == 1 ? "" : "s"));
+  say(fmt::format(
+      "# automode evostick design: budget {} runs = {} generations x 100 genomes x "
+      "10 seeds + post-evaluation of 100 genomes x {} seeds ({} runs); seed {}; {} "
+      "thread{}{}\n",
+      budget, split.generations, split.post_runs, split.runs(), seed, threads,
+      threads == 1 ? "" : "s", mpi ? fmt::format(" on each of {} MPI ranks", mpi_size()) : ""));
+  if (resumed)
+    say(fmt::format("# resuming from {}: {} of {} generations done, {} runs\n", checkpoint_path,
+                    resumed->generations_done, split.generations, resumed->runs));
 
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   StopSignals stop_signals;  // SIGINT, SIGTERM and SIGHUP end the design cleanly
-  const evostick::Outcome outcome = evolution.run([&](const evostick::GenerationReport& r) {
-    evostick::write_genome(out_path, r.best_genome);
-    const double t = elapsed();
-    const double eta = t * static_cast<double>(r.budget - r.runs) /
-                       static_cast<double>(std::max<std::int64_t>(r.runs, 1));
-    if (log_enabled(spdlog::level::debug) && !r.fitness.empty()) {
-      std::string fitness;
-      for (std::size_t k = 0; k < r.fitness.size(); ++k)
-        fitness += fmt::format("{}{}", k == 0 ? "" : " ", human_number(r.fitness[k]));
-      log_debug(fmt::format("generation {}: fitness of genomes 0-{}: {}", r.generation,
-                            r.fitness.size() - 1, fitness));
-    }
-    if (!quiet && log_enabled(spdlog::level::info))
-      Console::err().progress(
-          fmt::format("generation {}/{}: best {} (genome {}), mean {}, budget {}/{} runs, "
-                      "elapsed {}, ETA {}",
-                      r.generation, r.generations, human_number(r.best_fitness), r.best,
-                      human_number(r.mean_fitness), r.runs, r.budget, duration_text(t),
-                      duration_text(eta)),
-          r.runs, r.budget);
-    if (log) {
-      nlohmann::json line = {{"generation", r.generation},
-                             {"generations", r.generations},
-                             {"seeds", r.seeds},
-                             {"fitness", r.fitness},
-                             {"best", r.best},
-                             {"best_fitness", r.best_fitness},
-                             {"mean_fitness", r.mean_fitness},
-                             {"runs", r.runs},
-                             {"budget", r.budget},
-                             {"elapsed_s", t},
-                             {"best_genome", genome_json(r.best_genome)}};
-      log->write(line);
-    }
-  });
+  const auto save_checkpoint = [&](const evostick::Checkpoint& c) {
+    if (!checkpoint_path.empty())
+      write_file_atomically(checkpoint_path, checkpoint_text(c, identity));
+  };
+  const evostick::Outcome outcome = evolution.run(
+      [&](const evostick::GenerationReport& r) {
+        evostick::write_genome(out_path, r.best_genome);
+        const double t = elapsed();
+        const double eta = t * static_cast<double>(r.budget - r.runs) /
+                           static_cast<double>(std::max<std::int64_t>(r.runs, 1));
+        if (log_enabled(spdlog::level::debug) && !r.fitness.empty()) {
+          std::string fitness;
+          for (std::size_t k = 0; k < r.fitness.size(); ++k)
+            fitness += fmt::format("{}{}", k == 0 ? "" : " ", human_number(r.fitness[k]));
+          log_debug(fmt::format("generation {}: fitness of genomes 0-{}: {}", r.generation,
+                                r.fitness.size() - 1, fitness));
+        }
+        if (!quiet && log_enabled(spdlog::level::info))
+          Console::err().progress(
+              fmt::format("generation {}/{}: best {} (genome {}), mean {}, budget {}/{} runs, "
+                          "elapsed {}, ETA {}",
+                          r.generation, r.generations, human_number(r.best_fitness), r.best,
+                          human_number(r.mean_fitness), r.runs, r.budget, duration_text(t),
+                          duration_text(eta)),
+              r.runs, r.budget);
+        if (log) {
+          nlohmann::json line = {{"generation", r.generation},
+                                 {"generations", r.generations},
+                                 {"seeds", r.seeds},
+                                 {"fitness", r.fitness},
+                                 {"best", r.best},
+                                 {"best_fitness", r.best_fitness},
+                                 {"mean_fitness", r.mean_fitness},
+                                 {"runs", r.runs},
+                                 {"budget", r.budget},
+                                 {"elapsed_s", t},
+                                 {"best_genome", genome_json(r.best_genome)}};
+          log->write(line);
+        }
+      },
+      save_checkpoint, resumed ? &*resumed : nullptr);
 
   Console::err().end_progress();
   if (outcome.interrupted) {
     if (log) log->write({{"interrupted", true}, {"generations_done", outcome.generations_done}});
     if (outcome.has_best)
-      log_error(
-          fmt::format("automode evostick design: interrupted after {} of {} generations; "
-                      "the best genome of generation {} (mean {}) is in {}",
-                      outcome.generations_done, split.generations, outcome.generations_done,
-                      human_number(outcome.best_fitness), out_path));
+      log_error(fmt::format(
+          "automode evostick design: interrupted after {} of {} generations; "
+          "the best genome of generation {} (mean {}) is in {}{}",
+          outcome.generations_done, split.generations, outcome.generations_done,
+          human_number(outcome.best_fitness), out_path,
+          checkpoint_path.empty()
+              ? std::string()
+              : fmt::format("; continue with --resume (checkpoint {})", checkpoint_path)));
     else
       log_error(
           "automode evostick design: interrupted before the first generation finished; "
@@ -247,6 +475,14 @@ int cmd_design(const Args& args) {
     return StopSignals::exit_status(signal != 0 ? signal : SIGINT);
   }
   evostick::write_genome(out_path, outcome.best);
+  if (!checkpoint_path.empty())
+    std::remove(checkpoint_path.c_str());  // a finished design has nothing to resume
+  if (mpi) {
+    std::string counts;
+    for (std::uint64_t n : mpi_stats.per_rank()) counts += fmt::format(" {}", n);
+    log_info(
+        fmt::format("# MPI: {} ranks; runs evaluated by rank 0, 1, ...:{}", mpi_size(), counts));
+  }
   if (log) {
     nlohmann::json line = {{"post_evaluation",
                             {{"first_seed", outcome.post_first_seed},

@@ -1,6 +1,9 @@
 #include "sim/rng.hpp"
 
+#include <bit>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 namespace automode::sim {
 
@@ -41,6 +44,26 @@ double Rng::normal(double mean, double sd) {
   spare_ = v * f;
   has_spare_ = true;
   return mean + sd * u * f;
+}
+
+std::string Rng::state() const {
+  std::ostringstream out;
+  out << engine_ << ' ' << (has_spare_ ? 1 : 0) << ' ' << std::bit_cast<std::uint64_t>(spare_);
+  return out.str();
+}
+
+Rng Rng::from_state(const std::string& text) {
+  Rng rng;
+  std::istringstream in(text);
+  int has_spare = 0;
+  std::uint64_t spare_bits = 0;
+  in >> rng.engine_ >> has_spare >> spare_bits;
+  std::string rest;
+  if (in.fail() || (has_spare != 0 && has_spare != 1) || (in >> rest))
+    throw std::invalid_argument("not a random number generator's state");
+  rng.has_spare_ = has_spare == 1;
+  rng.spare_ = std::bit_cast<double>(spare_bits);
+  return rng;
 }
 
 }  // namespace automode::sim

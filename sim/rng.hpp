@@ -3,8 +3,8 @@
 // distribution functions, so a seed gives the same numbers with every standard library,
 // build type and thread count.
 #include <cstdint>
-
 #include <pcg_random.hpp>
+#include <string>
 
 namespace automode::sim {
 
@@ -37,7 +37,14 @@ class Rng {
   // Normal(mean, sd) by the polar Box–Muller method; keeps the second variate.
   double normal(double mean, double sd);
 
+  // The whole state as text (the engine's, then the kept normal variate), and back: a
+  // generator restored from state() draws what this one would (EvoStick's checkpoints,
+  // docs/evostick.md). from_state throws std::invalid_argument on text state() did not write.
+  std::string state() const;
+  static Rng from_state(const std::string& text);
+
  private:
+  Rng() = default;
   pcg32 engine_;
   double spare_ = 0.0;
   bool has_spare_ = false;

@@ -92,7 +92,7 @@ TEST(EvostickBudget, TooSmallBudgetIsAnErrorNamingIt) {
   EXPECT_NE(message_of_split(0).find("budget 0 "), std::string::npos);
   EXPECT_NE(message_of_split(-5).find("budget -5 "), std::string::npos);
   EXPECT_NE(message_of_split(kMaxBudget + 1).find("too large"), std::string::npos);
-  EXPECT_THROW(Evolution({1000, 1, 1, nullptr}, mean_weight), Error);
+  EXPECT_THROW(Evolution({1000, 1, 1, nullptr, {}}, mean_weight), Error);
 }
 
 TEST(EvostickEvolution, RankingBreaksTiesByIndex) {
@@ -246,6 +246,79 @@ TEST(EvostickEvolution, SameSeedSameDesignOnAnyThreadCount) {
   const auto [different, different_reports] = design(4, 2);
   EXPECT_NE(different.best, one.best);
   EXPECT_NE(different_reports[0].seeds, one_reports[0].seeds);
+}
+
+// A batch evaluator (what MPI spreads, docs/mpi.md) gives the design the Fitness gives.
+TEST(EvostickEvolution, ABatchEvaluatorGivesTheSameDesign) {
+  EvolutionSettings settings;
+  settings.budget = 4321;
+  settings.seed = 7;
+  settings.threads = 2;
+  const Outcome threads = Evolution(settings, noisy_mean_weight).run();
+  std::size_t batches = 0, runs = 0;
+  settings.batch = [&](const std::vector<GenomeRun>& batch) {
+    ++batches;
+    runs += batch.size();
+    std::vector<double> scores;
+    for (const auto& [genome, seed] : batch) scores.push_back(noisy_mean_weight(*genome, seed));
+    return scores;
+  };
+  const Outcome batched = Evolution(settings, noisy_mean_weight).run();
+  EXPECT_EQ(batched.best, threads.best);
+  EXPECT_EQ(batched.post_fitness, threads.post_fitness);
+  EXPECT_EQ(batched.best_per_generation, threads.best_per_generation);
+  EXPECT_EQ(batches, 4u);  // 3 generations and the post-evaluation, one batch each
+  EXPECT_EQ(static_cast<std::int64_t>(runs), threads.runs);
+  // Fewer scores than runs: interrupted, keeping the last finished generation.
+  settings.batch = [&](const std::vector<GenomeRun>& batch) {
+    return batch.size() == 1000 && batches++ < 5 ? std::vector<double>(1000, 1.0)
+                                                 : std::vector<double>{};
+  };
+  const Outcome cut = Evolution(settings, noisy_mean_weight).run();
+  EXPECT_TRUE(cut.interrupted);
+  EXPECT_EQ(cut.generations_done, 1);
+}
+
+// Resumed from the checkpoint after any generation, a design ends as the uninterrupted one.
+TEST(EvostickEvolution, ResumedFromAnyCheckpointTheDesignEndsTheSame) {
+  EvolutionSettings settings;
+  settings.budget = 4321;  // 3 generations, 13 post-evaluation runs
+  settings.seed = 11;
+  settings.threads = 2;
+  std::vector<Checkpoint> checkpoints;
+  std::vector<GenerationReport> reports;
+  const Outcome whole = Evolution(settings, noisy_mean_weight)
+                            .run([&](const GenerationReport& r) { reports.push_back(r); },
+                                 [&](const Checkpoint& c) { checkpoints.push_back(c); });
+  ASSERT_TRUE(whole.post_evaluated);
+  ASSERT_EQ(checkpoints.size(), 3u);
+  for (const Checkpoint& c : checkpoints) {
+    SCOPED_TRACE(c.generations_done);
+    std::vector<GenerationReport> rest;
+    const Outcome resumed = Evolution(settings, noisy_mean_weight)
+                                .run([&](const GenerationReport& r) { rest.push_back(r); }, {}, &c);
+    EXPECT_EQ(resumed.best, whole.best);
+    EXPECT_EQ(resumed.best_fitness, whole.best_fitness);
+    EXPECT_EQ(resumed.post_fitness, whole.post_fitness);
+    EXPECT_EQ(resumed.post_first_seed, whole.post_first_seed);
+    EXPECT_EQ(resumed.runs, whole.runs);
+    EXPECT_EQ(resumed.best_per_generation, whole.best_per_generation);
+    EXPECT_EQ(resumed.winner_generation_fitness, whole.winner_generation_fitness);
+    // Only the generations after the checkpoint run, with the seeds they had.
+    ASSERT_EQ(rest.size(), 3u - static_cast<std::size_t>(c.generations_done));
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      EXPECT_EQ(rest[k].seeds, reports[static_cast<std::size_t>(c.generations_done) + k].seeds);
+  }
+  // A checkpoint of another design is refused.
+  Checkpoint bad = checkpoints.back();
+  bad.generations_done = 4;
+  EXPECT_THROW(Evolution(settings, noisy_mean_weight).run({}, {}, &bad), Error);
+  bad = checkpoints.front();
+  bad.rng_state = "not a state";
+  EXPECT_THROW(Evolution(settings, noisy_mean_weight).run({}, {}, &bad), Error);
+  bad = checkpoints.front();
+  bad.population.pop_back();
+  EXPECT_THROW(Evolution(settings, noisy_mean_weight).run({}, {}, &bad), Error);
 }
 
 TEST(EvostickEvolution, StopFlagInterruptsKeepingTheLastFinishedGeneration) {

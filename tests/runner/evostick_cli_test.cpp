@@ -1,6 +1,7 @@
 // End-to-end tests of `automode evostick`: exit codes, exact stdout, one-line errors, the
 // design's files, Ctrl-C (whatever the simulator's speed), and (Slow) that a budget-7000
 // design beats the best of 100 random genomes on fresh seeds.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -486,6 +487,96 @@ INSTANTIATE_TEST_SUITE_P(Signals, EvostickStop, ::testing::Values(SIGINT, SIGTER
                                               : info.param == SIGTERM ? "SIGTERM"
                                                                       : "SIGHUP");
                          });
+
+// A design stopped as a scheduler's time limit stops it (SIGTERM) continues with --resume from
+// its checkpoint (the last finished generation) to the genome, byte for byte, and the log
+// lines of the uninterrupted design (docs/evostick.md, "Resuming").
+TEST(EvostickCli, ResumedDesignEndsAsTheUninterruptedOne) {
+  const std::string mission = short_mission(10.0);
+  const std::string whole_out = temp_path("resume-whole.txt");
+  const std::string whole_log = temp_path("resume-whole.jsonl");
+  // 3100 runs: 2 generations and 11 post-evaluation runs per genome.
+  const auto design = [&](const std::string& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"evostick", "design", "--mission", mission, "--budget",   "3100",
+                                  "--seed",   "5",      "--out",     out,     "--parallel", "2"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const CliResult whole = run_cli(design(whole_out, {"--log", whole_log}));
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_FALSE(std::filesystem::exists(whole_out + ".checkpoint.json"));  // removed at the end
+
+  const std::string out = temp_path("resume.txt"), log = temp_path("resume.jsonl");
+  const std::string checkpoint = out + ".checkpoint.json";
+  const std::string err_path = temp_path("resume.err");
+  const pid_t pid = testing::start_cli(design(out, {"--log", log}), err_path);
+  ASSERT_GT(pid, 0);
+  int wstatus = 0;
+  const bool ready = testing::wait_while_running(
+      pid, [&] { return std::filesystem::exists(checkpoint); }, &wstatus);
+  if (ready) {
+    ::kill(pid, SIGTERM);
+    ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+  }
+  const std::string err = read_all(err_path);
+  ASSERT_TRUE(ready) << "the design ended before its first checkpoint: " << err;
+  ASSERT_TRUE(WIFEXITED(wstatus)) << err;
+  EXPECT_EQ(WEXITSTATUS(wstatus), 128 + SIGTERM) << err;
+  EXPECT_NE(err.find("continue with --resume (checkpoint " + checkpoint + ")"), std::string::npos)
+      << err;
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  // Generations finished when the signal came: 1 (or 2, had the second finished at once).
+  const std::string after = "interrupted after ";
+  ASSERT_NE(err.find(after), std::string::npos) << err;
+  const long done = std::strtol(err.c_str() + err.find(after) + after.size(), nullptr, 10);
+  ASSERT_TRUE(done == 1 || done == 2) << err;
+
+  // Without --resume the checkpoint is not overwritten; another design's is refused.
+  expect_one_line_error(
+      run_cli(design(out, {})),
+      "--checkpoint " + checkpoint + ": exists (an unfinished design): continue it with --resume");
+  std::vector<std::string> other = design(out, {"--resume"});
+  other[7] = "6";  // --seed 6
+  expect_one_line_error(run_cli(other),
+                        "--resume: " + checkpoint + ": made by another design (its seed differs)");
+  expect_one_line_error(run_cli(design(temp_path("never.txt"), {"--resume"})),
+                        "--resume: " + temp_path("never.txt") + ".checkpoint.json: no checkpoint");
+
+  const CliResult resumed = run_cli(design(out, {"--resume", "--log", log}));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(fmt::format("# resuming from {}: {} of 2 generations done, {} runs",
+                                         checkpoint, done, 1000 * done)),
+            std::string::npos)
+      << resumed.err;
+  EXPECT_EQ(read_all(out), read_all(whole_out));
+  EXPECT_FALSE(std::filesystem::exists(checkpoint));
+  // The log: the finished generations, the interruption, then what the uninterrupted design
+  // logged after them (elapsed times aside).
+  const auto without_times = [](const std::string& text) {
+    std::vector<nlohmann::json> records;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      nlohmann::json j = nlohmann::json::parse(line);
+      j.erase("elapsed_s");
+      records.push_back(j);
+    }
+    return records;
+  };
+  const std::vector<nlohmann::json> expected = without_times(read_all(whole_log));
+  const std::vector<nlohmann::json> got = without_times(read_all(log));
+  ASSERT_EQ(expected.size(), 3u);  // 2 generations, the post-evaluation
+  ASSERT_EQ(got.size(), 4u);
+  const auto k = static_cast<std::size_t>(done);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const nlohmann::json want =
+        i < k    ? expected[i]
+        : i == k ? nlohmann::json({{"generations_done", done}, {"interrupted", true}})
+                 : expected[i - 1];
+    EXPECT_EQ(got[i], want) << i;
+  }
+  for (const std::string& p : {whole_out, whole_log, out, log, err_path, mission})
+    std::remove(p.c_str());
+}
 
 // About 90 s on 2 cores: 7000 design runs, 1000 runs of the random baseline, 60 assessments.
 TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -283,11 +284,63 @@ TEST(RaceMpi, AWorkerWhoseTargetRunnerFailsIsRetriedThenEndsTheRaceWithItsError)
   EXPECT_EQ(text.back(), '\n');
 }
 
+// The aggregation mission at a tenth of its length, written into `dir`.
+std::string short_aggregation(const TempDir& dir) {
+  std::string text =
+      read_all(std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml");
+  const std::string key = "duration = 250.0";
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "duration = 25.0");
+  const std::string path = dir.file("aggregation-25s.toml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+// EvoStick's generations spread over the ranks: the genome threads give, byte for byte.
+TEST(EvostickMpi, DesignGivesTheGenomeOfThreads) {
+  const TempDir dir("mpi-evostick");
+  const std::string mission = short_aggregation(dir);
+  const auto design = [&](const std::string& out) {
+    return std::vector<std::string>{"evostick", "design", "--mission", mission, "--budget",
+                                    "1100",     "--seed", "9",         "--out", out};
+  };
+  std::vector<std::string> threads_args = design(dir.file("threads.txt"));
+  threads_args.insert(threads_args.end(), {"--parallel", "2"});
+  const CliResult threads = run_cli(threads_args);
+  ASSERT_EQ(threads.status, 0) << threads.err;
+  std::vector<std::string> mpi_args = design(dir.file("mpi.txt"));
+  mpi_args.insert(mpi_args.end(), {"--evaluator", "mpi"});
+  const CliResult mpi = run_mpi(3, mpi_args);
+  ASSERT_EQ(mpi.status, 0) << mpi.err;
+  const std::string genome = read_all(dir.file("threads.txt"));
+  ASSERT_FALSE(genome.empty());
+  EXPECT_EQ(read_all(dir.file("mpi.txt")), genome);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("mpi.txt.checkpoint.json")));
+  // "# MPI: 3 ranks; runs evaluated by rank 0, 1, ...: A B C", B and C > 0, A + B + C = 1100.
+  const std::string key = "# MPI: 3 ranks; runs evaluated by rank 0, 1, ...:";
+  const std::size_t at = mpi.err.find(key);
+  ASSERT_NE(at, std::string::npos) << mpi.err;
+  std::istringstream counts(mpi.err.substr(at + key.size()));
+  long a = 0, b = 0, c = 0;
+  counts >> a >> b >> c;
+  EXPECT_GT(b, 0) << mpi.err;
+  EXPECT_GT(c, 0) << mpi.err;
+  EXPECT_EQ(a + b + c, 1100) << mpi.err;
+  EXPECT_NE(mpi.err.find("on each of 3 MPI ranks"), std::string::npos) << mpi.err;
+}
+
 TEST(RaceMpi, OutsideMpirunAndWithATargetEvaluatorMpiIsRefused) {
   EXPECT_TRUE(is_one_line_error(
       run_cli({"race", "--scenario", kScenario, "--evaluator", "mpi"}),
       "race: --evaluator mpi: this process was not started by mpirun: run `mpirun -np N "
       "automode race ...`"));
+  EXPECT_TRUE(is_one_line_error(
+      run_cli({"evostick", "design", "--mission",
+               std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml",
+               "--budget", "1100", "--seed", "1", "--out", "/dev/null", "--evaluator", "mpi"}),
+      "evostick design: --evaluator mpi: this process was not started by mpirun: run `mpirun "
+      "-np N automode evostick design ...`"));
   // Under mpirun: the error is automode's first line (mpirun adds its own note after it).
   const CliResult r = run_mpi(1, {"race", "--scenario", kSynthetic + "/scenario.txt", "--evaluator",
                                   "mpi-process", "--target-evaluator", "/bin/true"});
@@ -300,6 +353,16 @@ TEST(RaceMpi, OutsideMpirunAndWithATargetEvaluatorMpiIsRefused) {
 }
 
 #else
+
+TEST(EvostickMpi, ThisBuildSaysItHasNoMpi) {
+  const CliResult r =
+      run_cli({"evostick", "design", "--mission",
+               std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml",
+               "--budget", "1100", "--seed", "1", "--out", "/dev/null", "--evaluator", "mpi"});
+  EXPECT_TRUE(is_one_line_error(r,
+                                "evostick design: --evaluator mpi: this build of automode has "
+                                "no MPI"));
+}
 
 TEST(RaceMpi, ThisBuildSaysItHasNoMpi) {
   for (const std::vector<std::string>& how :

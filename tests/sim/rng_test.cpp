@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace automode::sim {
 namespace {
@@ -11,6 +12,23 @@ TEST(Rng, SameSeedSameStreamSameNumbers) {
   Rng a = Rng::for_stream(7, StreamKind::kRobot, 3);
   Rng b = Rng::for_stream(7, StreamKind::kRobot, 3);
   for (int i = 0; i < 1000; ++i) ASSERT_EQ(a.next_u32(), b.next_u32());
+}
+
+// A generator restored from its state draws what the original draws next, the kept normal
+// variate included (EvoStick's checkpoints).
+TEST(Rng, StateRoundTripsWithTheKeptNormalVariate) {
+  Rng a(42, 7);
+  for (int k = 0; k < 13; ++k) a.next_u32();
+  a.normal(0.0, 1.0);  // keeps the second variate
+  Rng b = Rng::from_state(a.state());
+  EXPECT_EQ(b.state(), a.state());
+  for (int k = 0; k < 100; ++k) {
+    EXPECT_EQ(a.normal(1.0, 2.0), b.normal(1.0, 2.0)) << k;
+    EXPECT_EQ(a.next_u32(), b.next_u32()) << k;
+  }
+  EXPECT_THROW(Rng::from_state(""), std::invalid_argument);
+  EXPECT_THROW(Rng::from_state("1 2 3 4 5"), std::invalid_argument);
+  EXPECT_THROW(Rng::from_state(a.state() + " extra"), std::invalid_argument);
 }
 
 TEST(Rng, StreamsDiffer) {
