@@ -101,3 +101,17 @@ endif()
 if(AUTOMODE_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build --prefix PREFIX` (docs/mpi.md, "Installing"): the binary in PREFIX/bin
+# and its data in PREFIX/share/automode, in the source tree's layout (the scenarios' relative
+# paths hold), where base::data_dir() finds it: cluster nodes need no source tree.
+include(GNUInstallDirs)
+set(AUTOMODE_INSTALL_DATA ${CMAKE_INSTALL_DATADIR}/automode)
+install(TARGETS automode RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY sim/models DESTINATION ${AUTOMODE_INSTALL_DATA}/sim)
+install(DIRECTORY irace_scenarios DESTINATION ${AUTOMODE_INSTALL_DATA} USE_SOURCE_PERMISSIONS)
+install(FILES grammar/vanilla.txt DESTINATION ${AUTOMODE_INSTALL_DATA}/grammar)
+install(FILES evostick/evostick.txt DESTINATION ${AUTOMODE_INSTALL_DATA}/evostick)
+install(PROGRAMS scripts/reproduce-paper scripts/analyze-paper
+        DESTINATION ${AUTOMODE_INSTALL_DATA}/scripts)
+install(DIRECTORY scripts/slurm DESTINATION ${AUTOMODE_INSTALL_DATA}/scripts USE_SOURCE_PERMISSIONS)

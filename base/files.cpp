@@ -10,9 +10,11 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <system_error>
 
 namespace automode::base {
 namespace {
@@ -334,6 +336,18 @@ std::string check_writable(const std::string& path) {
   ::close(fd);
   ::unlink(temporary.c_str());
   return "";
+}
+
+std::string data_dir() {
+  if (const char* dir = std::getenv("AUTOMODE_DATA_DIR"); dir != nullptr && *dir != 0) return dir;
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "automode";
+    if (std::filesystem::is_regular_file(installed / "sim" / "models" / "reference.toml", error))
+      return installed.string();
+  }
+  return AUTOMODE_SOURCE_DIR;
 }
 
 }  // namespace automode::base

@@ -76,4 +76,10 @@ std::string file_problem(const std::string& path, const FileText& file, std::str
 // Returns the open descriptor (the caller closes it), or -1 with `problem` set as above.
 int open_output_stream(const std::string& path, std::string& problem, bool append = false);
 
+// The folder of automode's data (sim/models, irace_scenarios, grammar/vanilla.txt,
+// evostick/evostick.txt; docs/mpi.md, "Installing"): $AUTOMODE_DATA_DIR when set; else
+// PREFIX/share/automode when the running binary is PREFIX/bin/automode of a `cmake --install`;
+// else the source tree it was built from.
+std::string data_dir();
+
 }  // namespace automode::base

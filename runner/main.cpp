@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "base/files.hpp"
 #include "fsm/dot.hpp"
 #include "grammar/codec.hpp"
 #include "grammar/irace_parameters.hpp"
@@ -271,7 +272,7 @@ int cmd_bench(const Args& args) {
       "(foraging), single thread.",
       "automode bench");
   std::string runs_text = "20";
-  std::string missions_dir = std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions";
+  std::string missions_dir = base::data_dir() + "/irace_scenarios/missions";
   std::string model_path;
   app.add_option("--runs", runs_text, "runs per PFSM, 1..100000");
   app.add_option("--missions", missions_dir, "folder with aggregation.toml and foraging.toml");

@@ -17,10 +17,6 @@
 #include "runner/log.hpp"
 #include "sim/error.hpp"
 
-#ifndef AUTOMODE_SOURCE_DIR
-#define AUTOMODE_SOURCE_DIR "."
-#endif
-
 namespace automode::runner {
 namespace {
 
@@ -101,8 +97,7 @@ std::string target_runner(const std::string& binary) {
 }  // namespace
 
 int init_race_folder(const std::string& folder) {
-  const std::string mission_path =
-      std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml";
+  const std::string mission_path = base::data_dir() + "/irace_scenarios/missions/aggregation.toml";
   const base::FileText mission = base::read_regular_file(mission_path, kMaxMissionBytes);
   if (const std::string problem =
           base::file_problem(mission_path, mission, "mission file", kMaxMissionBytes);

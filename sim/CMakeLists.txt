@@ -18,5 +18,4 @@ add_library(automode_sim
   world.cpp
 )
 target_include_directories(automode_sim PUBLIC ${AUTOMODE_SOURCE_DIR})
-target_compile_definitions(automode_sim PRIVATE AUTOMODE_SOURCE_DIR="${AUTOMODE_SOURCE_DIR}")
 target_link_libraries(automode_sim PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus PRIVATE automode_base PkgConfig::BULLET)

@@ -1,10 +1,7 @@
 #include "sim/model.hpp"
 
+#include "base/files.hpp"
 #include "sim/toml_reader.hpp"
-
-#ifndef AUTOMODE_SOURCE_DIR
-#error "AUTOMODE_SOURCE_DIR must be defined by the build"
-#endif
 
 namespace automode::sim {
 
@@ -255,9 +252,7 @@ Model load_model(const std::string& path) {
   return m;
 }
 
-std::string reference_model_path() {
-  return std::string(AUTOMODE_SOURCE_DIR) + "/sim/models/reference.toml";
-}
+std::string reference_model_path() { return base::data_dir() + "/sim/models/reference.toml"; }
 
 Model reference_model() { return load_model(reference_model_path()); }
 

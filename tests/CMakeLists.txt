@@ -54,6 +54,9 @@ if(RUNNER_TESTS AND TARGET automode)
                 SOURCES ${RUNNER_TESTS} ${AUTOMODE_SOURCE_DIR}/tests/support/browser.cpp
                 LIBS automode_runner_lib nlohmann_json::nlohmann_json PNG::PNG)
   add_dependencies(runner_tests automode)
+  # tests/runner/install_test.cpp installs this build into a temporary prefix.
+  target_compile_definitions(runner_tests PRIVATE AUTOMODE_CMAKE="${CMAKE_COMMAND}"
+                             AUTOMODE_BUILD_DIR="${CMAKE_BINARY_DIR}")
   if(AUTOMODE_HAVE_MPI)
     # tests/runner/race_mpi_test.cpp runs `automode race` under this mpirun.
     target_compile_definitions(runner_tests PRIVATE AUTOMODE_TEST_HAVE_MPI=1

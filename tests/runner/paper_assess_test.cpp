@@ -5,7 +5,6 @@
 // small bash script) where no real simulation is needed. The analyze-paper tests need R: they
 // fail if Rscript is missing (always with CI=true); AUTOMODE_SKIP_R=1 skips them explicitly.
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/fake_automode.hpp"
 #include "tests/support/text.hpp"
 
 namespace automode::testing {
@@ -42,33 +42,6 @@ CliResult sh(const std::string& command) { return run_program("/bin/sh", {"-c", 
 // scripts/reproduce-paper's assessment seed of run r of design d on model m.
 std::uint64_t assessment_seed(std::uint64_t d, std::uint64_t m, std::uint64_t r) {
   return 2147483648ull + (7919 * d + 104729 * m) % 2000000000ull + (r - 1);
-}
-
-// A fake automode: --version names FAKE_COMMIT (default 40 zeros); a race prints a fixed best
-// PFSM; an EvoStick design writes a genome; a run prints one score per run, a function of its
-// seed. Every call is appended to `dir`/calls.log (reproduce-paper runs a copy of the script).
-std::string write_fake_automode(const std::string& dir) {
-  const std::string path = dir + "/fake-automode";
-  std::ofstream f(path);
-  f << "#!/usr/bin/env bash\n"
-       "echo \"$*\" >> '" + dir + "/calls.log'\n"
-       "seed=0 runs=1 out=\"\"\n"
-       "args=(\"$@\")\n"
-       "for ((i = 0; i < ${#args[@]}; i++)); do\n"
-       "  case \"${args[i]}\" in --seed) seed=${args[i+1]} ;; --runs) runs=${args[i+1]} ;; "
-       "--out) out=${args[i+1]} ;; esac\n"
-       "done\n"
-       "case \"$1\" in\n"
-       "  --version) echo \"automode 0.1.0 (commit ${FAKE_COMMIT:-0000000000000000000000000000000000000000})\" ;;\n"
-       "  race) printf '# Best configurations as commandlines (first number is the configuration "
-       "ID)\\n1  --nstates 1 --s0 0 --rwm0 50\\n' ;;\n"
-       "  evostick) if [[ \"$2\" == design ]]; then echo genome > \"$out\"; else\n"
-       "      for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 97 ))\"; done; fi ;;\n"
-       "  run) for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 89 ))\"; done ;;\n"
-       "esac\n";
-  f.close();
-  fs::permissions(path, fs::perms::owner_all);
-  return path;
 }
 
 // The calls of the fake that start with `command` ("race", "run", "evostick design", ...).

@@ -1,0 +1,41 @@
+#pragma once
+// A fake `automode` for the tests of the scripts that drive it (scripts/reproduce-paper, the
+// Slurm templates): a small bash script, where no real simulation is needed.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace automode::testing {
+
+// A fake automode: --version names FAKE_COMMIT (default 40 zeros); a race prints a fixed best
+// PFSM; an EvoStick design writes a genome; a run prints one score per run, a function of its
+// seed. Every call is appended to `dir`/calls.log (reproduce-paper runs a copy of the script).
+inline std::string write_fake_automode(const std::string& dir) {
+  const std::string path = dir + "/fake-automode";
+  std::ofstream f(path);
+  f << "#!/usr/bin/env bash\n"
+       "echo \"$*\" >> '" +
+           dir +
+           "/calls.log'\n"
+           "seed=0 runs=1 out=\"\"\n"
+           "args=(\"$@\")\n"
+           "for ((i = 0; i < ${#args[@]}; i++)); do\n"
+           "  case \"${args[i]}\" in --seed) seed=${args[i+1]} ;; --runs) runs=${args[i+1]} ;; "
+           "--out) out=${args[i+1]} ;; esac\n"
+           "done\n"
+           "case \"$1\" in\n"
+           "  --version) echo \"automode 0.1.0 (commit "
+           "${FAKE_COMMIT:-0000000000000000000000000000000000000000})\" ;;\n"
+           "  race) printf '# Best configurations as commandlines (first number is the "
+           "configuration "
+           "ID)\\n1  --nstates 1 --s0 0 --rwm0 50\\n' ;;\n"
+           "  evostick) if [[ \"$2\" == design ]]; then echo genome > \"$out\"; else\n"
+           "      for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 97 ))\"; done; fi ;;\n"
+           "  run) for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 89 ))\"; done ;;\n"
+           "esac\n";
+  f.close();
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+  return path;
+}
+
+}  // namespace automode::testing
