@@ -315,18 +315,7 @@ int cmd_design(const Args& args) {
   }
   MpiStats mpi_stats;
   // Rank 0: the workers stop when the design ends, however it ends.
-  struct MpiEnd {
-    const MpiStats& stats;
-    bool mpi;
-    ~MpiEnd() {
-      if (!mpi) return;
-      try {
-        finish_mpi(stats);
-      } catch (const std::exception&) {
-        // A send failed at exit: mpirun ends the job when rank 0 leaves.
-      }
-    }
-  } mpi_end{mpi_stats, mpi};
+  const MpiJobEnd mpi_end(mpi_stats, mpi);
   const sim::Mission mission = sim::load_mission(mission_path);
   const sim::Model model = load_model_or_reference(model_path);
   // Fail now, not after the first generation, when --out or --log cannot be written.

@@ -125,18 +125,7 @@ int cmd_race(const std::vector<std::string>& args) {
   const RaceSetup& setup = *set_up;
   if (setup.mpi && setup.mpi_rank > 0) return serve_mpi(evaluators.evaluator.get(), "");
   // Rank 0: the workers stop when the run ends, however it ends.
-  struct MpiEnd {
-    const MpiStats& stats;
-    bool mpi;
-    ~MpiEnd() {
-      if (!mpi) return;
-      try {
-        finish_mpi(stats);
-      } catch (const std::exception&) {
-        // A send failed at exit: mpirun ends the job when rank 0 leaves.
-      }
-    }
-  } mpi_end{evaluators.mpi, setup.mpi};
+  const MpiJobEnd mpi_end(evaluators.mpi, setup.mpi);
   if (options->check || options->only_test_given) {
     const char* what = options->check ? "--check" : "--only-test";
     try {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <exception>
 
 #include "race/error.hpp"
 #include "runner/stop_signals.hpp"
@@ -12,6 +13,15 @@
 #endif
 
 namespace automode::runner {
+
+MpiJobEnd::~MpiJobEnd() {
+  if (!mpi_) return;
+  try {
+    finish_mpi(stats_);
+  } catch (const std::exception&) {
+    // A send failed at exit: mpirun ends the job when rank 0 leaves.
+  }
+}
 
 #ifdef AUTOMODE_HAVE_MPI
 

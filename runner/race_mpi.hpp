@@ -40,4 +40,18 @@ int serve_mpi(race::Evaluator* local, const std::string& setup_error);
 // workers, ends nothing (MPI_Finalize would wait for them) and lets mpirun end the job.
 void finish_mpi(const MpiStats& stats);
 
+// Rank 0's finish_mpi() when the scope ends, however it ends (a failed send at exit is
+// ignored: mpirun ends the job when rank 0 leaves). Does nothing when `mpi` is false.
+class MpiJobEnd {
+ public:
+  MpiJobEnd(const MpiStats& stats, bool mpi) : stats_(stats), mpi_(mpi) {}
+  ~MpiJobEnd();
+  MpiJobEnd(const MpiJobEnd&) = delete;
+  MpiJobEnd& operator=(const MpiJobEnd&) = delete;
+
+ private:
+  const MpiStats& stats_;
+  bool mpi_;
+};
+
 }  // namespace automode::runner

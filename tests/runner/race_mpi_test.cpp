@@ -116,7 +116,7 @@ TEST(RaceMpi, SameOutputAndElitesAsThreadsOnEveryRankCount) {
 }
 
 // The process evaluator on the workers (irace's target-runners spread by MPI): the synthetic
-// bash + awk target of tests/data/race/synthetic.
+// bash + awk target of tests/data/race/synthetic, asked for in each of the three ways.
 TEST(RaceMpi, WorkersCallTheTargetRunnerWithMpiProcess) {
   const TempDir dir("mpi-process");
   const std::vector<std::string> race = {
@@ -129,7 +129,8 @@ TEST(RaceMpi, WorkersCallTheTargetRunnerWithMpiProcess) {
   ASSERT_EQ(threads.status, 0) << threads.err;
   for (const std::vector<std::string>& how :
        {std::vector<std::string>{"--evaluator", "mpi-process"},
-        std::vector<std::string>{"--evaluator", "mpi", "--mpi-target-runner"}}) {
+        std::vector<std::string>{"--evaluator", "mpi", "--mpi-target-runner"},
+        std::vector<std::string>{"--mpi", "1"}}) {  // irace's option: the process evaluator
     SCOPED_TRACE(how.back());
     std::vector<std::string> args = race;
     args.insert(args.end(), how.begin(), how.end());
@@ -197,14 +198,7 @@ TEST(RaceMpi, KilledJobResumesFromItsJournalToTheUninterruptedResult) {
     if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
       _exit(127);
     for (const auto& [name, value] : kMpiEnv) setenv(name.c_str(), value.c_str(), 1);
-    std::vector<char*> argv;
-    std::string bin = AUTOMODE_MPIEXEC;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
+    exec_program(AUTOMODE_MPIEXEC, args);
   }
   ASSERT_GT(pid, 0);
   // Killed once 60 experiments are journaled (of the 300), whole process group at once.

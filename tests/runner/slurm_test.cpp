@@ -189,13 +189,7 @@ TEST(SlurmDesign, TimeLimitRequeuesTheRaceAndTheRequeuedJobFinishesIt) {
     if (!std::freopen(err_path.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout))
       _exit(127);
     for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
-    std::vector<std::string> copy = job;
-    std::string bin = tmp.path() + "/bin/sbatch";
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
+    exec_program(tmp.path() + "/bin/sbatch", job);
   }
   ASSERT_GT(pid, 0);
   const std::string journal = tmp.path() + "/run/journal.jsonl";

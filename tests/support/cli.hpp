@@ -83,6 +83,19 @@ inline bool is_race(const std::string& program, const std::vector<std::string>& 
   return program == AUTOMODE_BINARY && !args.empty() && args[0] == "race";
 }
 
+// In a forked child: replaces it with `program` and `args` (no shell), or exits with 127.
+[[noreturn]] inline void exec_program(const std::string& program,
+                                      const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string bin = program;
+  argv.push_back(bin.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(bin.c_str(), argv.data());
+  _exit(127);
+}
+
 // Runs `program` with `args` (no shell: arguments pass through unchanged).
 inline CliResult run_program(const std::string& program, const std::vector<std::string>& args,
                              const RunOptions& given = {}) {
@@ -104,14 +117,7 @@ inline CliResult run_program(const std::string& program, const std::vector<std::
     // The developer's log level would change what the tests read on stderr.
     unsetenv("AUTOMODE_LOG_LEVEL");
     for (const auto& [name, value] : options.env) setenv(name.c_str(), value.c_str(), 1);
-    std::vector<char*> argv;
-    std::string bin = program;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
+    exec_program(program, args);
   }
   int wstatus = 0;
   waitpid(pid, &wstatus, 0);
