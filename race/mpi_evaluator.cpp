@@ -7,6 +7,7 @@
 #include <chrono>
 #include <deque>
 #include <exception>
+#include <future>
 #include <map>
 #include <optional>
 #include <thread>
@@ -127,6 +128,10 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
   }
 
   // Chunks of about a quarter of an equal share, so a slow chunk can be balanced by others.
+  // Rank 0's own share runs on a thread of its own, one chunk at a time, as one more worker:
+  // this thread only sends, receives and reports, so a result that arrives is handed on and
+  // the next chunk sent at once (a rank 0 that evaluated in this thread would leave a worker
+  // idle for as long as its own chunk takes).
   const std::size_t n = batch.size();
   const std::size_t chunk = std::max<std::size_t>(1, n / (4 * static_cast<std::size_t>(ranks)));
   struct Sent {
@@ -138,6 +143,19 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
   for (int r = 1; r < ranks; ++r) idle.push_back(r);
   std::size_t next = 0;
   std::optional<std::string> failure;
+  // Rank 0's chunk in flight: its range and its results (or error) to come.
+  std::size_t local_first = 0, local_count = 0;
+  std::future<std::vector<Result>> local;
+  const auto start_local = [&] {
+    local_first = next;
+    local_count = std::min(chunk, n - next);
+    next += local_count;
+    std::vector<Experiment> part(
+        batch.begin() + static_cast<std::ptrdiff_t>(local_first),
+        batch.begin() + static_cast<std::ptrdiff_t>(local_first + local_count));
+    local = std::async(std::launch::async,
+                       [this, part = std::move(part)] { return local_.evaluate(part); });
+  };
   in_flight_ = 0;
   while (true) {
     if (raised(stop_)) {
@@ -154,6 +172,7 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
       sent[id] = Sent{to, next, count};
       next += count;
     }
+    if (!failure && next < n && !local.valid()) start_local();
     bool received = false;
     int source = 0, tag = 0;
     std::vector<char> bytes;
@@ -186,14 +205,19 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
       }
       per_rank_[static_cast<std::size_t>(source)] += s.count;
     }
-    if (sent.empty() && (failure || next >= n)) break;
-    if (!failure && next < n && idle.empty()) {
-      // Every worker is busy: rank 0 takes the next chunk itself.
-      const std::size_t first = next;
-      const std::size_t count = std::min(chunk, n - next);
-      next += count;
+    if (local.valid() && local.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      received = true;
       try {
-        run_locally(first, count);
+        const std::vector<Result> got = local.get();
+        if (got.size() != local_count)
+          throw RaceError(
+              fmt::format("MPI: rank 0's evaluator returned {} results for {} experiments",
+                          got.size(), local_count));
+        for (std::size_t k = 0; k < local_count; ++k) {
+          results[local_first + k] = got[k];
+          if (on_result) on_result(local_first + k, got[k]);
+        }
+        per_rank_[0] += local_count;
       } catch (const std::exception& error) {
         if (raised(stop_)) {
           in_flight_ = static_cast<int>(sent.size());
@@ -201,8 +225,8 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
         }
         if (!failure) failure = fmt::format("{} (on MPI rank 0)", error.what());
       }
-      continue;
     }
+    if (sent.empty() && !local.valid() && (failure || next >= n)) break;
     if (!received) nap();
   }
   if (failure) throw RaceError(*failure);

@@ -2,8 +2,9 @@
 // A race's experiments spread over the ranks of an MPI job (docs/mpi.md). Rank 0 runs the race
 // with an MpiEvaluator; every other rank calls serve() with the evaluator it runs experiments
 // with (the caller chooses it: this library knows nothing of what is evaluated). A batch goes
-// out in chunks, one message each, the next chunk to the first idle worker; rank 0 evaluates a
-// chunk itself when every worker is busy. Results come back in batch order, so the race, and
+// out in chunks, one message each, the next chunk to the first idle worker; rank 0 evaluates
+// chunks too, one at a time on a thread of its own, as one more worker. Results come back in
+// batch order, so the race, and
 // its journal, cannot tell who evaluated what. Built only when CMake finds MPI
 // (AUTOMODE_HAVE_MPI).
 #include <atomic>
@@ -29,7 +30,8 @@ void release_workers();
 
 class MpiEvaluator final : public StreamingEvaluator {
  public:
-  // `local` evaluates rank 0's share; both pointers must outlive this. When `stop` is raised,
+  // `local` evaluates rank 0's share (called from a thread of this evaluator's, never two
+  // calls at once); both must outlive this. When `stop` is raised,
   // evaluate() throws RaceError("interrupted ...") without waiting for the chunks in flight.
   explicit MpiEvaluator(Evaluator& local, const std::atomic<bool>* stop = nullptr);
   ~MpiEvaluator() override;
