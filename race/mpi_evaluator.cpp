@@ -68,6 +68,8 @@ void start() {
   // Only the thread that called start() calls MPI; evaluators may run threads of their own.
   check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   g_started = true;
+  if (provided < MPI_THREAD_FUNNELED)
+    throw RaceError("MPI: this MPI library gives no thread support (MPI_THREAD_FUNNELED)");
 }
 
 bool started() { return g_started && !g_finished; }
@@ -156,13 +158,17 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
     local = std::async(std::launch::async,
                        [this, part = std::move(part)] { return local_.evaluate(part); });
   };
-  in_flight_ = 0;
+  // However the batch ends (an interrupt, a failed journal write in on_result, a bad message),
+  // the chunks still on workers are counted: rank 0 must then not wait for them at the end.
+  struct CountInFlight {
+    int& in_flight;
+    const std::map<std::uint64_t, Sent>& sent;
+    ~CountInFlight() { in_flight = static_cast<int>(sent.size()); }
+  } count_in_flight{in_flight_, sent};
   while (true) {
-    if (raised(stop_)) {
-      in_flight_ = static_cast<int>(sent.size());
+    if (raised(stop_))
       throw RaceError(fmt::format("interrupted ({} chunk{} in flight on other MPI ranks)",
                                   sent.size(), sent.size() == 1 ? "" : "s"));
-    }
     while (!failure && next < n && !idle.empty()) {
       const int to = idle.front();
       idle.pop_front();
@@ -188,10 +194,13 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
       else
         message = decode_failure(bytes, id);
       const auto at = sent.find(id);
-      if (at == sent.end() || at->second.rank != source ||
-          (tag == kResults && got.size() != at->second.count))
+      if (at == sent.end() || at->second.rank != source)
         throw RaceError(
             fmt::format("MPI: rank {} answered chunk {}, which it was not given", source, id));
+      if (tag == kResults && got.size() != at->second.count)
+        throw RaceError(
+            fmt::format("MPI: rank {} returned {} results for the {} experiments of chunk {}",
+                        source, got.size(), at->second.count, id));
       const Sent s = at->second;
       sent.erase(at);
       idle.push_back(source);
@@ -219,10 +228,7 @@ std::vector<Result> MpiEvaluator::evaluate(const std::vector<Experiment>& batch,
         }
         per_rank_[0] += local_count;
       } catch (const std::exception& error) {
-        if (raised(stop_)) {
-          in_flight_ = static_cast<int>(sent.size());
-          throw;
-        }
+        if (raised(stop_)) throw;
         if (!failure) failure = fmt::format("{} (on MPI rank 0)", error.what());
       }
     }

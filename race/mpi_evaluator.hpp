@@ -48,8 +48,9 @@ class MpiEvaluator final : public StreamingEvaluator {
   void stop_workers();
   // Experiments each rank evaluated (index = rank).
   const std::vector<std::uint64_t>& experiments_per_rank() const { return per_rank_; }
-  // True when the last evaluate() was interrupted with chunks still on workers: rank 0 then
-  // leaves without MPI_Finalize (which would wait for them), and mpirun ends the job.
+  // True when the last evaluate() ended (interrupted, or by an error) with chunks still on
+  // workers: rank 0 then leaves without MPI_Finalize (which would wait for them), and mpirun
+  // ends the job.
   bool abandoned_work() const { return in_flight_ > 0; }
 
  private:

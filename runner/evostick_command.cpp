@@ -177,7 +177,8 @@ nlohmann::json design_identity(std::uint32_t seed, std::int64_t budget,
           {"mission_fnv1a", fmt::format("{:016x}", file_hash(mission_path))},
           {"model", model_path.empty() ? "reference" : model_path},
           {"model_fnv1a",
-           model_path.empty() ? std::string() : fmt::format("{:016x}", file_hash(model_path))}};
+           fmt::format("{:016x}",
+                       file_hash(model_path.empty() ? sim::reference_model_path() : model_path))}};
 }
 
 std::string checkpoint_text(const evostick::Checkpoint& c, const nlohmann::json& identity) {
@@ -313,6 +314,9 @@ int cmd_design(const Args& args) {
     GenomeEvaluator local(*worker_mission, *worker_model, threads);
     return serve_mpi(&local, "");
   }
+  // Declared before the guard, so they outlive it: its finish_mpi() asks the MPI evaluator.
+  std::unique_ptr<GenomeEvaluator> local;
+  std::unique_ptr<race::Evaluator> spread;
   MpiStats mpi_stats;
   // Rank 0: the workers stop when the design ends, however it ends.
   const MpiJobEnd mpi_end(mpi_stats, mpi);
@@ -354,8 +358,6 @@ int cmd_design(const Args& args) {
   settings.seed = seed;
   settings.threads = threads;
   settings.stop = &StopSignals::stop_flag();
-  std::unique_ptr<GenomeEvaluator> local;
-  std::unique_ptr<race::Evaluator> spread;
   if (mpi) {
     local = std::make_unique<GenomeEvaluator>(mission, model, threads);
     spread = make_mpi_evaluator(*local, mpi_stats);

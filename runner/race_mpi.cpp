@@ -67,6 +67,9 @@ int serve_mpi(race::Evaluator* local, const std::string& setup_error) {
 
 void finish_mpi(const MpiStats& stats) {
   if (!race::mpi::started()) return;
+  // After a signal the workers leave without MPI_Finalize (mpirun or srun is ending the job),
+  // so rank 0 does not wait in it for them either.
+  if (StopSignals::stop_flag().load()) return;
   if (stats.abandoned && stats.abandoned()) return;
   race::mpi::release_workers();
   race::mpi::finish();

@@ -36,8 +36,9 @@ std::unique_ptr<race::Evaluator> make_mpi_evaluator(race::Evaluator& local, MpiS
 // the exit status: 0, 1 after a failed set-up, a signal's status when interrupted.
 int serve_mpi(race::Evaluator* local, const std::string& setup_error);
 
-// Rank 0 leaves: tells the workers to stop and ends MPI; after an interrupt that left chunks on
-// workers, ends nothing (MPI_Finalize would wait for them) and lets mpirun end the job.
+// Rank 0 leaves: tells the workers to stop and ends MPI; after a signal, or an error that left
+// chunks on workers, ends nothing (MPI_Finalize would wait for them) and lets mpirun end the
+// job.
 void finish_mpi(const MpiStats& stats);
 
 // Rank 0's finish_mpi() when the scope ends, however it ends (a failed send at exit is

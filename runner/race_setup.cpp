@@ -168,7 +168,7 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
             : "--evaluator " + s.evaluator_name;
     if (s.evaluator_name == "mpi")
       s.evaluator_name = o.mpi_target_runner ? "process" : "builtin";
-    else if (s.evaluator_name == "mpi-process")
+    else if (s.evaluator_name == "mpi-process" || o.mpi_target_runner)
       s.evaluator_name = "process";
     if (!s.scenario.target_evaluator.empty())
       throw race::RaceError(fmt::format(

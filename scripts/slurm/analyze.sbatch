@@ -14,6 +14,6 @@ dir=$1
 shift
 home=${AUTOMODE_HOME:-${SLURM_SUBMIT_DIR:-$PWD}}
 if [[ ! -x "$home/scripts/analyze-paper" ]] && command -v automode > /dev/null; then
-  home=$(cd "$(dirname "$(command -v automode)")/../share/automode" && pwd)
+  home=$(cd "$(dirname "$(command -v automode)")/../share/automode" 2> /dev/null && pwd || true)
 fi
 exec "$home/scripts/analyze-paper" --csv "$dir/results.csv" "$@" --out "$dir"

@@ -27,7 +27,8 @@ shift 2
 mkdir -p "$dir" || die "cannot create $dir"
 bin=${AUTOMODE_BIN:-automode}
 command -v "$bin" > /dev/null || die "automode not found: put it on PATH or set AUTOMODE_BIN"
-read -r -a launcher <<< "${AUTOMODE_LAUNCHER:-srun}"
+# srun ends the whole step when one task fails, so a lost rank cannot leave the others waiting.
+read -r -a launcher <<< "${AUTOMODE_LAUNCHER:-srun --kill-on-bad-exit=1}"
 case "$kind" in
   race)
     if [[ -f "$dir/journal.jsonl" ]]; then journal=(--resume "$dir/journal.jsonl"); else journal=(--journal "$dir/journal.jsonl"); fi
@@ -43,19 +44,20 @@ case "$kind" in
   *) die "the first argument is race or evostick, not '$kind'" ;;
 esac
 
-limit=0
-trap 'limit=1; kill -TERM "$pid" 2> /dev/null' USR1
+# The signal may come before automode starts (a limit under five minutes) or after it ended.
+limit=0 pid=""
+trap '[[ -n "$pid" ]] && kill -TERM "$pid" 2> /dev/null && limit=1' USR1
 echo "design.sbatch: job ${SLURM_JOB_ID:-?}: ${launcher[*]} ${run[*]}" >&2
+# The race's stdout is rewritten by each job: a resumed race prints the whole race again.
 "${launcher[@]}" "${run[@]}" > "$out" &
 pid=$!
+# A trapped signal ends `wait` early: wait until the launcher itself has ended, then take its
+# own exit status (bash keeps it).
+wait "$pid"
+while kill -0 "$pid" 2> /dev/null; do wait "$pid"; done
 wait "$pid"
 status=$?
-# A trapped signal ends `wait` early: wait until the launcher itself has ended.
-while kill -0 "$pid" 2> /dev/null; do
-  wait "$pid"
-  status=$?
-done
-if [[ $limit -eq 1 ]]; then
+if [[ $limit -eq 1 && $status -ne 0 ]]; then
   echo "design.sbatch: the time limit is near: automode stopped (status $status); requeueing job ${SLURM_JOB_ID:-?} to resume" >&2
   scontrol requeue "${SLURM_JOB_ID:?}" || die "scontrol requeue failed: resubmit this job to resume"
   exit 0

@@ -34,7 +34,7 @@ if [[ -z "$home" ]]; then
   if [[ -x "${SLURM_SUBMIT_DIR:-$PWD}/scripts/reproduce-paper" ]]; then
     home=${SLURM_SUBMIT_DIR:-$PWD}
   elif command -v automode > /dev/null; then
-    home=$(cd "$(dirname "$(command -v automode)")/../share/automode" && pwd)
+    home=$(cd "$(dirname "$(command -v automode)")/../share/automode" 2> /dev/null && pwd || true)
   fi
 fi
 [[ -x "$home/scripts/reproduce-paper" ]] || die "scripts/reproduce-paper not found: set AUTOMODE_HOME"

@@ -61,7 +61,10 @@ done
 exit $status
 )");
 #ifdef AUTOMODE_MPIEXEC
-  write_program(dir + "/bin/srun", std::string("#!/usr/bin/env bash\nexec ") + AUTOMODE_MPIEXEC +
+  // srun's own options (--kill-on-bad-exit=1) are dropped.
+  write_program(dir + "/bin/srun", std::string("#!/usr/bin/env bash\n"
+                                               "while [[ \"$1\" == --* ]]; do shift; done\nexec ") +
+                                       AUTOMODE_MPIEXEC +
                                        " --oversubscribe -np \"$SLURM_NTASKS\" --mca pml ob1 "
                                        "--mca btl tcp,self --mca btl_tcp_if_include lo --mca "
                                        "oob_tcp_if_include lo \"$@\"\n");
