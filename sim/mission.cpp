@@ -39,9 +39,27 @@ double Mission::floor_at(const Vec2& p) const {
 
 namespace {
 
+// Every length and coordinate of a mission, in metres, is at most this in magnitude (the
+// reference arena is 2.5 m across): larger values overflow what is derived from them (the
+// arena's extent, the neighbour grid's cells).
+constexpr double kMaxLength = 1e4;
+
+void check_coordinate(TomlReader& r, std::string_view key, double v) {
+  if (!std::isfinite(v)) r.fail(key, "every coordinate must be a finite number");
+  if (std::abs(v) > kMaxLength) r.fail(key, "every coordinate must be at most 10^4 m in magnitude");
+}
+
 Vec2 point(TomlReader& r, std::string_view key) {
   const auto a = r.fixed<2>(key);
+  for (const double v : a) check_coordinate(r, key, v);
   return {a[0], a[1]};
+}
+
+// A length in metres: > 0 and at most 10^4 m.
+double length(TomlReader& r, std::string_view key) {
+  const double v = r.positive(key);
+  if (v > kMaxLength) r.fail(key, "must be at most 10^4 m, got " + std::to_string(v));
+  return v;
 }
 
 double grey(TomlReader& r, std::string_view key) {
@@ -59,7 +77,7 @@ double grey(TomlReader& r, std::string_view key) {
 }
 
 Circle circle(TomlReader& r) {
-  Circle c{point(r, "centre"), r.positive("radius")};
+  Circle c{point(r, "centre"), length(r, "radius")};
   return c;
 }
 
@@ -84,8 +102,8 @@ Shape shape(TomlReader& r) {
       if (pt == nullptr || pt->size() != 2 || !(*pt)[0].is_number() || !(*pt)[1].is_number())
         r.fail("points", "must be an array of [x, y] points");
       const double x = (*pt)[0].value<double>().value(), y = (*pt)[1].value<double>().value();
-      if (!std::isfinite(x) || !std::isfinite(y))
-        r.fail("points", "every coordinate must be a finite number");
+      check_coordinate(r, "points", x);
+      check_coordinate(r, "points", y);
       poly.vertices.emplace_back(x, y);
     }
     if (poly.vertices.size() < 3) r.fail("points", "a polygon needs at least 3 points");
@@ -173,9 +191,15 @@ Mission load_mission(const std::string& path) {
     const long long sides = a.integer("sides");
     if (sides < 3 || sides > 1000) a.fail("sides", "must be an integer in [3, 1000]");
     m.arena_sides = static_cast<int>(sides);
-    m.arena_side = a.positive("side");
-    m.wall_thickness = a.positive("wall_thickness");
-    m.wall_height = a.positive("wall_height");
+    m.arena_side = length(a, "side");
+    m.wall_thickness = length(a, "wall_thickness");
+    m.wall_height = length(a, "wall_height");
+    if (m.arena_apothem() > kMaxLength)
+      a.fail("side", "makes the arena's apothem " + std::to_string(m.arena_apothem()) +
+                         " m, more than 10^4 m");
+    if (m.wall_thickness >= m.arena_apothem())
+      a.fail("wall_thickness",
+             "must be less than the arena's apothem (" + std::to_string(m.arena_apothem()) + " m)");
     a.finish();
     const double circum = m.arena_side / (2.0 * std::sin(kPi / m.arena_sides));
     // Flat sides face +x: vertices at half a sector off the x axis.
@@ -187,8 +211,7 @@ Mission load_mission(const std::string& path) {
     }
   }
   for (TomlReader& w : r.tables("obstacles")) {
-    Wall wall{point(w, "from"), point(w, "to"), w.positive("thickness") / 2.0,
-              w.positive("height")};
+    Wall wall{point(w, "from"), point(w, "to"), length(w, "thickness") / 2.0, length(w, "height")};
     w.finish();
     m.walls.push_back(wall);
     m.has_obstacles = true;
@@ -207,6 +230,7 @@ Mission load_mission(const std::string& path) {
   }
   for (TomlReader& l : r.tables("lights")) {
     const auto pos = l.fixed<3>("position");
+    for (const double v : pos) check_coordinate(l, "position", v);
     Light light{Eigen::Vector3d(pos[0], pos[1], pos[2]), l.non_negative("intensity")};
     if (light.intensity > kMaxLightIntensity)
       l.fail("intensity", "must be at most 1000 (the reference's lights are 0 to 5)");
@@ -221,7 +245,7 @@ Mission load_mission(const std::string& path) {
     TomlReader pl = rb.table("placement");
     const std::string kind = pl.string("shape");
     if (kind != "disc") pl.fail("shape", "must be \"disc\", got \"" + kind + "\"");
-    m.placement_radius = pl.positive("radius");
+    m.placement_radius = length(pl, "radius");
     if (m.placement_radius > m.arena_apothem())
       pl.fail("radius", "must be at most the arena's apothem (" +
                             std::to_string(m.arena_apothem()) + " m)");

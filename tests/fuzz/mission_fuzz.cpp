@@ -1,7 +1,8 @@
 // Mission files (docs/missions.md) through sim::load_mission, which reads only from a path:
 // the bytes go to a file in a per-process scratch folder. A mission that loads must satisfy
 // the rules docs/missions.md states (finite coordinates, a placement disc within the arena's
-// apothem, at least one robot, a positive duration). automode::Error is the expected rejection.
+// apothem, lengths and coordinates within 10^4 m, at least one robot, a positive duration).
+// automode::Error is the expected rejection.
 #include <cmath>
 #include <string>
 #include <variant>
@@ -39,7 +40,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const double apothem = m.arena_apothem();
-  fuzz::require(std::isfinite(apothem) && apothem > 0.0, "mission", "arena apothem not > 0");
+  fuzz::require(std::isfinite(apothem) && apothem > 0.0 && apothem <= 1e4, "mission",
+                "arena apothem not in (0, 10^4 m]");
+  fuzz::require(apothem - m.wall_thickness / 2.0 > 0.0, "mission", "the walls leave no interior");
+  for (const sim::Wall& w : m.walls) {
+    fuzz::require(w.a.allFinite() && w.b.allFinite() && w.a.cwiseAbs().maxCoeff() <= 2e4 &&
+                      w.b.cwiseAbs().maxCoeff() <= 2e4,
+                  "mission", "a wall beyond 2 x 10^4 m");
+  }
   fuzz::require(m.robot_count >= 1, "mission", "a mission without robots was accepted");
   fuzz::require(std::isfinite(m.duration) && m.duration > 0.0, "mission", "duration not > 0");
   fuzz::require(m.placement_radius >= 0.0 && m.placement_radius <= apothem, "mission",
