@@ -17,7 +17,7 @@ option(AUTOMODE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OF
 option(AUTOMODE_MPI "Build the MPI evaluator (race/mpi_evaluator.hpp; needs MPI)" ON)
 
 # Determinism (docs/determinism.md): no fused multiply-add contraction, no -march=native,
-# no fast-math. multiply-add contraction, no -march=native, no fast-math.
+# no fast-math.
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wpedantic)
 if(AUTOMODE_WERROR)
   add_compile_options(-Werror)

@@ -15,6 +15,7 @@ set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow|PlotRace)\\.")
 # The sanitizer builds raise the fast timeout (scripts/test: a run is 3-10 times slower there).
 set(AUTOMODE_FAST_TIMEOUT 120 CACHE STRING "Timeout in seconds of each test labelled fast")
 set(AUTOMODE_SLOW_TIMEOUT 1800 CACHE STRING "Timeout in seconds of each test labelled slow")
+option(AUTOMODE_TESTS_O1 "Compile the test files at -O1 in optimised builds" ON)
 
 # One test executable per library; test files mirror the sources (sim/x.cpp <-> tests/sim/x_test.cpp).
 function(automode_test name)
@@ -23,6 +24,21 @@ function(automode_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
   target_include_directories(${name} PRIVATE ${AUTOMODE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE AUTOMODE_SOURCE_DIR="${AUTOMODE_SOURCE_DIR}")
+  # The test files themselves at -O1 (the libraries they test keep the build type's level): what
+  # runs long in a test runs in the libraries, and -O3 spent 40 % more time compiling the
+  # tests' gtest-heavy code, most of every build (docs/testing.md, "Build time").
+  if(AUTOMODE_TESTS_O1)
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+    # GCC 12 at -O1 finds std::string's inlined copies out of bounds (false positives, GCC bugs
+    # 105651 and 105329, that -O3 does not reach): these two warnings are off for the tests only.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${name} PRIVATE
+                             $<$<CONFIG:Release,RelWithDebInfo>:-Wno-array-bounds -Wno-stringop-overflow>)
+    endif()
+  endif()
+  # Every test file includes gtest and the standard headers below: parsed once per executable.
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <string> <vector> <map> <filesystem>
+                            <functional>)
   if(TARGET automode)
     target_compile_definitions(${name} PRIVATE AUTOMODE_BINARY="$<TARGET_FILE:automode>")
   endif()
