@@ -4,7 +4,6 @@
 // Both need R: they fail if Rscript is missing (always with CI=true); AUTOMODE_SKIP_R=1
 // skips them explicitly.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "tests/support/cli.hpp"
+#include "tests/support/fake_automode.hpp"
 #include "tests/support/text.hpp"
 
 namespace automode::testing {
@@ -302,16 +302,19 @@ TEST(ReproducePaper, ListAndShardsPartitionThePlan) {
 TEST(ReproducePaper, ShardRunsOnlyItsDesigns) {
   const TempDir out_dir("paper-shard");
   const std::string out = out_dir.path();
-  const CliResult r = run_program(kSource + "/scripts/reproduce-paper",
-                                  {"--quick", "--designs", "2", "--methods", "vanilla", "--tasks", "aggregation",
-                                   "--shard", "2/2", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "1"});
+  // The shard's choice is the script's: a fake automode stands for the simulations.
+  const CliResult r = run_program(
+      kSource + "/scripts/reproduce-paper",
+      {"--quick", "--designs", "2", "--methods", "vanilla", "--tasks", "aggregation", "--shard",
+       "2/2", "--bin", write_fake_automode(out_dir.path()), "--out", out + "/run", "--jobs", "1"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("reproduce-paper: 1 designs (shard 2/2)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("[1/1] vanilla-aggregation-quick-d02"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("all 1 designs of shard 2/2 done"), std::string::npos) << r.err;
-  EXPECT_TRUE(fs::exists(out + "/.plan.shard-2-of-2"));
-  EXPECT_FALSE(fs::exists(out + "/designs/vanilla-aggregation-quick-d01"));
-  const auto lines = lines_of(read_all(out + "/results.csv"));
+  EXPECT_TRUE(fs::exists(out + "/run/.plan.shard-2-of-2"));
+  EXPECT_TRUE(fs::exists(out + "/run/designs/vanilla-aggregation-quick-d02"));
+  EXPECT_FALSE(fs::exists(out + "/run/designs/vanilla-aggregation-quick-d01"));
+  const auto lines = lines_of(read_all(out + "/run/results.csv"));
   ASSERT_EQ(lines.size(), 3u);
   for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(csv_fields(lines[i])[4], "2") << lines[i];
 }

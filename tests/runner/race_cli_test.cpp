@@ -35,8 +35,12 @@
 namespace automode::testing {
 namespace {
 
-const std::string kScenario =
+// The aggregation scenario as shipped, for the one race here that checks the designed PFSM on
+// the real mission; every other race runs it on a 20-s mission (tests/data/race/README.md).
+const std::string kAggregationScenario =
     std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/vanilla-aggregation/scenario.txt";
+const std::string kScenario =
+    std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/short-aggregation/scenario.txt";
 // Whether automode was built with the MPI evaluator (docs/mpi.md).
 #ifdef AUTOMODE_TEST_HAVE_MPI
 constexpr bool kHaveMpi = true;
@@ -48,8 +52,8 @@ TEST(RaceCli, FRaceOnAggregationPrintsABestPfsmThatRuns) {
   const std::string summary = test_dir().file("summary.json");
   const std::string journal = test_dir().file("journal.jsonl");
   const CliResult r =
-      run_cli({"race", "--scenario", kScenario, "--max-experiments", "600", "--seed", "1",
-               "--parallel", "2", "--summary", summary, "--journal", journal});
+      run_cli({"race", "--scenario", kAggregationScenario, "--max-experiments", "600", "--seed",
+               "1", "--parallel", "2", "--summary", summary, "--journal", journal});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("# plan:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("iteration 1 step 1:"), std::string::npos);
@@ -1601,7 +1605,15 @@ TEST(RaceCli, InitWritesAScenarioThatRunsHere) {
       read_all(std::string(AUTOMODE_SOURCE_DIR) + "/irace_scenarios/missions/aggregation.toml"));
 
   // The race reads ./scenario.txt; the process evaluator calls ./target-runner, which runs
-  // this binary: both give the same elites.
+  // this binary: both give the same elites. The mission cut to 20 s: its length is not what
+  // this checks (tests/data/race/README.md, short-aggregation).
+  {
+    std::string mission = read_all(dir + "/aggregation.toml");
+    const std::size_t at = mission.find("duration = 250.0");
+    ASSERT_NE(at, std::string::npos) << mission;
+    mission.replace(at, 16, "duration = 20.0");
+    std::ofstream(dir + "/aggregation.toml") << mission;
+  }
   const CliResult builtin = run_program(
       AUTOMODE_BINARY, {"race", "--max-experiments", "60", "--seed", "2", "--parallel", "2"}, here);
   ASSERT_EQ(builtin.status, 0) << builtin.err;
