@@ -245,15 +245,14 @@ void MpiEvaluator::stop_workers() {
   release_workers();
 }
 
-void release_workers() {
+void release_workers(bool failed) {
   if (!started() || g_released) return;
   g_released = true;
-  for (int r = 1; r < size(); ++r) send(r, kStop, {});
+  for (int r = 1; r < size(); ++r) send(r, kStop, std::vector<char>(failed ? 1 : 0, 'F'));
 }
 
-std::uint64_t serve(Evaluator* local, const std::string& setup_error,
-                    const std::atomic<bool>* stop) {
-  std::uint64_t done = 0;
+Served serve(Evaluator* local, const std::string& setup_error, const std::atomic<bool>* stop) {
+  Served served;
   std::vector<char> bytes;
   while (!raised(stop)) {
     int source = 0, tag = 0;
@@ -261,13 +260,17 @@ std::uint64_t serve(Evaluator* local, const std::string& setup_error,
       nap();
       continue;
     }
-    if (tag == kStop) return done;
+    if (tag == kStop) {
+      served.rank0_failed = !bytes.empty();
+      return served;
+    }
     if (tag != kWork || source != 0)
       throw RaceError(fmt::format("MPI: unexpected message (tag {}) from rank {}", tag, source));
     std::uint64_t id = 0;
     const std::vector<WireExperiment> wire = decode_experiments(bytes, id);
     if (local == nullptr) {
       send(0, kFailed, encode_failure(id, setup_error));
+      ++served.refused;
       continue;
     }
     std::vector<Experiment> batch;
@@ -277,14 +280,14 @@ std::uint64_t serve(Evaluator* local, const std::string& setup_error,
     try {
       results = local->evaluate(batch);
     } catch (const std::exception& error) {
-      if (raised(stop)) return done;
+      if (raised(stop)) return served;
       send(0, kFailed, encode_failure(id, error.what()));
       continue;
     }
     send(0, kResults, encode_results(id, results));
-    done += batch.size();
+    served.experiments += batch.size();
   }
-  return done;
+  return served;
 }
 
 }  // namespace automode::race::mpi

@@ -25,8 +25,8 @@ int rank();
 int size();
 void finish();
 // Rank 0: tells every worker to return from serve(), once (for a rank 0 that ends without an
-// MpiEvaluator too, e.g. after a failed set-up).
-void release_workers();
+// MpiEvaluator too, e.g. after a failed set-up: `failed`, which serve() reports).
+void release_workers(bool failed = false);
 
 class MpiEvaluator final : public StreamingEvaluator {
  public:
@@ -62,11 +62,18 @@ class MpiEvaluator final : public StreamingEvaluator {
   bool stopped_ = false;
 };
 
+// What a worker's serve() did.
+struct Served {
+  std::uint64_t experiments = 0;  // evaluated
+  std::uint64_t refused = 0;      // chunks answered with the set-up error
+  bool rank0_failed = false;      // rank 0 said stop after its own set-up failed
+};
+
 // A worker's loop (rank >= 1): evaluates each chunk rank 0 sends with `local` until rank 0
-// says stop, then returns the number of experiments it evaluated. With `local` null (its
-// set-up failed), answers every chunk with `setup_error`. Returns early, without a message,
-// when `stop` is raised (a signal: the job is being taken down).
-std::uint64_t serve(Evaluator* local, const std::string& setup_error,
-                    const std::atomic<bool>* stop = nullptr);
+// says stop. With `local` null (its set-up failed), answers every chunk with `setup_error`.
+// Returns early, without a message, when `stop` is raised (a signal: the job is being taken
+// down).
+Served serve(Evaluator* local, const std::string& setup_error,
+             const std::atomic<bool>* stop = nullptr);
 
 }  // namespace automode::race::mpi

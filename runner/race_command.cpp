@@ -119,7 +119,7 @@ int cmd_race(const std::vector<std::string>& args) {
   } catch (const std::exception& error) {
     if (mpi_started() && mpi_rank() > 0)
       return serve_mpi(nullptr, error.what());  // rank 0 adds "(on MPI rank K)"
-    finish_mpi(evaluators.mpi);                 // rank 0: the workers stop
+    finish_mpi(evaluators.mpi, /*failed=*/true);  // rank 0: the workers stop
     throw;
   }
   const RaceSetup& setup = *set_up;

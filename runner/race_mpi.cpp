@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "race/error.hpp"
+#include "runner/log.hpp"
 #include "runner/stop_signals.hpp"
 
 #ifdef AUTOMODE_HAVE_MPI
@@ -17,7 +18,8 @@ namespace automode::runner {
 MpiJobEnd::~MpiJobEnd() {
   if (!mpi_) return;
   try {
-    finish_mpi(stats_);
+    // Leaving by an exception: rank 0 failed (and says so), the workers stay quiet.
+    finish_mpi(stats_, std::uncaught_exceptions() > exceptions_);
   } catch (const std::exception&) {
     // A send failed at exit: mpirun ends the job when rank 0 leaves.
   }
@@ -59,19 +61,24 @@ std::unique_ptr<race::Evaluator> make_mpi_evaluator(race::Evaluator& local, MpiS
 }
 
 int serve_mpi(race::Evaluator* local, const std::string& setup_error) {
-  race::mpi::serve(local, setup_error, &StopSignals::stop_flag());
+  const race::mpi::Served served = race::mpi::serve(local, setup_error, &StopSignals::stop_flag());
   if (StopSignals::stop_flag().load()) return StopSignals::exit_status(StopSignals::received());
+  // A failed set-up reaches rank 0 in the answer to a chunk; with none sent here, and rank 0
+  // not failed itself (it would have said so), this rank says it.
+  if (local == nullptr && served.refused == 0 && !served.rank0_failed)
+    log_error(fmt::format("automode: {} (on MPI rank {}, which was sent no experiment)",
+                          setup_error, race::mpi::rank()));
   race::mpi::finish();
   return local == nullptr ? 1 : 0;
 }
 
-void finish_mpi(const MpiStats& stats) {
+void finish_mpi(const MpiStats& stats, bool failed) {
   if (!race::mpi::started()) return;
   // After a signal the workers leave without MPI_Finalize (mpirun or srun is ending the job),
   // so rank 0 does not wait in it for them either.
   if (StopSignals::stop_flag().load()) return;
   if (stats.abandoned && stats.abandoned()) return;
-  race::mpi::release_workers();
+  race::mpi::release_workers(failed);
   race::mpi::finish();
 }
 
@@ -96,7 +103,7 @@ std::unique_ptr<race::Evaluator> make_mpi_evaluator(race::Evaluator&, MpiStats&)
 
 int serve_mpi(race::Evaluator*, const std::string&) { return 1; }
 
-void finish_mpi(const MpiStats&) {}
+void finish_mpi(const MpiStats&, bool) {}
 
 #endif
 

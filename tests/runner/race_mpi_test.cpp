@@ -278,6 +278,39 @@ TEST(RaceMpi, AWorkerWhoseTargetRunnerFailsIsRetriedThenEndsTheRaceWithItsError)
   EXPECT_EQ(text.back(), '\n');
 }
 
+// A worker whose own set-up fails tells rank 0 in its answer to a chunk; one that is sent no
+// chunk (here rank 3: --check's two runs go to ranks 1 and 2) says it itself, once. When every
+// rank fails the same way, only rank 0 prints it.
+TEST(RaceMpi, AWorkerWhoseSetUpFailsSaysSoEvenWithoutAChunk) {
+  const std::string scenario =
+      std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/short-aggregation/scenario.txt";
+  const std::vector<std::string> check = {"race",        "--scenario", scenario,
+                                          "--evaluator", "mpi",        "--check"};
+  std::vector<std::string> args = mpirun_args(3, check);
+  args.insert(args.end(),
+              {":", "-np", "1", "env", "AUTOMODE_DATA_DIR=/nonexistent", AUTOMODE_BINARY});
+  args.insert(args.end(), check.begin(), check.end());
+  RunOptions options;
+  options.cwd = fresh_cwd();
+  options.env = kMpiEnv;
+  const CliResult one = run_program(AUTOMODE_MPIEXEC, args, options);
+  EXPECT_NE(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("# Check successful."), std::string::npos) << one.out;
+  const std::string said =
+      "automode: /nonexistent/sim/models/reference.toml: cannot open file (no such file) (on MPI "
+      "rank 3, which was sent no experiment)\n";
+  ASSERT_NE(one.err.find(said), std::string::npos) << one.err;
+  EXPECT_EQ(one.err.find(said), one.err.rfind(said)) << one.err;
+
+  options.env.emplace_back("AUTOMODE_DATA_DIR", "/nonexistent");
+  const CliResult all = run_program(AUTOMODE_MPIEXEC, mpirun_args(3, check), options);
+  EXPECT_NE(all.status, 0) << all.err;
+  const std::string error = "/nonexistent/sim/models/reference.toml: cannot open file";
+  ASSERT_NE(all.err.find(error), std::string::npos) << all.err;
+  EXPECT_EQ(all.err.find(error), all.err.rfind(error)) << all.err;
+  EXPECT_EQ(all.err.find("which was sent no experiment"), std::string::npos) << all.err;
+}
+
 // The aggregation mission at a tenth of its length, written into `dir`.
 std::string short_aggregation(const TempDir& dir) {
   std::string text =
