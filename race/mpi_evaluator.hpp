@@ -44,7 +44,8 @@ class MpiEvaluator final : public StreamingEvaluator {
   bool reevaluates() const override { return local_.reevaluates(); }
 
   // Tells every worker to return from serve(), once the chunks in flight are back (at once
-  // when interrupted). Idempotent; the destructor calls it.
+  // when interrupted). Idempotent; the destructor calls it. A plain stop: a failed set-up
+  // has no MpiEvaluator, or releases the workers with release_workers(true) first.
   void stop_workers();
   // Experiments each rank evaluated (index = rank).
   const std::vector<std::uint64_t>& experiments_per_rank() const { return per_rank_; }
@@ -66,7 +67,7 @@ class MpiEvaluator final : public StreamingEvaluator {
 struct Served {
   std::uint64_t experiments = 0;  // evaluated
   std::uint64_t refused = 0;      // chunks answered with the set-up error
-  bool rank0_failed = false;      // rank 0 said stop after its own set-up failed
+  bool rank0_failed = false;      // rank 0 said stop after its own set-up failed (it prints that)
 };
 
 // A worker's loop (rank >= 1): evaluates each chunk rank 0 sends with `local` until rank 0

@@ -320,8 +320,17 @@ int cmd_design(const Args& args) {
   MpiStats mpi_stats;
   // Rank 0: the workers stop when the design ends, however it ends.
   const MpiJobEnd mpi_end(mpi_stats, mpi);
-  const sim::Mission mission = sim::load_mission(mission_path);
-  const sim::Model model = load_model_or_reference(model_path);
+  std::optional<sim::Mission> loaded_mission;
+  std::optional<sim::Model> loaded_model;
+  try {
+    loaded_mission.emplace(sim::load_mission(mission_path));
+    loaded_model.emplace(load_model_or_reference(model_path));
+  } catch (const std::exception&) {
+    if (mpi) finish_mpi(mpi_stats, /*failed=*/true);  // the workers read the same files
+    throw;
+  }
+  const sim::Mission& mission = *loaded_mission;
+  const sim::Model& model = *loaded_model;
   // Fail now, not after the first generation, when --out or --log cannot be written.
   if (out_path.empty()) throw Error("--out: empty path");
   if (const std::string problem = base::check_writable(out_path); !problem.empty())

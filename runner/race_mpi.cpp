@@ -18,8 +18,7 @@ namespace automode::runner {
 MpiJobEnd::~MpiJobEnd() {
   if (!mpi_) return;
   try {
-    // Leaving by an exception: rank 0 failed (and says so), the workers stay quiet.
-    finish_mpi(stats_, std::uncaught_exceptions() > exceptions_);
+    finish_mpi(stats_);
   } catch (const std::exception&) {
     // A send failed at exit: mpirun ends the job when rank 0 leaves.
   }

@@ -3,7 +3,6 @@
 // the end of the job. The MPI transport itself is race/mpi_evaluator.hpp; in a build without
 // MPI (AUTOMODE_HAVE_MPI unset) start_mpi() refuses with a message and nothing else is reached.
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -37,18 +36,17 @@ std::unique_ptr<race::Evaluator> make_mpi_evaluator(race::Evaluator& local, MpiS
 // the exit status: 0, 1 after a failed set-up, a signal's status when interrupted.
 int serve_mpi(race::Evaluator* local, const std::string& setup_error);
 
-// Rank 0 leaves: tells the workers to stop (`failed`: rank 0 failed and printed its error, so a
-// worker whose own set-up failed need not) and ends MPI; after a signal, or an error that left
-// chunks on workers, ends nothing (MPI_Finalize would wait for them) and lets mpirun end the
-// job.
+// Rank 0 leaves: tells the workers to stop (`failed`: rank 0's own set-up failed and it prints
+// that, so a worker whose set-up failed the same way need not) and ends MPI; after a signal, or an
+// error that left chunks on workers, ends nothing (MPI_Finalize would wait for them) and lets
+// mpirun end the job.
 void finish_mpi(const MpiStats& stats, bool failed = false);
 
 // Rank 0's finish_mpi() when the scope ends, however it ends (a failed send at exit is
 // ignored: mpirun ends the job when rank 0 leaves). Does nothing when `mpi` is false.
 class MpiJobEnd {
  public:
-  MpiJobEnd(const MpiStats& stats, bool mpi)
-      : stats_(stats), mpi_(mpi), exceptions_(std::uncaught_exceptions()) {}
+  MpiJobEnd(const MpiStats& stats, bool mpi) : stats_(stats), mpi_(mpi) {}
   ~MpiJobEnd();
   MpiJobEnd(const MpiJobEnd&) = delete;
   MpiJobEnd& operator=(const MpiJobEnd&) = delete;
@@ -56,7 +54,6 @@ class MpiJobEnd {
  private:
   const MpiStats& stats_;
   bool mpi_;
-  int exceptions_;  // uncaught when constructed: more at destruction means an exception ends it
 };
 
 }  // namespace automode::runner

@@ -1,6 +1,7 @@
 #include "sim/mission.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "sim/error.hpp"
 #include "sim/toml_reader.hpp"
@@ -55,10 +56,17 @@ Vec2 point(TomlReader& r, std::string_view key) {
   return {a[0], a[1]};
 }
 
+// A number for a message, short (1e+308, not its 309 digits).
+std::string shown(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 // A length in metres: > 0 and at most 10^4 m.
 double length(TomlReader& r, std::string_view key) {
   const double v = r.positive(key);
-  if (v > kMaxLength) r.fail(key, "must be at most 10^4 m, got " + std::to_string(v));
+  if (v > kMaxLength) r.fail(key, "must be at most 10^4 m, got " + shown(v));
   return v;
 }
 
@@ -82,7 +90,11 @@ Circle circle(TomlReader& r) {
 }
 
 HalfPlane half_plane(TomlReader& r) {
-  HalfPlane h{point(r, "point"), point(r, "normal")};
+  // The normal is a direction, of any finite length.
+  const auto normal = r.fixed<2>("normal");
+  for (const double v : normal)
+    if (!std::isfinite(v)) r.fail("normal", "must be a finite vector");
+  HalfPlane h{point(r, "point"), Vec2(normal[0], normal[1])};
   const double len = h.normal.norm();
   if (!(len > 0.0)) r.fail("normal", "must be a non-zero vector");
   h.normal /= len;
@@ -195,8 +207,8 @@ Mission load_mission(const std::string& path) {
     m.wall_thickness = length(a, "wall_thickness");
     m.wall_height = length(a, "wall_height");
     if (m.arena_apothem() > kMaxLength)
-      a.fail("side", "makes the arena's apothem " + std::to_string(m.arena_apothem()) +
-                         " m, more than 10^4 m");
+      a.fail("side",
+             "makes the arena's apothem " + shown(m.arena_apothem()) + " m, more than 10^4 m");
     if (m.wall_thickness >= m.arena_apothem())
       a.fail("wall_thickness",
              "must be less than the arena's apothem (" + std::to_string(m.arena_apothem()) + " m)");

@@ -279,8 +279,8 @@ TEST(RaceMpi, AWorkerWhoseTargetRunnerFailsIsRetriedThenEndsTheRaceWithItsError)
 }
 
 // A worker whose own set-up fails tells rank 0 in its answer to a chunk; one that is sent no
-// chunk (here rank 3: --check's two runs go to ranks 1 and 2) says it itself, once. When every
-// rank fails the same way, only rank 0 prints it.
+// chunk (here rank 3: --check's two runs go to ranks 1 and 2) says it itself, once. When rank
+// 0's set-up fails too (every rank's the same way), only rank 0 prints it.
 TEST(RaceMpi, AWorkerWhoseSetUpFailsSaysSoEvenWithoutAChunk) {
   const std::string scenario =
       std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/short-aggregation/scenario.txt";
@@ -309,6 +309,16 @@ TEST(RaceMpi, AWorkerWhoseSetUpFailsSaysSoEvenWithoutAChunk) {
   ASSERT_NE(all.err.find(error), std::string::npos) << all.err;
   EXPECT_EQ(all.err.find(error), all.err.rfind(error)) << all.err;
   EXPECT_EQ(all.err.find("which was sent no experiment"), std::string::npos) << all.err;
+  // The same for an EvoStick design whose mission no rank can read.
+  const CliResult design = run_program(
+      AUTOMODE_MPIEXEC,
+      mpirun_args(3, {"evostick", "design", "--mission", "/nonexistent/m.toml", "--evaluator",
+                      "mpi", "--budget", "1100", "--seed", "1", "--out", "genome.txt"}),
+      options);
+  EXPECT_NE(design.status, 0) << design.err;
+  const std::string missing = "/nonexistent/m.toml: cannot open file";
+  ASSERT_NE(design.err.find(missing), std::string::npos) << design.err;
+  EXPECT_EQ(design.err.find(missing), design.err.rfind(missing)) << design.err;
 }
 
 // The aggregation mission at a tenth of its length, written into `dir`.

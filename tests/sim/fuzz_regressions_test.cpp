@@ -1,11 +1,12 @@
-// Inputs found while writing the fuzz targets of tests/fuzz (docs/fuzzing.md): each must get
-// the loader's one-line automode::Error.
+// Inputs the fuzz targets of tests/fuzz found (docs/fuzzing.md): each must get the loader's
+// one-line automode::Error.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
 #include "sim/error.hpp"
+#include "sim/mission.hpp"
 #include "sim/model.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -48,6 +49,22 @@ INSTANTIATE_TEST_SUITE_P(FuzzRegressions, GroundVotesRange,
                                            VotesCase{"-4294967295", false},
                                            VotesCase{"8589934595", false},
                                            VotesCase{"-1", false}));
+
+// The mission fuzzer's eighth round (tests/fuzz/crashes/mission/crash-ffcc1f8c...): a mutated
+// aggregation.toml with `side = 1e308`, whose apothem (side / (2 tan(pi/12))) is infinite, was
+// accepted; lengths are now at most 10^4 m (docs/missions.md).
+TEST(FuzzRegressions, MissionOfInfiniteApothemIsRefused) {
+  const std::string input =
+      std::string(AUTOMODE_SOURCE_DIR) +
+      "/tests/fuzz/crashes/mission/crash-ffcc1f8c250dbf98fc12b4d98957d66fb89e4b91";
+  std::string error = "(accepted)";
+  try {
+    load_mission(input);
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, input + ": arena.side: must be at most 10^4 m, got 1e+308");
+}
 
 }  // namespace
 }  // namespace automode::sim
