@@ -325,9 +325,13 @@ int cmd_design(const Args& args) {
   try {
     loaded_mission.emplace(sim::load_mission(mission_path));
     loaded_model.emplace(load_model_or_reference(model_path));
-  } catch (const std::exception&) {
-    if (mpi) finish_mpi(mpi_stats, /*failed=*/true);  // the workers read the same files
-    throw;
+  } catch (const std::exception& error) {
+    if (!mpi) throw;
+    // The workers read the same files and stay quiet. Print before releasing them: once they
+    // exit 1, mpirun may end this rank before main() would have printed.
+    log_failure(error);
+    finish_mpi(mpi_stats, /*failed=*/true);
+    return 1;
   }
   const sim::Mission& mission = *loaded_mission;
   const sim::Model& model = *loaded_model;

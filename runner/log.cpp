@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 
+#include "race/error.hpp"
 #include "runner/console.hpp"
 #include "sim/error.hpp"
 
@@ -78,6 +79,16 @@ bool log_enabled(spdlog::level::level_enum level) { return logger().should_log(l
 
 // The text is a message, never a format string: "{}" in a path stays as it is.
 void log_error(const std::string& text) { logger().log(spdlog::level::err, "{}", text); }
+
+void log_failure(const std::exception& error) {
+  Console::err().end_progress();  // the error starts a line of its own
+  const bool ours = dynamic_cast<const Error*>(&error) != nullptr ||
+                    dynamic_cast<const race::RaceError*>(&error) != nullptr;
+  if (ours)
+    log_error(fmt::format("automode: {}", error.what()));
+  else
+    log_error(fmt::format("automode: internal error: {}", error.what()));
+}
 void log_warn(const std::string& text) { logger().log(spdlog::level::warn, "{}", text); }
 void log_info(const std::string& text) { logger().log(spdlog::level::info, "{}", text); }
 void log_debug(const std::string& text) { logger().log(spdlog::level::debug, "{}", text); }

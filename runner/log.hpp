@@ -11,6 +11,7 @@
 // The level comes from AUTOMODE_LOG_LEVEL, then from a command's --log-level.
 #include <spdlog/common.h>
 
+#include <exception>
 #include <string>
 
 namespace automode::runner {
@@ -31,5 +32,10 @@ void log_warn(const std::string& text);
 void log_info(const std::string& text);
 void log_debug(const std::string& text);
 void log_trace(const std::string& text);
+
+// The error line a failing command ends with: "automode: <what>" for our own errors (bad input,
+// a failed race), "automode: internal error: <what>" for any other exception. main() prints it;
+// so does an MPI rank 0 that must print before it releases the workers (docs/mpi.md).
+void log_failure(const std::exception& error);
 
 }  // namespace automode::runner

@@ -367,19 +367,11 @@ int dispatch(const Args& args) {
 }  // namespace automode::runner
 
 int main(int argc, char** argv) {
-  using automode::runner::log_error;
   try {
     automode::runner::init_log();
     return automode::runner::dispatch(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const automode::Error& e) {
-    automode::runner::Console::err().end_progress();  // the error starts a line of its own
-    log_error(fmt::format("automode: {}", e.what()));
-  } catch (const automode::race::RaceError& e) {
-    automode::runner::Console::err().end_progress();
-    log_error(fmt::format("automode: {}", e.what()));
   } catch (const std::exception& e) {
-    automode::runner::Console::err().end_progress();
-    log_error(fmt::format("automode: internal error: {}", e.what()));
+    automode::runner::log_failure(e);
   }
   return 1;
 }

@@ -119,8 +119,12 @@ int cmd_race(const std::vector<std::string>& args) {
   } catch (const std::exception& error) {
     if (mpi_started() && mpi_rank() > 0)
       return serve_mpi(nullptr, error.what());  // rank 0 adds "(on MPI rank K)"
-    finish_mpi(evaluators.mpi, /*failed=*/true);  // rank 0: the workers stop
-    throw;
+    if (!mpi_started()) throw;
+    // Rank 0: the workers stop and stay quiet. Print before releasing them: once they exit 1,
+    // mpirun may end this rank before main() would have printed.
+    log_failure(error);
+    finish_mpi(evaluators.mpi, /*failed=*/true);
+    return 1;
   }
   const RaceSetup& setup = *set_up;
   if (setup.mpi && setup.mpi_rank > 0) return serve_mpi(evaluators.evaluator.get(), "");
