@@ -1,5 +1,6 @@
 #include "sim/mission.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -94,10 +95,12 @@ HalfPlane half_plane(TomlReader& r) {
   const auto normal = r.fixed<2>("normal");
   for (const double v : normal)
     if (!std::isfinite(v)) r.fail("normal", "must be a finite vector");
-  HalfPlane h{point(r, "point"), Vec2(normal[0], normal[1])};
-  const double len = h.normal.norm();
-  if (!(len > 0.0)) r.fail("normal", "must be a non-zero vector");
-  h.normal /= len;
+  // Scaled by its largest component first, so that a length whose square overflows (1e308)
+  // or underflows (a denormal) still gives the unit vector.
+  const double scale = std::max(std::abs(normal[0]), std::abs(normal[1]));
+  if (!(scale > 0.0)) r.fail("normal", "must be a non-zero vector");
+  HalfPlane h{point(r, "point"), Vec2(normal[0] / scale, normal[1] / scale)};
+  h.normal.normalize();
   return h;
 }
 

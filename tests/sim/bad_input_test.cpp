@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "sim/error.hpp"
@@ -297,6 +299,36 @@ TEST(GoodInput, RepositoryFilesLoad) {
     EXPECT_NO_THROW(load_model(
         testing::source_path(std::string("sim/models/pseudo-reality/") + name + ".toml")))
         << name;
+  }
+}
+
+// The nest's normal is a direction of any finite, non-zero length: one whose length overflows
+// a double (1e308 per component) or underflows its square (the smallest denormal) still
+// gives the unit normal, not a zero or NaN vector.
+TEST(GoodInput, NestNormalOfExtremeLengthIsItsDirection) {
+  const testing::TempDir dir("nest-normal");
+  const std::string text = read_text(testing::source_path(kForaging));
+  const std::string find = "normal = [0.0, -1.0] }";
+  ASSERT_NE(text.find(find), std::string::npos);
+  const double half = std::sqrt(0.5);
+  const struct {
+    const char* normal;
+    Vec2 unit;
+  } cases[] = {{"[0.0, -1e308]", {0.0, -1.0}},
+               {"[1e308, -1e308]", {half, -half}},
+               {"[0.0, -5e-324]", {0.0, -1.0}},
+               {"[-1e-320, -1e-320]", {-half, -half}},
+               {"[0.0, -3.0]", {0.0, -1.0}}};
+  for (const auto& c : cases) {
+    std::string edited = text;
+    edited.replace(edited.find(find), find.size(), std::string("normal = ") + c.normal + " }");
+    const std::string path = dir.file("nest.toml");
+    std::ofstream(path, std::ios::binary) << edited;
+    const Mission m = load_mission(path);
+    const auto* fo = std::get_if<ForagingObjective>(&m.objective);
+    ASSERT_NE(fo, nullptr) << c.normal;
+    EXPECT_NEAR(fo->nest.normal.x(), c.unit.x(), 1e-15) << c.normal;
+    EXPECT_NEAR(fo->nest.normal.y(), c.unit.y(), 1e-15) << c.normal;
   }
 }
 
