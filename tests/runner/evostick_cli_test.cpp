@@ -578,9 +578,11 @@ TEST(EvostickCli, ResumedDesignEndsAsTheUninterruptedOne) {
     std::remove(p.c_str());
 }
 
-// About 90 s on 2 cores: 7000 design runs, 1000 runs of the random baseline, 60 assessments.
+// 7000 design runs, 1000 runs of the random baseline, 60 assessments, on the aggregation
+// mission cut to 100 s (a robot crosses the arena in about 16 s), 2.5 times faster than the
+// mission's 250 s: about 90 s on 2 quiet cores.
 TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {
-  const std::string mission = mission_path("aggregation");
+  const std::string mission = short_mission(100.0);
   const std::string evolved = temp_path("evolved-7000.txt");
   const CliResult design = run_cli({"evostick", "design", "--mission", mission, "--budget", "7000",
                                     "--seed", "1", "--out", evolved});
