@@ -330,7 +330,10 @@ int cmd_design(const Args& args) {
     // The workers read the same files and stay quiet. Print before releasing them: once they
     // exit 1, mpirun may end this rank before main() would have printed.
     log_failure(error);
-    finish_mpi(mpi_stats, /*failed=*/true);
+    try {
+      finish_mpi(mpi_stats, /*failed=*/true);
+    } catch (const std::exception&) {  // a failed stop message: mpirun ends the job anyway
+    }
     return 1;
   }
   const sim::Mission& mission = *loaded_mission;

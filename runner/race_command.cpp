@@ -123,7 +123,10 @@ int cmd_race(const std::vector<std::string>& args) {
     // Rank 0: the workers stop and stay quiet. Print before releasing them: once they exit 1,
     // mpirun may end this rank before main() would have printed.
     log_failure(error);
-    finish_mpi(evaluators.mpi, /*failed=*/true);
+    try {
+      finish_mpi(evaluators.mpi, /*failed=*/true);
+    } catch (const std::exception&) {  // a failed stop message: mpirun ends the job anyway
+    }
     return 1;
   }
   const RaceSetup& setup = *set_up;

@@ -95,11 +95,14 @@ HalfPlane half_plane(TomlReader& r) {
   const auto normal = r.fixed<2>("normal");
   for (const double v : normal)
     if (!std::isfinite(v)) r.fail("normal", "must be a finite vector");
-  // Scaled by its largest component first, so that a length whose square overflows (1e308)
-  // or underflows (a denormal) still gives the unit vector.
-  const double scale = std::max(std::abs(normal[0]), std::abs(normal[1]));
-  if (!(scale > 0.0)) r.fail("normal", "must be a non-zero vector");
-  HalfPlane h{point(r, "point"), Vec2(normal[0] / scale, normal[1] / scale)};
+  // Scaled first by the power of two of its largest component (exact, so an ordinary normal
+  // gives the same bits as without it), so that a length whose square overflows (1e308) or
+  // underflows (a denormal) still gives the unit vector.
+  const double largest = std::max(std::abs(normal[0]), std::abs(normal[1]));
+  if (!(largest > 0.0)) r.fail("normal", "must be a non-zero vector");
+  const int exponent = std::ilogb(largest);
+  HalfPlane h{point(r, "point"),
+              Vec2(std::scalbn(normal[0], -exponent), std::scalbn(normal[1], -exponent))};
   h.normal.normalize();
   return h;
 }

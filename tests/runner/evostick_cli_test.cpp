@@ -634,7 +634,7 @@ TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {
       "its 10 seeds)\n",
       evolved_mean, random_mean, best_mean);
   EXPECT_GT(evolved_mean, random_mean);
-  for (const std::string& p : {evolved, random}) std::remove(p.c_str());
+  for (const std::string& p : {evolved, random, mission}) std::remove(p.c_str());
 }
 
 }  // namespace
