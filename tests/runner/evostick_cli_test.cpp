@@ -580,7 +580,7 @@ TEST(EvostickCli, ResumedDesignEndsAsTheUninterruptedOne) {
 
 // 7000 design runs, 1000 runs of the random baseline, 60 assessments, on the aggregation
 // mission cut to 100 s (a robot crosses the arena in about 16 s), 2.5 times faster than the
-// mission's 250 s: about 90 s on 2 quiet cores.
+// mission's 250 s: about 100 CPU seconds, about a minute on 2 quiet cores.
 TEST(EvostickCliSlow, Budget7000BeatsBestOfRandom) {
   const std::string mission = short_mission(100.0);
   const std::string evolved = temp_path("evolved-7000.txt");
