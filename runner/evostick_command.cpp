@@ -327,14 +327,7 @@ int cmd_design(const Args& args) {
     loaded_model.emplace(load_model_or_reference(model_path));
   } catch (const std::exception& error) {
     if (!mpi) throw;
-    // The workers read the same files and stay quiet. Print before releasing them: once they
-    // exit 1, mpirun may end this rank before main() would have printed.
-    log_failure(error);
-    try {
-      finish_mpi(mpi_stats, /*failed=*/true);
-    } catch (const std::exception&) {  // a failed stop message: mpirun ends the job anyway
-    }
-    return 1;
+    return fail_mpi_setup(error, mpi_stats);  // the workers read the same files and stay quiet
   }
   const sim::Mission& mission = *loaded_mission;
   const sim::Model& model = *loaded_model;

@@ -120,14 +120,7 @@ int cmd_race(const std::vector<std::string>& args) {
     if (mpi_started() && mpi_rank() > 0)
       return serve_mpi(nullptr, error.what());  // rank 0 adds "(on MPI rank K)"
     if (!mpi_started()) throw;
-    // Rank 0: the workers stop and stay quiet. Print before releasing them: once they exit 1,
-    // mpirun may end this rank before main() would have printed.
-    log_failure(error);
-    try {
-      finish_mpi(evaluators.mpi, /*failed=*/true);
-    } catch (const std::exception&) {  // a failed stop message: mpirun ends the job anyway
-    }
-    return 1;
+    return fail_mpi_setup(error, evaluators.mpi);  // rank 0: the workers stop and stay quiet
   }
   const RaceSetup& setup = *set_up;
   if (setup.mpi && setup.mpi_rank > 0) return serve_mpi(evaluators.evaluator.get(), "");

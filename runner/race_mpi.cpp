@@ -15,6 +15,16 @@
 
 namespace automode::runner {
 
+int fail_mpi_setup(const std::exception& error, const MpiStats& stats) {
+  log_failure(error);
+  try {
+    finish_mpi(stats, /*failed=*/true);
+  } catch (const std::exception&) {
+    // A failed stop message: mpirun ends the job anyway.
+  }
+  return 1;
+}
+
 MpiJobEnd::~MpiJobEnd() {
   if (!mpi_) return;
   try {

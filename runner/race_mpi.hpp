@@ -3,6 +3,7 @@
 // the end of the job. The MPI transport itself is race/mpi_evaluator.hpp; in a build without
 // MPI (AUTOMODE_HAVE_MPI unset) start_mpi() refuses with a message and nothing else is reached.
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -41,6 +42,12 @@ int serve_mpi(race::Evaluator* local, const std::string& setup_error);
 // error that left chunks on workers, ends nothing (MPI_Finalize would wait for them) and lets
 // mpirun end the job.
 void finish_mpi(const MpiStats& stats, bool failed = false);
+
+// Rank 0 whose own set-up failed with `error`: prints the error line first (once the workers
+// exit 1, mpirun may end this rank before main() would print it), then releases the workers
+// (finish_mpi with `failed`; a failed stop message is ignored: mpirun ends the job anyway).
+// Returns the exit status, 1.
+int fail_mpi_setup(const std::exception& error, const MpiStats& stats);
 
 // Rank 0's finish_mpi() when the scope ends, however it ends (a failed send at exit is
 // ignored: mpirun ends the job when rank 0 leaves). Does nothing when `mpi` is false.
