@@ -351,23 +351,24 @@ TEST(ReproducePaper, FailedAssessmentFailsTheDesign) {
   EXPECT_EQ(read_all(out + "/run/designs/vanilla-aggregation-quick-d01.partial/assess-pr3-biases.log"), "automode: boom\n");
 }
 
-// The --quick protocol end to end: 2 methods x 2 tasks x 3 designs (12), each assessed on the
-// reference model and on pr3-biases: 24 rows; the figures and the report; a rerun skips
-// every finished design and leaves the CSV unchanged.
+// The --quick protocol end to end: 2 methods x 2 tasks, each design assessed on the reference
+// model and on pr3-biases; the figures and the report; a rerun skips every finished design and
+// leaves the CSV unchanged.
 TEST(ReproducePaperSlow, QuickRunEndToEnd) {
   AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
   const TempDir out_dir("paper-quick");
   const std::string out = out_dir.path();
   const std::string script = kSource + "/scripts/reproduce-paper";
-  // Two designs per method and task (the quick plan's default is 3): the same path end to end
-  // in two thirds of the time.
-  const std::vector<std::string> args = {"--quick", "--designs", "2", "--bin", AUTOMODE_BINARY,
+  // One design per method and task (the quick plan's default is 3): the same path end to end
+  // in a third of the time (the 4 EvoStick designs took 612 of 686 s with 2 each). The report
+  // of so few designs is checked by PaperAnalysis.FewDesignsAreNotJudged.
+  const std::vector<std::string> args = {"--quick", "--designs", "1", "--bin", AUTOMODE_BINARY,
                                          "--out", out, "--jobs", "2", "--analyze"};
   CliResult r = run_program(script, args);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = read_all(out + "/results.csv");
   const auto lines = lines_of(csv);
-  ASSERT_EQ(lines.size(), 17u) << csv;
+  ASSERT_EQ(lines.size(), 9u) << csv;
   EXPECT_EQ(lines[0], "method,task,arm,budget,design,design_seed,model,seed,score,design_seconds,controller,run,"
                       "fingerprint");
   std::set<std::string> models, keys;
@@ -389,10 +390,11 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
       EXPECT_TRUE(fs::exists(out + "/" + f[10])) << lines[i];
     }
     models.insert(f[6]);
+    EXPECT_EQ(f[4], "1") << lines[i];
     keys.insert(f[0] + f[1] + f[4] + f[6]);
   }
   EXPECT_EQ(models, (std::set<std::string>{"reference", "pr3-biases"}));
-  EXPECT_EQ(keys.size(), 16u);
+  EXPECT_EQ(keys.size(), 8u);
   EXPECT_TRUE(is_png(out + "/fig-aggregation-quick.png"));
   EXPECT_TRUE(is_png(out + "/fig-foraging-quick.png"));
   const std::string report = read_all(out + "/REPORT.md");
@@ -401,10 +403,10 @@ TEST(ReproducePaperSlow, QuickRunEndToEnd) {
 
   // Resume: everything is done, so nothing runs again and the CSV is the same.
   r = run_program(script,
-                  {"--quick", "--designs", "2", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2"});
+                  {"--quick", "--designs", "1", "--bin", AUTOMODE_BINARY, "--out", out, "--jobs", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("8 designs"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("8 already done"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("4 designs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("4 already done"), std::string::npos) << r.err;
   EXPECT_EQ(read_all(out + "/results.csv"), csv);
 }
 
