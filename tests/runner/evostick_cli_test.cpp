@@ -69,8 +69,9 @@ std::string genome_file(const std::string& name, const evostick::Genome& g) {
   return path;
 }
 
+// The score of `g` on the mission file `mission` with `seed`, computed in this process.
 double in_process(const evostick::Genome& g, const std::string& mission, std::uint32_t seed) {
-  return sim::run(sim::load_mission(mission_path(mission)), sim::reference_model(),
+  return sim::run(sim::load_mission(mission), sim::reference_model(),
                   evostick::perceptron_factory(g), seed)
       .score;
 }
@@ -91,14 +92,15 @@ std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::
   return a;
 }
 
-// The aggregation mission cut to `seconds`, so a design takes well under a second.
-std::string short_mission(double seconds) {
-  std::string text = read_all(mission_path("aggregation"));
+// The shipped mission `task` (aggregation unless told) cut to `seconds`, so a design takes well
+// under a second.
+std::string short_mission(double seconds, const std::string& task = "aggregation") {
+  std::string text = read_all(mission_path(task));
   const std::string key = "duration = 250.0";
   const std::size_t at = text.find(key);
   EXPECT_NE(at, std::string::npos);
   text.replace(at, key.size(), "duration = " + std::to_string(seconds));
-  return write_text("short-" + std::to_string(seconds) + ".toml", text);
+  return write_text("short-" + task + "-" + std::to_string(seconds) + ".toml", text);
 }
 
 std::vector<double> numbers_of(const std::string& out) {
@@ -159,45 +161,47 @@ TEST(EvostickCli, RandomGenomeIsTheFirstOfTheDesignsInitialPopulation) {
   std::remove(path.c_str());
 }
 
+// The missions are cut to 50 s: the score printed is what matters, not the mission's length
+// (a random genome's robots press into the walls, slow under the sanitizers).
 TEST(EvostickCli, RunPrintsTheScoreOfEachSeed) {
+  const std::string aggregation = short_mission(50.0), foraging = short_mission(50.0, "foraging");
   const evostick::Genome g = genome_of_seed(1);
   const std::string path = genome_file("run.txt", g);
-  const CliResult one = run_cli({"evostick", "run", "--mission", mission_path("aggregation"),
-                                 "--genome", path, "--seed", "3"});
+  const CliResult one =
+      run_cli({"evostick", "run", "--mission", aggregation, "--genome", path, "--seed", "3"});
   EXPECT_EQ(one.status, 0);
   EXPECT_EQ(one.err, "");
-  EXPECT_EQ(one.out, "Score " + format_number(in_process(g, "aggregation", 3)) + "\n");
+  EXPECT_EQ(one.out, "Score " + format_number(in_process(g, aggregation, 3)) + "\n");
 
-  const CliResult quiet = run_cli({"evostick", "run", "--quiet", "--mission",
-                                   mission_path("foraging"), "--genome", path, "--seed", "0"});
+  const CliResult quiet = run_cli(
+      {"evostick", "run", "--quiet", "--mission", foraging, "--genome", path, "--seed", "0"});
   EXPECT_EQ(quiet.status, 0);
-  EXPECT_EQ(quiet.out, format_number(in_process(g, "foraging", 0)) + "\n");
+  EXPECT_EQ(quiet.out, format_number(in_process(g, foraging, 0)) + "\n");
 
-  const CliResult runs = run_cli({"evostick", "run", "--mission", mission_path("aggregation"),
-                                  "--genome", path, "--seed", "5", "--runs", "3"});
+  const CliResult runs = run_cli({"evostick", "run", "--mission", aggregation, "--genome", path,
+                                  "--seed", "5", "--runs", "3"});
   EXPECT_EQ(runs.status, 0);
   std::string expected;
   for (std::uint32_t s = 5; s < 8; ++s)
-    expected += "Score " + format_number(in_process(g, "aggregation", s)) + "\n";
+    expected += "Score " + format_number(in_process(g, aggregation, s)) + "\n";
   EXPECT_EQ(runs.out, expected);
   EXPECT_EQ(runs.err.rfind("n 3 mean ", 0), 0u) << runs.err;
   EXPECT_EQ(lines(runs.err), 1);
-  std::remove(path.c_str());
+  for (const std::string& p : {path, aggregation, foraging}) std::remove(p.c_str());
 }
 
 TEST(EvostickCli, TargetRunnerPrintsExactlyTheNegatedScore) {
+  const std::string aggregation = short_mission(50.0);
   const evostick::Genome g = genome_of_seed(2);
-  const double score = in_process(g, "aggregation", 11);
+  const double score = in_process(g, aggregation, 11);
   const CliResult r =
-      run_cli(cat({"evostick", "target-runner", "7", "2", "11", mission_path("aggregation")},
-                  weight_tokens(g)));
+      run_cli(cat({"evostick", "target-runner", "7", "2", "11", aggregation}, weight_tokens(g)));
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out, format_number(-score) + "\n");
   // irace's boundMax as a fifth, bare-number argument is skipped.
-  const CliResult b =
-      run_cli(cat({"evostick", "target-runner", "7", "2", "11", mission_path("aggregation"), "250"},
-                  weight_tokens(g)));
+  const CliResult b = run_cli(
+      cat({"evostick", "target-runner", "7", "2", "11", aggregation, "250"}, weight_tokens(g)));
   EXPECT_EQ(b.status, 0);
   EXPECT_EQ(b.out, r.out);
   // Zero weights: no robot moves, foraging scores 0, printed "0" (never "-0").
@@ -206,6 +210,7 @@ TEST(EvostickCli, TargetRunnerPrintsExactlyTheNegatedScore) {
                   weight_tokens(evostick::Genome{})));
   EXPECT_EQ(zero.status, 0);
   EXPECT_EQ(zero.out, "0\n");
+  std::remove(aggregation.c_str());
 }
 
 TEST(EvostickCli, BadInputsAreOneLineErrors) {
@@ -492,7 +497,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, EvostickStop, ::testing::Values(SIGINT, SIGTER
 // its checkpoint (the last finished generation) to the genome, byte for byte, and the log
 // lines of the uninterrupted design (docs/evostick.md, "Resuming").
 TEST(EvostickCli, ResumedDesignEndsAsTheUninterruptedOne) {
-  const std::string mission = short_mission(10.0);
+  const std::string mission = short_mission(4.0);
   const std::string whole_out = temp_path("resume-whole.txt");
   const std::string whole_log = temp_path("resume-whole.jsonl");
   // 3100 runs: 2 generations and 11 post-evaluation runs per genome.
