@@ -1,8 +1,9 @@
 // Issue 19's protocol pieces (docs/paper-protocol.md): the commit in `automode --version`, the
 // fingerprint every reproduce-paper row carries and the refusal to mix fingerprints, the K
-// assessment runs per design and model (--assess-runs, resumable), analyze-paper's two views
-// against an independent R script, and the budget trend. Scripts run with a fake automode (a
-// small bash script) where no real simulation is needed. The analyze-paper tests need R: they
+// assessment runs per design and model (--assess-runs, resumable), unfinished designs resumed
+// from their journal or checkpoint, analyze-paper's two views against an independent R script,
+// and the budget trend. Scripts run with a fake automode (a small bash script) where no real
+// simulation is needed. The analyze-paper tests need R: they
 // fail if Rscript is missing (always with CI=true); AUTOMODE_SKIP_R=1 skips them explicitly.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -260,6 +261,82 @@ TEST(ReproducePaperAssess, AssessRunsAreKeptAndResumed) {
     EXPECT_EQ(csv_fields(design[i])[6], i < 4 ? "reference" : "pr3-biases");
     EXPECT_EQ(csv_fields(design[i])[11], std::to_string(i % 4 + 1));
   }
+}
+
+// A stopped run's unfinished designs continue: a race from its journal (--resume), an
+// evolution from its checkpoint (--resume), each announced on stderr; a finished design keeps
+// neither file. An unfinished folder with neither starts over. The fake stops as an
+// interrupted race or evolution does when FAKE_STOP is set (docs/paper-protocol.md, Resuming).
+TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint) {
+  const TempDir tmp("paper-resume");
+  const std::string fake = write_fake_automode(tmp.path());
+  const std::string out = tmp.file("out");
+  const std::vector<std::string> args = {"--quick",     "--designs", "1",  "--tasks",
+                                         "aggregation", "--bin",     fake, "--out",
+                                         out,           "--jobs",    "1"};
+  const std::string race_dir = out + "/designs/vanilla-aggregation-quick-d01";
+  const std::string evo_dir = out + "/designs/evostick-aggregation-quick-d01";
+  RunOptions stop;
+  stop.env = {{"FAKE_STOP", "1"}};
+  CliResult r = run_program(kReproduce, args, stop);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("vanilla-aggregation-quick-d01: the race failed"), std::string::npos)
+      << r.err;
+  const std::string journal = race_dir + ".partial/journal.jsonl";
+  const std::string checkpoint = evo_dir + ".partial/genome.txt.checkpoint.json";
+  EXPECT_EQ(read_all(journal), "{\"experiment\": 1}\n");
+  EXPECT_TRUE(fs::exists(checkpoint));
+  const auto first = calls(tmp.path(), "race");
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(value_after(first[0], "--journal"), journal);
+  EXPECT_EQ(value_after(first[0], "--resume"), "");
+  ASSERT_EQ(calls(tmp.path(), "evostick design").size(), 1u);
+  EXPECT_EQ(words(calls(tmp.path(), "evostick design")[0]).back(), "--quiet");
+
+  fs::remove(tmp.path() + "/calls.log");
+  r = run_program(kReproduce, args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(
+      r.err.find("reproduce-paper: vanilla-aggregation-quick-d01: resuming from " + journal + "\n"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("reproduce-paper: evostick-aggregation-quick-d01: resuming from " +
+                       checkpoint + "\n"),
+            std::string::npos)
+      << r.err;
+  const auto races = calls(tmp.path(), "race");
+  ASSERT_EQ(races.size(), 1u);
+  EXPECT_EQ(value_after(races[0], "--resume"), journal);
+  EXPECT_EQ(value_after(races[0], "--journal"), "");
+  EXPECT_EQ(value_after(races[0], "--seed"), "1");
+  const auto evolutions = calls(tmp.path(), "evostick design");
+  ASSERT_EQ(evolutions.size(), 1u);
+  EXPECT_EQ(words(evolutions[0]).back(), "--resume");
+  EXPECT_EQ(lines_of(read_all(out + "/results.csv")).size(), 1u + 2 * 2);
+  for (const std::string& dir : {race_dir, evo_dir}) {
+    EXPECT_TRUE(fs::exists(dir + "/rows.csv")) << dir;
+    EXPECT_FALSE(fs::exists(dir + ".partial")) << dir;
+    for (const char* left : {"journal.jsonl", "journal.experiments.csv",
+                             "genome.txt.checkpoint.json", "started", "seconds-before"})
+      EXPECT_FALSE(fs::exists(dir + "/" + left)) << dir << "/" << left;
+  }
+  EXPECT_EQ(read_all(race_dir + "/pfsm.txt"), "--nstates 1 --s0 0 --rwm0 50\n");
+
+  // An unfinished folder with no journal (a run stopped before the race's first experiment)
+  // starts over.
+  const std::string d2 = out + "/designs/vanilla-aggregation-quick-d02.partial";
+  fs::create_directories(d2);
+  { std::ofstream(d2 + "/race.log") << "old\n"; }
+  fs::remove(tmp.path() + "/calls.log");
+  std::vector<std::string> two = args;
+  two[2] = "2";
+  r = run_program(kReproduce, two);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("resuming"), std::string::npos) << r.err;
+  const auto fresh = calls(tmp.path(), "race");
+  ASSERT_EQ(fresh.size(), 1u);
+  EXPECT_EQ(value_after(fresh[0], "--journal"), d2 + "/journal.jsonl");
+  EXPECT_EQ(read_all(out + "/designs/vanilla-aggregation-quick-d02/race.log"), "");
 }
 
 // A folder whose finished designs carry another fingerprint (another commit, or rows from

@@ -10,6 +10,9 @@ namespace automode::testing {
 // A fake automode: --version names FAKE_COMMIT (default 40 zeros); a race prints a fixed best
 // PFSM; an EvoStick design writes a genome; a run prints one score per run, a function of its
 // seed. Every call is appended to `dir`/calls.log (reproduce-paper runs a copy of the script).
+// A race appends a line to its --journal (or --resume) file. With FAKE_STOP set, a race or an
+// EvoStick design stops as an interrupted one does (exit 130), leaving that journal line or
+// the design's checkpoint (OUT.checkpoint.json), which a finished design removes.
 inline std::string write_fake_automode(const std::string& dir) {
   const std::string path = dir + "/fake-automode";
   std::ofstream f(path);
@@ -17,19 +20,24 @@ inline std::string write_fake_automode(const std::string& dir) {
        "echo \"$*\" >> '" +
            dir +
            "/calls.log'\n"
-           "seed=0 runs=1 out=\"\"\n"
+           "seed=0 runs=1 out=\"\" journal=\"\"\n"
            "args=(\"$@\")\n"
            "for ((i = 0; i < ${#args[@]}; i++)); do\n"
            "  case \"${args[i]}\" in --seed) seed=${args[i+1]} ;; --runs) runs=${args[i+1]} ;; "
-           "--out) out=${args[i+1]} ;; esac\n"
+           "--out) out=${args[i+1]} ;; --journal|--resume) journal=${args[i+1]:-} ;; esac\n"
            "done\n"
            "case \"$1\" in\n"
            "  --version) echo \"automode 0.1.0 (commit "
            "${FAKE_COMMIT:-0000000000000000000000000000000000000000})\" ;;\n"
-           "  race) printf '# Best configurations as commandlines (first number is the "
+           "  race) [[ -z \"$journal\" ]] || echo '{\"experiment\": 1}' >> \"$journal\"\n"
+           "    [[ -z \"${FAKE_STOP:-}\" ]] || exit 130\n"
+           "    printf '# Best configurations as commandlines (first number is the "
            "configuration "
            "ID)\\n1  --nstates 1 --s0 0 --rwm0 50\\n' ;;\n"
-           "  evostick) if [[ \"$2\" == design ]]; then echo genome > \"$out\"; else\n"
+           "  evostick) if [[ \"$2\" == design ]]; then\n"
+           "      [[ -z \"${FAKE_STOP:-}\" ]] || { echo '{}' > \"$out.checkpoint.json\"; exit 130; "
+           "}\n"
+           "      echo genome > \"$out\"; rm -f \"$out.checkpoint.json\"; else\n"
            "      for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 97 ))\"; done; fi ;;\n"
            "  run) for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 89 ))\"; done ;;\n"
            "esac\n";
