@@ -7,7 +7,8 @@
 # and, once every task has finished, the analysis of the whole folder:
 #   sbatch --dependency=afterok:ARRAY_JOB_ID scripts/slurm/analyze.sbatch out/paper-50000
 # A task stopped by its time limit leaves its finished designs in DIR; submitting the array
-# again continues (reproduce-paper skips what is done). The array's IDs may start anywhere and
+# again continues (reproduce-paper skips what is done and resumes an unfinished design from its
+# race's journal or its evolution's checkpoint). The array's IDs may start anywhere and
 # have a step (--array=1-4, --array=0-30:2): K = (ID - min) / step + 1, N = the task count.
 # Environment: AUTOMODE_HOME, the folder holding scripts/reproduce-paper (default: the
 # submission folder, else PREFIX/share/automode of automode on PATH); AUTOMODE_BIN (passed as

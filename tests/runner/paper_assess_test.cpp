@@ -264,26 +264,40 @@ TEST(ReproducePaperAssess, AssessRunsAreKeptAndResumed) {
 }
 
 // A stopped run's unfinished designs continue: a race from its journal (--resume), an
-// evolution from its checkpoint (--resume), each announced on stderr; a finished design keeps
-// neither file. An unfinished folder with neither starts over. The fake stops as an
-// interrupted race or evolution does when FAKE_STOP is set (docs/paper-protocol.md, Resuming).
+// evolution from its checkpoint (--resume), each announced on stderr, design_seconds adding
+// the earlier attempt's time; a design whose assessment failed is only assessed again; an
+// unfinished folder of another run, or with no journal, starts over; a finished design keeps
+// none of these files. The fake stops as an interrupted race or evolution does when FAKE_STOP
+// is set, and fails its assessment runs when FAKE_FAIL_RUN is (docs/paper-protocol.md,
+// Resuming).
 TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint) {
   const TempDir tmp("paper-resume");
   const std::string fake = write_fake_automode(tmp.path());
   const std::string out = tmp.file("out");
-  const std::vector<std::string> args = {"--quick",     "--designs", "1",  "--tasks",
-                                         "aggregation", "--bin",     fake, "--out",
-                                         out,           "--jobs",    "1"};
-  const std::string race_dir = out + "/designs/vanilla-aggregation-quick-d01";
-  const std::string evo_dir = out + "/designs/evostick-aggregation-quick-d01";
+  const auto args = [&](int designs) {
+    return std::vector<std::string>{"--quick",
+                                    "--designs",
+                                    std::to_string(designs),
+                                    "--tasks",
+                                    "aggregation",
+                                    "--bin",
+                                    fake,
+                                    "--out",
+                                    out,
+                                    "--jobs",
+                                    "1"};
+  };
+  const auto partial = [&](const std::string& method, int d) {
+    return out + "/designs/" + method + "-aggregation-quick-d0" + std::to_string(d) + ".partial";
+  };
   RunOptions stop;
   stop.env = {{"FAKE_STOP", "1"}};
-  CliResult r = run_program(kReproduce, args, stop);
+  CliResult r = run_program(kReproduce, args(1), stop);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("vanilla-aggregation-quick-d01: the race failed"), std::string::npos)
       << r.err;
-  const std::string journal = race_dir + ".partial/journal.jsonl";
-  const std::string checkpoint = evo_dir + ".partial/genome.txt.checkpoint.json";
+  const std::string journal = partial("vanilla", 1) + "/journal.jsonl";
+  const std::string checkpoint = partial("evostick", 1) + "/genome.txt.checkpoint.json";
   EXPECT_EQ(read_all(journal), "{\"experiment\": 1}\n");
   EXPECT_TRUE(fs::exists(checkpoint));
   const auto first = calls(tmp.path(), "race");
@@ -292,9 +306,16 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   EXPECT_EQ(value_after(first[0], "--resume"), "");
   ASSERT_EQ(calls(tmp.path(), "evostick design").size(), 1u);
   EXPECT_EQ(words(calls(tmp.path(), "evostick design")[0]).back(), "--quiet");
+  // The first attempts "started" at 1000 s and last wrote at 1100.5 s.
+  for (const std::string& state : {journal, checkpoint}) {
+    const std::string folder = fs::path(state).parent_path().string();
+    ASSERT_TRUE(fs::exists(folder + "/started")) << folder;
+    std::ofstream(folder + "/started") << "1000.0\n";
+    ASSERT_EQ(sh("touch -d @1100.5 '" + state + "'").status, 0);
+  }
 
   fs::remove(tmp.path() + "/calls.log");
-  r = run_program(kReproduce, args);
+  r = run_program(kReproduce, args(1));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(
       r.err.find("reproduce-paper: vanilla-aggregation-quick-d01: resuming from " + journal + "\n"),
@@ -312,31 +333,71 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   const auto evolutions = calls(tmp.path(), "evostick design");
   ASSERT_EQ(evolutions.size(), 1u);
   EXPECT_EQ(words(evolutions[0]).back(), "--resume");
-  EXPECT_EQ(lines_of(read_all(out + "/results.csv")).size(), 1u + 2 * 2);
-  for (const std::string& dir : {race_dir, evo_dir}) {
+  const auto rows = lines_of(read_all(out + "/results.csv"));
+  ASSERT_EQ(rows.size(), 1u + 2 * 2);
+  for (std::size_t i = 1; i < rows.size(); ++i) {  // 100.5 s before, a few ms now
+    const double seconds = std::stod(csv_fields(rows[i])[9]);
+    EXPECT_GE(seconds, 100.5) << rows[i];
+    EXPECT_LT(seconds, 150.0) << rows[i];
+  }
+  for (const std::string method : {"vanilla", "evostick"}) {
+    const std::string dir = out + "/designs/" + method + "-aggregation-quick-d01";
     EXPECT_TRUE(fs::exists(dir + "/rows.csv")) << dir;
     EXPECT_FALSE(fs::exists(dir + ".partial")) << dir;
-    for (const char* left : {"journal.jsonl", "journal.experiments.csv",
-                             "genome.txt.checkpoint.json", "started", "seconds-before"})
+    for (const char* left :
+         {"journal.jsonl", "journal.experiments.csv", "genome.txt.checkpoint.json", "started",
+          "seconds-before", "designed", "run-key"})
       EXPECT_FALSE(fs::exists(dir + "/" + left)) << dir << "/" << left;
   }
-  EXPECT_EQ(read_all(race_dir + "/pfsm.txt"), "--nstates 1 --s0 0 --rwm0 50\n");
+  EXPECT_EQ(read_all(out + "/designs/vanilla-aggregation-quick-d01/pfsm.txt"),
+            "--nstates 1 --s0 0 --rwm0 50\n");
 
-  // An unfinished folder with no journal (a run stopped before the race's first experiment)
-  // starts over.
-  const std::string d2 = out + "/designs/vanilla-aggregation-quick-d02.partial";
-  fs::create_directories(d2);
-  { std::ofstream(d2 + "/race.log") << "old\n"; }
+  // Designs 2: designed, then their assessment fails; a rerun assesses them, designs nothing.
+  RunOptions fail;
+  fail.env = {{"FAKE_FAIL_RUN", "1"}};
+  r = run_program(kReproduce, args(2), fail);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(fs::exists(partial("vanilla", 2) + "/designed"));
+  EXPECT_TRUE(fs::exists(partial("evostick", 2) + "/designed"));
   fs::remove(tmp.path() + "/calls.log");
-  std::vector<std::string> two = args;
-  two[2] = "2";
-  r = run_program(kReproduce, two);
+  r = run_program(kReproduce, args(2));
   ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(
+      r.err.find(
+          "vanilla-aggregation-quick-d02: designed by an earlier attempt, assessing it again"),
+      std::string::npos)
+      << r.err;
+  EXPECT_TRUE(calls(tmp.path(), "race").empty());
+  EXPECT_TRUE(calls(tmp.path(), "evostick design").empty());
+  EXPECT_EQ(calls(tmp.path(), "run").size(), 2u);  // vanilla's two models
+  EXPECT_EQ(lines_of(read_all(out + "/results.csv")).size(), 1u + 2 * 2 * 2);
+
+  // Designs 3: an unfinished race of another run (its key differs) and an evolution's folder
+  // with no checkpoint both start over.
+  ASSERT_TRUE(fs::create_directories(partial("vanilla", 3)));
+  std::ofstream(partial("vanilla", 3) + "/run-key") << "0123456789abcdef /elsewhere\n";
+  std::ofstream(partial("vanilla", 3) + "/journal.jsonl") << "{\"experiment\": 1}\n";
+  std::ofstream(partial("vanilla", 3) + "/started") << "1000.0\n";
+  ASSERT_TRUE(fs::create_directories(partial("evostick", 3)));
+  std::ofstream(partial("evostick", 3) + "/evostick.log") << "old\n";
+  fs::remove(tmp.path() + "/calls.log");
+  r = run_program(kReproduce, args(3));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(
+      r.err.find(
+          "reproduce-paper: vanilla-aggregation-quick-d03: its unfinished folder is another run's "
+          "(another fingerprint or folder): starting it over\n"),
+      std::string::npos)
+      << r.err;
   EXPECT_EQ(r.err.find("resuming"), std::string::npos) << r.err;
   const auto fresh = calls(tmp.path(), "race");
   ASSERT_EQ(fresh.size(), 1u);
-  EXPECT_EQ(value_after(fresh[0], "--journal"), d2 + "/journal.jsonl");
-  EXPECT_EQ(read_all(out + "/designs/vanilla-aggregation-quick-d02/race.log"), "");
+  EXPECT_EQ(value_after(fresh[0], "--journal"), partial("vanilla", 3) + "/journal.jsonl");
+  EXPECT_EQ(words(calls(tmp.path(), "evostick design").at(0)).back(), "--quiet");
+  EXPECT_EQ(read_all(out + "/designs/evostick-aggregation-quick-d03/evostick.log"), "");
+  for (const auto& row :
+       lines_of(read_all(out + "/designs/vanilla-aggregation-quick-d03/rows.csv")))
+    EXPECT_LT(std::stod(csv_fields(row)[9]), 50.0) << row;  // nothing of the other run's time
 }
 
 // A folder whose finished designs carry another fingerprint (another commit, or rows from

@@ -12,7 +12,8 @@ namespace automode::testing {
 // seed. Every call is appended to `dir`/calls.log (reproduce-paper runs a copy of the script).
 // A race appends a line to its --journal (or --resume) file. With FAKE_STOP set, a race or an
 // EvoStick design stops as an interrupted one does (exit 130), leaving that journal line or
-// the design's checkpoint (OUT.checkpoint.json), which a finished design removes.
+// the design's checkpoint (OUT.checkpoint.json), which a finished design removes. With
+// FAKE_FAIL_RUN set, every assessment run (run, evostick run) fails.
 inline std::string write_fake_automode(const std::string& dir) {
   const std::string path = dir + "/fake-automode";
   std::ofstream f(path);
@@ -38,8 +39,10 @@ inline std::string write_fake_automode(const std::string& dir) {
            "      [[ -z \"${FAKE_STOP:-}\" ]] || { echo '{}' > \"$out.checkpoint.json\"; exit 130; "
            "}\n"
            "      echo genome > \"$out\"; rm -f \"$out.checkpoint.json\"; else\n"
+           "      [[ -z \"${FAKE_FAIL_RUN:-}\" ]] || exit 3\n"
            "      for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 97 ))\"; done; fi ;;\n"
-           "  run) for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 89 ))\"; done ;;\n"
+           "  run) [[ -z \"${FAKE_FAIL_RUN:-}\" ]] || exit 3\n"
+           "    for ((k = 0; k < runs; k++)); do echo \"0.$(( (seed + k) % 89 ))\"; done ;;\n"
            "esac\n";
   f.close();
   std::filesystem::permissions(path, std::filesystem::perms::owner_all);
