@@ -5,7 +5,9 @@
 // and the budget trend. Scripts run with a fake automode (a small bash script) where no real
 // simulation is needed. The analyze-paper tests need R: they
 // fail if Rscript is missing (always with CI=true); AUTOMODE_SKIP_R=1 skips them explicitly.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -266,10 +268,10 @@ TEST(ReproducePaperAssess, AssessRunsAreKeptAndResumed) {
 // A stopped run's unfinished designs continue: a race from its journal (--resume), an
 // evolution from its checkpoint (--resume), each announced on stderr, design_seconds adding
 // the earlier attempt's time; a design whose assessment failed is only assessed again; an
-// unfinished folder of another run, or with no journal, starts over; a finished design keeps
-// none of these files. The fake stops as an interrupted race or evolution does when FAKE_STOP
-// is set, and fails its assessment runs when FAKE_FAIL_RUN is (docs/paper-protocol.md,
-// Resuming).
+// unfinished folder of another run, or with no journal, starts over; a design another run
+// holds the lock of is skipped; a finished design keeps none of these files. The fake stops as an
+// interrupted race or evolution does when FAKE_STOP is set, and fails its assessment runs when
+// FAKE_FAIL_RUN is (docs/paper-protocol.md, Resuming).
 TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint) {
   const TempDir tmp("paper-resume");
   const std::string fake = write_fake_automode(tmp.path());
@@ -398,6 +400,31 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   for (const auto& row :
        lines_of(read_all(out + "/designs/vanilla-aggregation-quick-d03/rows.csv")))
     EXPECT_LT(std::stod(csv_fields(row)[9]), 50.0) << row;  // nothing of the other run's time
+
+  // Designs 4: another process holds vanilla d04's lock, so this run skips that design (and
+  // ends with status 1); once the lock is free, a rerun designs it.
+  {
+    const std::string lock_path = out + "/.locks/vanilla-aggregation-quick-d04";
+    const int fd = ::open(lock_path.c_str(), O_WRONLY | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    fs::remove(tmp.path() + "/calls.log");
+    r = run_program(kReproduce, args(4));
+    ::close(fd);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(
+        r.err.find(
+            "reproduce-paper: vanilla-aggregation-quick-d04: another run is working on it (lock " +
+            lock_path + "): skipped\n"),
+        std::string::npos)
+        << r.err;
+    EXPECT_TRUE(calls(tmp.path(), "race").empty());
+    EXPECT_EQ(calls(tmp.path(), "evostick design").size(), 1u);  // evostick d04 is not locked
+    EXPECT_FALSE(fs::exists(partial("vanilla", 4)));
+  }
+  r = run_program(kReproduce, args(4));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/designs/vanilla-aggregation-quick-d04/rows.csv"));
 }
 
 // A folder whose finished designs carry another fingerprint (another commit, or rows from
