@@ -9,9 +9,12 @@
 #include <gtest/gtest.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +23,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/support/cli.hpp"
@@ -425,6 +429,60 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   r = run_program(kReproduce, args(4));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(out + "/designs/vanilla-aggregation-quick-d04/rows.csv"));
+}
+
+// SIGTERM to the script alone (kill PID) reaches its designs too: the race stops with its
+// journal, the script says so and exits 143, and a rerun continues the race. The fake race
+// blocks until the signal ends it (FAKE_BLOCK).
+TEST(ReproducePaperAssess, SignalToTheScriptStopsItsDesignsAndARerunContinues) {
+  const TempDir tmp("paper-signal");
+  const std::string fake = write_fake_automode(tmp.path());
+  const std::string out = tmp.file("out");
+  const std::vector<std::string> args = {"--quick", "--designs",   "1",     "--methods", "vanilla",
+                                         "--tasks", "aggregation", "--bin", fake,        "--out",
+                                         out,       "--jobs",      "1"};
+  const std::string err_path = tmp.file("err"), pid_path = tmp.path() + "/blocked.pid";
+  const pid_t pid = start_program(kReproduce, args, err_path, {{"FAKE_BLOCK", "1"}});
+  ASSERT_GT(pid, 0);
+  int wstatus = 0;
+  const bool ready = wait_while_running(
+      pid, [&] { return fs::exists(pid_path); }, &wstatus);
+  ASSERT_TRUE(ready) << read_all(err_path);
+  const pid_t race = static_cast<pid_t>(std::stol(read_all(pid_path)));
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+  const std::string err = read_all(err_path);
+  ASSERT_TRUE(WIFEXITED(wstatus)) << err;
+  EXPECT_EQ(WEXITSTATUS(wstatus), 128 + SIGTERM) << err;
+  EXPECT_NE(err.find("reproduce-paper: stopped by SIGTERM: the finished designs are kept; a rerun "
+                     "continues the "
+                     "unfinished ones\n"),
+            std::string::npos)
+      << err;
+  // The race was signalled with the script: it ends (a zombie counts as ended; the guard
+  // only stops a hang).
+  const auto running = [race] {
+    const std::string stat = read_all("/proc/" + std::to_string(race) + "/stat");
+    const std::size_t paren = stat.rfind(')');
+    return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+  };
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (running() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_FALSE(running()) << "the fake race " << race << " still runs";
+  if (running()) ::kill(race, SIGKILL);  // not left behind when the test fails
+  const std::string journal = out + "/designs/vanilla-aggregation-quick-d01.partial/journal.jsonl";
+  EXPECT_EQ(read_all(journal), "{\"experiment\": 1}\n");
+
+  fs::remove(tmp.path() + "/calls.log");
+  const CliResult r = run_program(kReproduce, args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("vanilla-aggregation-quick-d01: resuming from " + journal),
+            std::string::npos)
+      << r.err;
+  ASSERT_EQ(calls(tmp.path(), "race").size(), 1u);
+  EXPECT_EQ(value_after(calls(tmp.path(), "race")[0], "--resume"), journal);
+  EXPECT_EQ(lines_of(read_all(out + "/results.csv")).size(), 3u);
 }
 
 // A folder whose finished designs carry another fingerprint (another commit, or rows from

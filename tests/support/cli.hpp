@@ -133,13 +133,14 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
   return run_program(AUTOMODE_BINARY, args);
 }
 
-// Starts AUTOMODE_BINARY with `args` in the background, stdout to /dev/null, stderr to
-// `err_path`, with `env` added to the environment (a race in a fresh folder: is_race()); the child
-// is killed if the test process dies. Returns its pid (-1 if it could not be started).
-inline pid_t start_cli(const std::vector<std::string>& args, const std::string& err_path,
-                       const std::vector<std::pair<std::string, std::string>>& env = {}) {
+// Starts `program` with `args` in the background, stdout to /dev/null, stderr to `err_path`,
+// with `env` added to the environment (a race in a fresh folder: is_race()); the child is killed
+// if the test process dies. Returns its pid (-1 if it could not be started).
+inline pid_t start_program(const std::string& program, const std::vector<std::string>& args,
+                           const std::string& err_path,
+                           const std::vector<std::pair<std::string, std::string>>& env = {}) {
   // Everything the child needs is built before fork(): after it, only async-signal-safe calls.
-  std::string bin = AUTOMODE_BINARY;
+  std::string bin = program;
   std::vector<std::string> copy = args;
   std::vector<char*> argv{bin.data()};
   for (auto& a : copy) argv.push_back(a.data());
@@ -155,7 +156,7 @@ inline pid_t start_cli(const std::vector<std::string>& args, const std::string& 
   std::vector<char*> envp;
   for (auto& e : entries) envp.push_back(e.data());
   envp.push_back(nullptr);
-  const std::string cwd = is_race(AUTOMODE_BINARY, args) ? fresh_cwd() : std::string();
+  const std::string cwd = is_race(program, args) ? fresh_cwd() : std::string();
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
@@ -168,6 +169,12 @@ inline pid_t start_cli(const std::vector<std::string>& args, const std::string& 
     _exit(127);
   }
   return pid;
+}
+
+// start_program() of AUTOMODE_BINARY.
+inline pid_t start_cli(const std::vector<std::string>& args, const std::string& err_path,
+                       const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  return start_program(AUTOMODE_BINARY, args, err_path, env);
 }
 
 // Polls `ready()` every 10 ms while the child `pid` runs. Returns true once it holds (the

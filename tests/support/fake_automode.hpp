@@ -13,7 +13,9 @@ namespace automode::testing {
 // A race appends a line to its --journal (or --resume) file. With FAKE_STOP set, a race or an
 // EvoStick design stops as an interrupted one does (exit 130), leaving that journal line or
 // the design's checkpoint (OUT.checkpoint.json), which a finished design removes. With
-// FAKE_FAIL_RUN set, every assessment run (run, evostick run) fails.
+// FAKE_FAIL_RUN set, every assessment run (run, evostick run) fails. With FAKE_BLOCK set, a
+// race writes its journal line and its pid to `dir`/blocked.pid, then blocks until a signal
+// ends it.
 inline std::string write_fake_automode(const std::string& dir) {
   const std::string path = dir + "/fake-automode";
   std::ofstream f(path);
@@ -32,6 +34,12 @@ inline std::string write_fake_automode(const std::string& dir) {
            "${FAKE_COMMIT:-0000000000000000000000000000000000000000})\" ;;\n"
            "  race) [[ -z \"$journal\" ]] || echo '{\"experiment\": 1}' >> \"$journal\"\n"
            "    [[ -z \"${FAKE_STOP:-}\" ]] || exit 130\n"
+           "    if [[ -n \"${FAKE_BLOCK:-}\" ]]; then\n"
+           "      echo $$ > '" +
+           dir + "/blocked.pid.tmp'; mv '" + dir + "/blocked.pid.tmp' '" + dir +
+           "/blocked.pid'\n"
+           "      exec sleep infinity\n"
+           "    fi\n"
            "    printf '# Best configurations as commandlines (first number is the "
            "configuration "
            "ID)\\n1  --nstates 1 --s0 0 --rwm0 50\\n' ;;\n"
