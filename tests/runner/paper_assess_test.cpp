@@ -431,9 +431,29 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   EXPECT_TRUE(fs::exists(out + "/designs/vanilla-aggregation-quick-d04/rows.csv"));
 }
 
-// SIGTERM to the script alone (kill PID) reaches its designs too: the race stops with its
-// journal, the script says so and exits 143, and a rerun continues the race. The fake race
-// blocks until the signal ends it (FAKE_BLOCK).
+// The state letter of process `pid` in /proc (R, S, T, Z, ...), or 0 once it is gone.
+char process_state(pid_t pid) {
+  const std::string stat = read_all("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() ? stat[paren + 2] : '\0';
+}
+
+// Polls every 10 ms until `done()` holds; false if 60 s (a guard against a hang) pass first.
+template <typename Done>
+bool eventually(Done done) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// Signals to the script alone (kill PID) reach its designs: SIGTSTP suspends the running race
+// with the script and SIGCONT resumes it; SIGTERM stops it once, the script waits until it has
+// stopped (the fake takes half a second, as a race finishing its journal), says so and exits
+// 143, and a rerun continues the race from its journal (FAKE_BLOCK: the fake race waits for
+// the signal).
 TEST(ReproducePaperAssess, SignalToTheScriptStopsItsDesignsAndARerunContinues) {
   const TempDir tmp("paper-signal");
   const std::string fake = write_fake_automode(tmp.path());
@@ -445,12 +465,34 @@ TEST(ReproducePaperAssess, SignalToTheScriptStopsItsDesignsAndARerunContinues) {
   const pid_t pid = start_program(kReproduce, args, err_path, {{"FAKE_BLOCK", "1"}});
   ASSERT_GT(pid, 0);
   int wstatus = 0;
-  const bool ready = wait_while_running(
-      pid, [&] { return fs::exists(pid_path); }, &wstatus);
-  ASSERT_TRUE(ready) << read_all(err_path);
+  ASSERT_TRUE(wait_while_running(
+      pid, [&] { return fs::exists(pid_path); }, &wstatus))
+      << read_all(err_path);
   const pid_t race = static_cast<pid_t>(std::stol(read_all(pid_path)));
+  // Whatever happens below, nothing of the designs' process group outlives the test.
+  const pid_t group = getpgid(race);
+  ASSERT_GT(group, 0);
+  EXPECT_NE(group, getpgid(pid));  // the designs run in a process group of their own
+  struct KillGroup {
+    pid_t group, script;
+    ~KillGroup() {
+      ::kill(-group, SIGKILL);
+      if (::kill(script, SIGKILL) == 0) waitpid(script, nullptr, 0);
+    }
+  } kill_group{group, pid};
+
+  ASSERT_EQ(::kill(pid, SIGTSTP), 0);
+  EXPECT_TRUE(eventually([&] { return process_state(race) == 'T'; })) << process_state(race);
+  ASSERT_EQ(::kill(pid, SIGCONT), 0);
+  EXPECT_TRUE(eventually([&] { return process_state(race) != 'T'; })) << process_state(race);
+
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
-  ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+  ASSERT_TRUE(eventually([&] { return waitpid(pid, &wstatus, WNOHANG) == pid; }))
+      << read_all(err_path);
+  // The script ended after its race had (a zombie has ended).
+  const char state = process_state(race);
+  EXPECT_TRUE(state == '\0' || state == 'Z') << state;
+  EXPECT_EQ(read_all(tmp.path() + "/blocked.log"), "stopped TERM\n");  // signalled once
   const std::string err = read_all(err_path);
   ASSERT_TRUE(WIFEXITED(wstatus)) << err;
   EXPECT_EQ(WEXITSTATUS(wstatus), 128 + SIGTERM) << err;
@@ -459,18 +501,6 @@ TEST(ReproducePaperAssess, SignalToTheScriptStopsItsDesignsAndARerunContinues) {
                      "unfinished ones\n"),
             std::string::npos)
       << err;
-  // The race was signalled with the script: it ends (a zombie counts as ended; the guard
-  // only stops a hang).
-  const auto running = [race] {
-    const std::string stat = read_all("/proc/" + std::to_string(race) + "/stat");
-    const std::size_t paren = stat.rfind(')');
-    return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
-  };
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (running() && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_FALSE(running()) << "the fake race " << race << " still runs";
-  if (running()) ::kill(race, SIGKILL);  // not left behind when the test fails
   const std::string journal = out + "/designs/vanilla-aggregation-quick-d01.partial/journal.jsonl";
   EXPECT_EQ(read_all(journal), "{\"experiment\": 1}\n");
 

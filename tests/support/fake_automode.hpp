@@ -14,8 +14,9 @@ namespace automode::testing {
 // EvoStick design stops as an interrupted one does (exit 130), leaving that journal line or
 // the design's checkpoint (OUT.checkpoint.json), which a finished design removes. With
 // FAKE_FAIL_RUN set, every assessment run (run, evostick run) fails. With FAKE_BLOCK set, a
-// race writes its journal line and its pid to `dir`/blocked.pid, then blocks until a signal
-// ends it.
+// race writes its journal line and its pid to `dir`/blocked.pid, then waits (at most 120 s)
+// for SIGINT or SIGTERM, on which it takes half a second to stop, as a race finishing its
+// journal would, appends "stopped SIGNAL" to `dir`/blocked.log and exits 128 + the signal.
 inline std::string write_fake_automode(const std::string& dir) {
   const std::string path = dir + "/fake-automode";
   std::ofstream f(path);
@@ -35,10 +36,18 @@ inline std::string write_fake_automode(const std::string& dir) {
            "  race) [[ -z \"$journal\" ]] || echo '{\"experiment\": 1}' >> \"$journal\"\n"
            "    [[ -z \"${FAKE_STOP:-}\" ]] || exit 130\n"
            "    if [[ -n \"${FAKE_BLOCK:-}\" ]]; then\n"
+           "      trap 'kill $! 2>/dev/null; sleep 0.5; echo stopped TERM >> \"" +
+           dir +
+           "/blocked.log\"; exit 143' TERM\n"
+           "      trap 'kill $! 2>/dev/null; sleep 0.5; echo stopped INT >> \"" +
+           dir +
+           "/blocked.log\"; exit 130' INT\n"
+           "      sleep 120 &\n"
            "      echo $$ > '" +
            dir + "/blocked.pid.tmp'; mv '" + dir + "/blocked.pid.tmp' '" + dir +
            "/blocked.pid'\n"
-           "      exec sleep infinity\n"
+           "      wait\n"
+           "      exit 1\n"
            "    fi\n"
            "    printf '# Best configurations as commandlines (first number is the "
            "configuration "
