@@ -300,7 +300,9 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   stop.env = {{"FAKE_STOP", "1"}};
   CliResult r = run_program(kReproduce, args(1), stop);
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("vanilla-aggregation-quick-d01: the race failed"), std::string::npos)
+  EXPECT_NE(r.err.find("reproduce-paper: vanilla-aggregation-quick-d01: the race was stopped (exit "
+                       "130); a rerun continues it\n"),
+            std::string::npos)
       << r.err;
   const std::string journal = partial("vanilla", 1) + "/journal.jsonl";
   const std::string checkpoint = partial("evostick", 1) + "/genome.txt.checkpoint.json";
@@ -429,6 +431,21 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   r = run_program(kReproduce, args(4));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(out + "/designs/vanilla-aggregation-quick-d04/rows.csv"));
+
+  // Designs 5: a race that fails (not stopped by a signal) says how, where to look, and how to
+  // start it over.
+  RunOptions fail_race;
+  fail_race.env = {{"FAKE_FAIL_RACE", "1"}};
+  r = run_program(kReproduce, args(5), fail_race);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(
+      r.err.find(
+          "reproduce-paper: vanilla-aggregation-quick-d05: the race failed (exit 2, see " +
+          partial("vanilla", 5) +
+          "/race.log); a rerun continues it where it stopped; to start it over instead, remove " +
+          partial("vanilla", 5) + "\n"),
+      std::string::npos)
+      << r.err;
 }
 
 // The state letter of process `pid` in /proc (R, S, T, Z, ...), or 0 once it is gone.

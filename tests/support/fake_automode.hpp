@@ -13,7 +13,8 @@ namespace automode::testing {
 // A race appends a line to its --journal (or --resume) file. With FAKE_STOP set, a race or an
 // EvoStick design stops as an interrupted one does (exit 130), leaving that journal line or
 // the design's checkpoint (OUT.checkpoint.json), which a finished design removes. With
-// FAKE_FAIL_RUN set, every assessment run (run, evostick run) fails. With FAKE_BLOCK set, a
+// FAKE_FAIL_RUN set, every assessment run (run, evostick run) fails; with FAKE_FAIL_RACE, every
+// race exits 2 after its journal line. With FAKE_BLOCK set, a
 // race writes its journal line and its pid to `dir`/blocked.pid, then waits (at most 120 s)
 // for SIGINT or SIGTERM, on which it takes half a second to stop, as a race finishing its
 // journal would, appends "stopped SIGNAL" to `dir`/blocked.log and exits 128 + the signal.
@@ -35,6 +36,7 @@ inline std::string write_fake_automode(const std::string& dir) {
            "${FAKE_COMMIT:-0000000000000000000000000000000000000000})\" ;;\n"
            "  race) [[ -z \"$journal\" ]] || echo '{\"experiment\": 1}' >> \"$journal\"\n"
            "    [[ -z \"${FAKE_STOP:-}\" ]] || exit 130\n"
+           "    [[ -z \"${FAKE_FAIL_RACE:-}\" ]] || exit 2\n"
            "    if [[ -n \"${FAKE_BLOCK:-}\" ]]; then\n"
            "      trap 'kill $! 2>/dev/null; sleep 0.5; echo stopped TERM >> \"" +
            dir +
