@@ -3,7 +3,9 @@
 // --quick runs the whole protocol end to end (designs, assessments, CSV, figures, report).
 // Both need R: they fail if Rscript is missing (always with CI=true); AUTOMODE_SKIP_R=1
 // skips them explicitly.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -281,9 +283,21 @@ TEST(ReproducePaper, ListAndShardsPartitionThePlan) {
     }
   }
   EXPECT_EQ(merged, lines);
-  // An unfinished folder (running now, or left by a stopped run) is "started".
+  // An unfinished folder left by a stopped run is "started"; one whose lock a run holds is
+  // "running".
   fs::create_directories(out + "/designs/evostick-aggregation-10000-d03.partial");
   EXPECT_EQ(lines_of(run_program(script, base).out)[9], "evostick-aggregation-10000-d03 started");
+  fs::create_directories(out + "/.locks");
+  const std::string lock_path = out + "/.locks/evostick-aggregation-10000-d03";
+  {
+    const int fd = ::open(lock_path.c_str(), O_WRONLY | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    EXPECT_EQ(lines_of(run_program(script, base).out)[9], "evostick-aggregation-10000-d03 running");
+    ::close(fd);
+  }
+  EXPECT_EQ(lines_of(run_program(script, base).out)[9], "evostick-aggregation-10000-d03 started");
+  fs::remove_all(out + "/.locks");
   fs::remove_all(out + "/designs/evostick-aggregation-10000-d03.partial");
   // A folder that does not exist yet lists every design as to do.
   auto missing = base;
