@@ -52,6 +52,12 @@ file(GLOB BASE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/base/*_test.c
 automode_test(base_tests SOURCES ${BASE_TESTS} LIBS automode_base)
 
 file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp)
+if(AUTOMODE_TSAN)
+  # The TSan build runs only the tests that use threads (scripts/test, docs/testing.md), so it
+  # compiles only the files that hold them: sim/'s determinism tests and the runner's races and
+  # evolutions. base/, race/ and evostick/ keep every file.
+  list(FILTER SIM_TESTS INCLUDE REGEX "/determinism_test\\.cpp$")
+endif()
 automode_test(sim_tests SOURCES ${SIM_TESTS} LIBS automode_sim)
 
 file(GLOB FSM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fsm/*_test.cpp)
@@ -65,6 +71,10 @@ if(GRAMMAR_TESTS AND TARGET automode_grammar)
 endif()
 
 file(GLOB RUNNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*_test.cpp)
+if(AUTOMODE_TSAN)
+  list(FILTER RUNNER_TESTS INCLUDE REGEX
+       "/(race_cli|race_command|race_mpi|evostick_cli|irace_scenarios)_test\\.cpp$")
+endif()
 if(RUNNER_TESTS AND TARGET automode)
   automode_test(runner_tests
                 SOURCES ${RUNNER_TESTS} ${AUTOMODE_SOURCE_DIR}/tests/support/browser.cpp
