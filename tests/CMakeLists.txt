@@ -5,13 +5,19 @@ include(GoogleTest)
 # ctest labels and timeouts. Every test is labelled with its executable and with exactly one of
 #   fast  (TIMEOUT AUTOMODE_FAST_TIMEOUT s): everything else;
 #   slow  (TIMEOUT AUTOMODE_SLOW_TIMEOUT s): the tests that take more than about 20 s here;
-# and also `r` when it needs R (Rscript, R irace). ctest -L takes a regular expression, so:
-# `ctest -L fast`, `ctest -L slow`, `ctest -L '^r$'`, `ctest -LE '^r$'` (not `-L r`: that also
-# matches runner_tests, race_tests, ...). The patterns below are regular expressions on the
+# and also `r` when it needs R (Rscript, R irace), `script` when it tests a script alone (below).
+# ctest -L takes a regular expression, so: `ctest -L fast`, `ctest -L slow`, `ctest -L '^r$'`,
+# `ctest -LE '^r$'` (not `-L r`: that also matches runner_tests, race_tests, ...). The patterns below are regular expressions on the
 # ctest names: gtest's Suite.Test, value-parameterized tests as Prefix/Suite.Test/Value.
 set(AUTOMODE_SLOW_TESTS
     "^(EvostickCliSlow|ReproducePaperSlow|Regression|RIrace|Browser|ViewerBrowser|DesignScript)\\.|Fidelity|^RaceCli\\.SlowBash")
 set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow|PlotRace)\\.")
+# `script`: tests of the scripts alone (reproduce-paper with the fake automode of
+# tests/support/fake_automode.hpp, analyze-paper, plot-race, the Slurm array, the version stamp)
+# that run no code of this build. The sanitizer builds leave them out (scripts/test): their
+# instrumented copy would run the same bash and R.
+set(AUTOMODE_SCRIPT_TESTS
+    "^(ReproducePaperAssess|PaperAnalysisAssess|PaperAnalysis|PlotRace|SlurmPaperArray)\\.|^ReproducePaper\\.(ListAndShardsPartitionThePlan|ShardRunsOnlyItsDesigns|FailedAssessmentFailsTheDesign)$|^AutomodeVersion\\.StampFollowsTheCommitAndTheDirtyState$")
 # The sanitizer builds raise the fast timeout (scripts/test: a run is 3-10 times slower there).
 set(AUTOMODE_FAST_TIMEOUT 120 CACHE STRING "Timeout in seconds of each test labelled fast")
 set(AUTOMODE_SLOW_TIMEOUT 1800 CACHE STRING "Timeout in seconds of each test labelled slow")
