@@ -367,6 +367,7 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(fs::exists(partial("vanilla", 2) + "/designed"));
   EXPECT_TRUE(fs::exists(partial("evostick", 2) + "/designed"));
+  const std::string run_key = read_all(partial("vanilla", 2) + "/run-key");  // this run's
   fs::remove(tmp.path() + "/calls.log");
   r = run_program(kReproduce, args(2));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -381,13 +382,14 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   EXPECT_EQ(lines_of(read_all(out + "/results.csv")).size(), 1u + 2 * 2 * 2);
 
   // Designs 3: an unfinished race of another run (its key differs) and an evolution's folder
-  // with no checkpoint both start over.
+  // of this run with no checkpoint both start over, each saying why.
   ASSERT_TRUE(fs::create_directories(partial("vanilla", 3)));
   std::ofstream(partial("vanilla", 3) + "/run-key") << "0123456789abcdef /elsewhere\n";
   std::ofstream(partial("vanilla", 3) + "/journal.jsonl") << "{\"experiment\": 1}\n";
   std::ofstream(partial("vanilla", 3) + "/started") << "1000.0\n";
   ASSERT_TRUE(fs::create_directories(partial("evostick", 3)));
   std::ofstream(partial("evostick", 3) + "/evostick.log") << "old\n";
+  std::ofstream(partial("evostick", 3) + "/run-key") << run_key;
   fs::remove(tmp.path() + "/calls.log");
   r = run_program(kReproduce, args(3));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -396,6 +398,10 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
           "reproduce-paper: vanilla-aggregation-quick-d03: its unfinished folder is another run's "
           "(another fingerprint or folder): starting it over\n"),
       std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("reproduce-paper: evostick-aggregation-quick-d03: its unfinished folder has "
+                       "no checkpoint to continue from: starting it over\n"),
+            std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("resuming"), std::string::npos) << r.err;
   const auto fresh = calls(tmp.path(), "race");
