@@ -1,5 +1,5 @@
 // `automode race` end to end: F-Race on the aggregation scenario with the builtin evaluator,
-// and the printed best PFSM runs with `automode run`; the iterated race on the synthetic bash
+// and the printed best PFSM runs with `automode run`; the iterated race on the synthetic awk
 // target-runner of tests/data/race/synthetic (final table, interrupt and resume in a later
 // iteration, closeness to the optimum). The interrupted runs go through a target-runner that
 // blocks after a given number of calls, so they never depend on the speed of the simulator.
@@ -438,7 +438,7 @@ TEST(RaceCli, InterruptedRunResumesFromItsJournalToTheSameElites) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The synthetic target of tests/race/iterated_race_test.cpp as a bash + awk target-runner
+// The synthetic target of tests/race/iterated_race_test.cpp as an awk target-runner
 // (tests/data/race/synthetic), raced by the binary with the process evaluator.
 
 const std::string kSynthetic = std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/synthetic";
@@ -460,7 +460,7 @@ std::vector<std::string> synthetic_race(int budget, int seed, int parallel,
 
 // The noise-free cost of a command line, from the target-runner itself.
 double true_cost(const std::vector<std::string>& command_line) {
-  std::vector<std::string> args = {"--true-cost"};
+  std::vector<std::string> args = {"true-cost"};
   args.insert(args.end(), command_line.begin(), command_line.end());
   const CliResult r = run_program(kSynthetic + "/target-runner", args);
   EXPECT_EQ(r.status, 0) << r.err;
@@ -531,7 +531,7 @@ std::vector<std::string> command_line_ids(const std::string& out) {
 
 // The synthetic benchmark (true cost <= 1.05 within 3000 experiments on >= 8 of 10
 // seeds, checked in process by IteratedRace.ReachesTheOptimumOnMostSeeds) through the binary,
-// the process evaluator and a bash target-runner, with a smaller budget and fewer seeds so
+// the process evaluator and an awk target-runner, with a smaller budget and fewer seeds so
 // that it stays near 20 s: BUDGET experiments on seeds 1-3. A uniformly random configuration
 // has an expected true cost of about 5.5; the tolerances below are stated on the noise-free
 // cost that the target-runner recomputes for the final best (--true-cost).

@@ -2,7 +2,7 @@
 // to --journal, --resume and --summary are checked before the race starts (no empty path, no
 // directory or special file named "exists"), and a resume refuses a journal whose lines do not
 // match their checksums, naming the file and the line; a journal written before checksums
-// resumes with a warning. The race is the synthetic bash target-runner of
+// resumes with a warning. The race is the synthetic awk target-runner of
 // tests/data/race/synthetic.
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -116,7 +116,7 @@ TEST(RaceMpi, SameOutputAndElitesAsThreadsOnEveryRankCount) {
 }
 
 // The process evaluator on the workers (irace's target-runners spread by MPI): the synthetic
-// bash + awk target of tests/data/race/synthetic, asked for in each of the three ways.
+// awk target of tests/data/race/synthetic, asked for in each of the three ways.
 TEST(RaceMpi, WorkersCallTheTargetRunnerWithMpiProcess) {
   const TempDir dir("mpi-process");
   const std::vector<std::string> race = {
