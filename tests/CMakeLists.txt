@@ -7,8 +7,9 @@ include(GoogleTest)
 #   slow  (TIMEOUT AUTOMODE_SLOW_TIMEOUT s): the tests that take more than about 20 s here;
 # and also `r` when it needs R (Rscript, R irace), `script` when it tests a script alone (below).
 # ctest -L takes a regular expression, so: `ctest -L fast`, `ctest -L slow`, `ctest -L '^r$'`,
-# `ctest -LE '^r$'` (not `-L r`: that also matches runner_tests, race_tests, ...). The patterns below are regular expressions on the
-# ctest names: gtest's Suite.Test, value-parameterized tests as Prefix/Suite.Test/Value.
+# `ctest -LE '^r$'` (not `-L r`: that also matches runner_tests, race_tests, ...). The patterns
+# below are regular expressions on the ctest names: gtest's Suite.Test, value-parameterized
+# tests as Prefix/Suite.Test/Value.
 set(AUTOMODE_SLOW_TESTS
     "^(EvostickCliSlow|ReproducePaperSlow|Regression|RIrace|Browser|ViewerBrowser|DesignScript)\\.|Fidelity|^RaceCli\\.SlowBash")
 set(AUTOMODE_R_TESTS "^(RIrace|PaperAnalysis|ReproducePaperSlow|PlotRace)\\.")
@@ -80,10 +81,20 @@ file(GLOB RUNNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*_te
 if(AUTOMODE_TSAN)
   list(FILTER RUNNER_TESTS INCLUDE REGEX
        "/(race_cli|race_command|race_mpi|evostick_cli|irace_scenarios)_test\\.cpp$")
+elseif(AUTOMODE_SANITIZE OR AUTOMODE_FUZZ)
+  # The ASan build runs the `fast` tests but the `script` ones (scripts/test): these files hold
+  # none (headless Chromium, R irace, regression and fidelity scores, the design script,
+  # plot-race), so it does not compile them.
+  list(FILTER RUNNER_TESTS EXCLUDE REGEX
+       "/(browser|viewer_browser|design_script|fidelity|plot_race|r_irace|regression)_test\\.cpp$")
+endif()
+set(RUNNER_SUPPORT)
+if(RUNNER_TESTS MATCHES "browser_test\\.cpp")  # browser_test.cpp, viewer_browser_test.cpp
+  set(RUNNER_SUPPORT ${AUTOMODE_SOURCE_DIR}/tests/support/browser.cpp)
 endif()
 if(RUNNER_TESTS AND TARGET automode)
   automode_test(runner_tests
-                SOURCES ${RUNNER_TESTS} ${AUTOMODE_SOURCE_DIR}/tests/support/browser.cpp
+                SOURCES ${RUNNER_TESTS} ${RUNNER_SUPPORT}
                 LIBS automode_runner_lib nlohmann_json::nlohmann_json PNG::PNG)
   add_dependencies(runner_tests automode)
   # tests/runner/install_test.cpp installs this build into a temporary prefix.
