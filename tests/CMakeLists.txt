@@ -82,9 +82,9 @@ if(AUTOMODE_TSAN)
   list(FILTER RUNNER_TESTS INCLUDE REGEX
        "/(race_cli|race_command|race_mpi|evostick_cli|irace_scenarios)_test\\.cpp$")
 elseif(AUTOMODE_SANITIZE OR AUTOMODE_FUZZ)
-  # The ASan build runs the `fast` tests but the `script` ones (scripts/test): these files hold
-  # none (headless Chromium, R irace, regression and fidelity scores, the design script,
-  # plot-race), so it does not compile them.
+  # The sanitizer build runs the `fast` tests except the `script` ones (scripts/test): these
+  # files hold none (headless Chromium, R irace, regression and fidelity scores, the design
+  # script, plot-race), so it does not compile them.
   list(FILTER RUNNER_TESTS EXCLUDE REGEX
        "/(browser|viewer_browser|design_script|fidelity|plot_race|r_irace|regression)_test\\.cpp$")
 endif()

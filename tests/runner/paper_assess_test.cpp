@@ -452,6 +452,18 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
           partial("vanilla", 5) + "\n"),
       std::string::npos)
       << r.err;
+
+  // Designs 6: an unfinished folder with no run-key at all (a script from before run-keys) is
+  // another run's too.
+  ASSERT_TRUE(fs::create_directories(partial("evostick", 6)));
+  std::ofstream(partial("evostick", 6) + "/genome.txt.checkpoint.json") << "{}\n";
+  std::ofstream(partial("evostick", 6) + "/started") << "1000.0\n";
+  r = run_program(kReproduce, args(6));
+  EXPECT_NE(r.err.find("reproduce-paper: evostick-aggregation-quick-d06: its unfinished folder is "
+                       "another run's (another fingerprint or folder): starting it over\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("evostick-aggregation-quick-d06: resuming"), std::string::npos) << r.err;
 }
 
 // The state letter of process `pid` in /proc (R, S, T, Z, ...), or 0 once it is gone.

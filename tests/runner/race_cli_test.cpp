@@ -534,7 +534,7 @@ std::vector<std::string> command_line_ids(const std::string& out) {
 // the process evaluator and an awk target-runner, with a smaller budget and fewer seeds so
 // that it stays near 20 s: BUDGET experiments on seeds 1-3. A uniformly random configuration
 // has an expected true cost of about 5.5; the tolerances below are stated on the noise-free
-// cost that the target-runner recomputes for the final best (--true-cost).
+// cost that the target-runner recomputes for the final best (`target-runner true-cost`).
 constexpr int kSyntheticBudget = 800;
 constexpr double kSyntheticEachTolerance = 1.25;    // every seed within 25% of the optimum
 constexpr double kSyntheticMedianTolerance = 1.10;  // the median within 10%
