@@ -65,6 +65,11 @@ std::string value_after(const std::string& call, const std::string& option) {
   return it == w.end() || it + 1 == w.end() ? "" : *(it + 1);
 }
 
+bool has_word(const std::string& call, const std::string& word) {
+  const auto w = words(call);
+  return std::find(w.begin(), w.end(), word) != w.end();
+}
+
 // ---------------------------------------------------------------------------------------
 // The commit in --version.
 
@@ -313,7 +318,7 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   EXPECT_EQ(value_after(first[0], "--journal"), journal);
   EXPECT_EQ(value_after(first[0], "--resume"), "");
   ASSERT_EQ(calls(tmp.path(), "evostick design").size(), 1u);
-  EXPECT_EQ(words(calls(tmp.path(), "evostick design")[0]).back(), "--quiet");
+  EXPECT_FALSE(has_word(calls(tmp.path(), "evostick design")[0], "--resume"));
   // The first attempts "started" at 1000 s and last wrote at 1100.5 s.
   for (const std::string& state : {journal, checkpoint}) {
     const std::string folder = fs::path(state).parent_path().string();
@@ -407,7 +412,7 @@ TEST(ReproducePaperAssess, UnfinishedDesignsContinueFromTheirJournalOrCheckpoint
   const auto fresh = calls(tmp.path(), "race");
   ASSERT_EQ(fresh.size(), 1u);
   EXPECT_EQ(value_after(fresh[0], "--journal"), partial("vanilla", 3) + "/journal.jsonl");
-  EXPECT_EQ(words(calls(tmp.path(), "evostick design").at(0)).back(), "--quiet");
+  EXPECT_FALSE(has_word(calls(tmp.path(), "evostick design").at(0), "--resume"));
   EXPECT_EQ(read_all(out + "/designs/evostick-aggregation-quick-d03/evostick.log"), "");
   for (const auto& row :
        lines_of(read_all(out + "/designs/vanilla-aggregation-quick-d03/rows.csv")))
