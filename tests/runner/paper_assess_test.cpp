@@ -765,20 +765,21 @@ TEST(PaperAnalysisAssess, MixedFingerprintsAreRefused) {
 
 // Two budget arms of 6 designs: EvoStick's per-design pooled gaps (simulation minus the mean
 // over pr1 and pr2) of 0.11..0.16 at 10000; at 50000 either 0.31..0.36 (grows) or the same
-// (flat). `runs` assessment runs per design and model, all equal.
-void write_arm(const std::string& path, const std::string& arm, bool grows, int runs) {
+// (flat). `runs` assessment runs per design and model, all equal; `designs` of them per method.
+void write_arm(const std::string& path, const std::string& arm, bool grows, int runs,
+               const std::string& task = "aggregation", int designs = 6) {
   std::ofstream f(path);
   f << kHeader << "\n";
   for (const std::string method : {"vanilla", "evostick"})
-    for (int d = 1; d <= 6; ++d)
+    for (int d = 1; d <= designs; ++d)
       for (const std::string model : {"reference", "pr1-noise", "pr2-distortions"})
         for (int run = 1; run <= runs; ++run) {
           double gap = method == "evostick" ? 0.1 + 0.01 * d : 0.01 * d;
           if (method == "evostick" && grows && arm == "50000") gap += 0.2;
           // pr1 and pr2 lie 0.02 either side of the pooled value.
           const double score = model == "reference" ? 0.8 : 0.8 - gap + (model == "pr1-noise" ? 0.02 : -0.02);
-          f << method << ",aggregation," << arm << "," << arm << "," << d << "," << d << "," << model << ",1,"
-            << score << ",1.0,\"c\"," << run << ",00000000000000ff\n";
+          f << method << "," << task << "," << arm << "," << arm << "," << d << "," << d << ","
+            << model << ",1," << score << ",1.0,\"c\"," << run << ",00000000000000ff\n";
         }
 }
 
@@ -790,8 +791,8 @@ TEST(PaperAnalysisAssess, BudgetTrendSaysHeldOrNot) {
     std::string sentence;  // one per view
   };
   const std::string held =
-      "(one-sided rank-sum test of the per-design pooled gaps, the larger budget's greater; the paper: it "
-      "grows, then saturates on aggregation): ";
+      "(one-sided rank-sum test of the per-design pooled gaps, the larger budget's greater; "
+      "the paper, Table 3: it grows from 10000 to 50000, then saturates): ";
   const std::vector<Case> cases = {
       // All 6 large gaps above all 6 small ones: exact p = 1 / C(12, 6) = 1/924.
       {true, 1, "- aggregation (both views): EvoStick's mismatch grows from budget 10000 to 50000 " + held +
@@ -823,6 +824,28 @@ TEST(PaperAnalysisAssess, BudgetTrendSaysHeldOrNot) {
     EXPECT_NEAR(std::stod(trend.at("design-mean/evostick/50000")[7]), c.grows ? 0.335 : 0.135, 1e-9);
     EXPECT_EQ(trend.at("first-run/vanilla/50000")[5], "6");
   }
+}
+
+// The paper's own trend differs per task (Tables 3 and 4), and an arm of one design cannot be
+// tested: the sentence says which and why, the smaller budget's count first.
+TEST(PaperAnalysisAssess, BudgetTrendNamesThePapersFindingPerTask) {
+  AUTOMODE_REQUIRE_TOOL(kRscript, "Rscript");
+  const TempDir tmp("analyze-trend-task");
+  write_arm(tmp.file("a.csv"), "10000", true, 1, "foraging");
+  write_arm(tmp.file("b.csv"), "50000", true, 1, "foraging", 1);
+  CliResult r = run_program(
+      kAnalyze, {"--csv", tmp.file("a.csv"), "--csv", tmp.file("b.csv"), "--out", tmp.file("o")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string report = read_all(tmp.file("o") + "/REPORT.md");
+  const std::string sentence =
+      "- foraging (both views): EvoStick's mismatch grows from budget 10000 to 50000 (one-sided "
+      "rank-sum test of the "
+      "per-design pooled gaps, the larger budget's greater; the paper, Table 4: it grows with the "
+      "budget, 39 then 57 "
+      "then 70): could not be tested (6 and 1 designs, fewer than 2 a side) — median gaps 0.135 vs "
+      "0.310, p NA.";
+  EXPECT_NE(report.find(sentence), std::string::npos) << report;
+  EXPECT_EQ(report.find("saturates"), std::string::npos) << report;
 }
 
 }  // namespace
