@@ -16,6 +16,8 @@
 #include <optional>
 #include <system_error>
 
+#include "base/numbers.hpp"
+
 namespace automode::base {
 namespace {
 
@@ -211,22 +213,24 @@ const char* file_kind_name(FileKind kind) {
 std::string file_problem(const std::string& path, const FileText& file, std::string_view what,
                          std::size_t max_bytes) {
   using Problem = FileText::Problem;
+  // The path as given, its control characters escaped: the message stays one line.
+  const std::string shown = one_line(path);
   switch (file.problem) {
     case Problem::kNone:
       return "";
     case Problem::kMissing:
-      return fmt::format("{}: cannot open the {} (no such file)", path, what);
+      return fmt::format("{}: cannot open the {} (no such file)", shown, what);
     case Problem::kDirectory:
-      return fmt::format("{}: is a directory, not a {}", path, what);
+      return fmt::format("{}: is a directory, not a {}", shown, what);
     case Problem::kNotRegular:
-      return fmt::format("{}: not a regular file ({}), not a {}", path, file.detail, what);
+      return fmt::format("{}: not a regular file ({}), not a {}", shown, file.detail, what);
     case Problem::kTooLarge:
-      return fmt::format("{}: larger than {} MiB, the most a {} may be", path, max_bytes >> 20,
+      return fmt::format("{}: larger than {} MiB, the most a {} may be", shown, max_bytes >> 20,
                          what);
     case Problem::kUnreadable:
       break;
   }
-  return fmt::format("{}: cannot read the {} ({})", path, what, file.detail);
+  return fmt::format("{}: cannot read the {} ({})", shown, what, file.detail);
 }
 
 FileText read_regular_file(const std::string& path, std::size_t max_bytes) {
@@ -336,6 +340,23 @@ std::string check_writable(const std::string& path) {
   ::close(fd);
   ::unlink(temporary.c_str());
   return "";
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
+  struct stat sa {};
+  struct stat sb {};
+  const bool a_there = ::stat(a.c_str(), &sa) == 0;
+  const bool b_there = ::stat(b.c_str(), &sb) == 0;
+  if (a_there && b_there)
+    return S_ISREG(sa.st_mode) && S_ISREG(sb.st_mode) && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+  if (a_there != b_there) return false;  // one is there and the other not: two files
+  std::error_code ea;
+  std::error_code eb;
+  const fs::path pa = fs::weakly_canonical(fs::absolute(a, ea), ea);
+  const fs::path pb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  return !ea && !eb && pa == pb;
 }
 
 std::string data_dir() {

@@ -76,6 +76,13 @@ std::string file_problem(const std::string& path, const FileText& file, std::str
 // Returns the open descriptor (the caller closes it), or -1 with `problem` set as above.
 int open_output_stream(const std::string& path, std::string& problem, bool append = false);
 
+// Whether `a` and `b` name the same file, so that writing one would destroy the other (an
+// output given twice, or an output over an input): the same inode when both are there
+// (through symbolic and hard links), else the same absolute path once the links of its folders
+// are resolved ("g.txt" and "./d/../g.txt"). A device, fifo or descriptor that both name is
+// not "the same file" (two logs may share /dev/stderr); an empty path names nothing.
+bool same_file(const std::string& a, const std::string& b);
+
 // The folder of automode's data (sim/models, irace_scenarios, grammar/vanilla.txt,
 // evostick/evostick.txt; docs/mpi.md, "Installing"): $AUTOMODE_DATA_DIR when set; else
 // PREFIX/share/automode when the running binary is PREFIX/bin/automode of a `cmake --install`;

@@ -233,26 +233,41 @@ Parsed<double> parse_real(std::string_view text, Grammar grammar, double lo, dou
   return out;
 }
 
+namespace {
+
+// Appends `ch` to `out`, a control character escaped (\n, \r, \t, else \xNN).
+void append_escaped(std::string& out, char ch) {
+  const auto c = static_cast<unsigned char>(ch);
+  if (ch == '\n') {
+    out += "\\n";
+  } else if (ch == '\r') {
+    out += "\\r";
+  } else if (ch == '\t') {
+    out += "\\t";
+  } else if (c < 0x20 || c == 0x7f) {
+    out += fmt::format("\\x{:02x}", c);
+  } else {
+    out += ch;
+  }
+}
+
+}  // namespace
+
 std::string quoted(std::string_view text) {
   std::string out = "\"";
   for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (ch == '\n') {
-      out += "\\n";
-    } else if (ch == '\r') {
-      out += "\\r";
-    } else if (ch == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      out += fmt::format("\\x{:02x}", c);
-    } else {
-      out += ch;
-    }
+    if (ch == '"' || ch == '\\') out += '\\';
+    append_escaped(out, ch);
   }
   out += '"';
+  return out;
+}
+
+std::string shortest(double v) { return fmt::format("{}", v); }
+
+std::string one_line(std::string_view text) {
+  std::string out;
+  for (const char ch : text) append_escaped(out, ch);
   return out;
 }
 

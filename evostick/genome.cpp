@@ -65,22 +65,24 @@ Genome read_genome(const std::string& path) {
   // Only a regular file of bounded size (docs/inputs.md): /dev/zero would never end.
   base::FileText file = base::read_regular_file(path, kMaxGenomeBytes);
   using Problem = base::FileText::Problem;
+  const std::string shown = base::one_line(path);  // one line whatever the path holds
   switch (file.problem) {
     case Problem::kNone:
       return parse_genome(file.text, path);
     case Problem::kMissing:
-      throw Error(fmt::format("{}: cannot read genome file (no such file)", path));
+      throw Error(fmt::format("{}: cannot read genome file (no such file)", shown));
     case Problem::kDirectory:
-      throw Error(fmt::format("{}: is a directory, not a genome file", path));
+      throw Error(fmt::format("{}: is a directory, not a genome file", shown));
     case Problem::kNotRegular:
-      throw Error(fmt::format("{}: not a regular file ({}), not a genome file", path, file.detail));
+      throw Error(
+          fmt::format("{}: not a regular file ({}), not a genome file", shown, file.detail));
     case Problem::kTooLarge:
-      throw Error(fmt::format("{}: larger than {} MiB, the most a genome file may be", path,
+      throw Error(fmt::format("{}: larger than {} MiB, the most a genome file may be", shown,
                               kMaxGenomeBytes >> 20));
     case Problem::kUnreadable:
       break;
   }
-  throw Error(fmt::format("{}: cannot read genome file ({})", path, file.detail));
+  throw Error(fmt::format("{}: cannot read genome file ({})", shown, file.detail));
 }
 
 void write_genome(const std::string& path, const Genome& genome) {

@@ -184,7 +184,7 @@ class Parser {
     std::set<std::string_view> seen;
     for (; i < tokens.size(); i += 2) {
       auto entry = classify(tokens[i]);
-      if (!entry) fail(fmt::format("{}: unknown token", tokens[i]));
+      if (!entry) fail(fmt::format("{}: unknown token", base::one_line(tokens[i])));
       if (i + 1 >= tokens.size() || tokens[i + 1].starts_with("--")) {
         fail(fmt::format("{}: missing value", tokens[i]));
       }

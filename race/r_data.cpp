@@ -1,5 +1,6 @@
 #include "race/r_data.hpp"
 
+#include <fmt/format.h>
 #include <zlib.h>
 
 #include <bit>
@@ -8,10 +9,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <string_view>
+
+#include "base/files.hpp"
 
 namespace automode::race::rdata {
 
@@ -850,30 +853,53 @@ std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes) {
 }
 
 std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path) {
-  {
-    std::ifstream head(path, std::ios::binary);
-    char magic[6] = {};
-    head.read(magic, sizeof magic);
-    if (std::string_view(magic, 3) == "BZh" || std::string_view(magic, 6) ==
-                                                   "\xfd"
-                                                   "7zXZ\0")
-      throw std::runtime_error(path +
-                               ": a bzip2 or xz-compressed R data file, which is not read: "
-                               "save it with R's default compress = TRUE (gzip)");
+  // Only a regular file (docs/inputs.md): /dev/zero or a fifo would be read until memory runs
+  // out, or forever.
+  base::FileText file = base::read_regular_file(path, kMaxRDataFileBytes);
+  if (const std::string problem = base::file_problem(path, file, "Rdata file", kMaxRDataFileBytes);
+      !problem.empty())
+    throw std::runtime_error(problem);
+  const std::string& raw = file.text;
+  if (raw.starts_with("BZh") || raw.starts_with(std::string_view("\xfd"
+                                                                 "7zXZ\0",
+                                                                 6)))
+    throw std::runtime_error(path +
+                             ": a bzip2 or xz-compressed R data file, which is not read: "
+                             "save it with R's default compress = TRUE (gzip)");
+  if (!raw.starts_with("\x1f\x8b")) {
+    try {
+      return read_rdata(raw);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
   }
-  gzFile in = gzopen(path.c_str(), "rb");
-  if (in == nullptr) throw std::runtime_error(path + ": cannot read");
+  // gzip, member after member as gzread would, to at most kMaxRDataBytes.
   std::string bytes;
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 16) != Z_OK) throw std::runtime_error(path + ": cannot inflate");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
+  z.avail_in = static_cast<uInt>(raw.size());
   char buffer[1 << 16];
-  int n = 0;
-  while ((n = gzread(in, buffer, sizeof buffer)) > 0)
-    bytes.append(buffer, static_cast<std::size_t>(n));
-  int code = 0;
-  const char* message = gzerror(in, &code);
-  const bool failed = n < 0 || (code != Z_OK && code != Z_STREAM_END);
-  const std::string reason = failed ? std::string(message) : std::string();
-  gzclose(in);
-  if (failed) throw std::runtime_error(path + ": " + reason);
+  std::string problem;
+  while (problem.empty()) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer);
+    z.avail_out = sizeof buffer;
+    const int code = inflate(&z, Z_NO_FLUSH);
+    bytes.append(buffer, sizeof buffer - z.avail_out);
+    if (bytes.size() > kMaxRDataBytes)
+      problem = fmt::format("more than {} MiB once uncompressed, the most an R data file may be",
+                            kMaxRDataBytes >> 20);
+    else if (code == Z_STREAM_END && z.avail_in == 0)
+      break;
+    else if (code == Z_STREAM_END)
+      inflateReset(&z);
+    else if (code == Z_BUF_ERROR && z.avail_in == 0)
+      problem = "truncated gzip data";
+    else if (code != Z_OK)
+      problem = z.msg != nullptr ? z.msg : "damaged gzip data";
+  }
+  inflateEnd(&z);
+  if (!problem.empty()) throw std::runtime_error(path + ": " + problem);
   try {
     return read_rdata(bytes);
   } catch (const std::runtime_error& e) {

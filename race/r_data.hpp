@@ -107,8 +107,11 @@ Value deserialize(std::string_view bytes);
 // Reads the objects (name, value) of an .Rdata file's contents ("RDX2\nX\n" or "RDX3\nX\n").
 std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes);
 // Reads the .Rdata file at `path`, gzip-compressed (as save() writes by default) or not; ascii,
-// bzip2 and xz files are refused by name.
+// bzip2 and xz files are refused by name. Only a regular file of at most kMaxRDataFileBytes,
+// at most kMaxRDataBytes once uncompressed (docs/inputs.md).
 // Throws std::runtime_error "PATH: problem".
+inline constexpr std::size_t kMaxRDataFileBytes = std::size_t{256} << 20;
+inline constexpr std::size_t kMaxRDataBytes = std::size_t{1} << 30;
 std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path);
 
 }  // namespace automode::race::rdata

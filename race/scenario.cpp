@@ -1,6 +1,7 @@
 #include "race/scenario.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 
@@ -109,6 +111,11 @@ const Option kOptions[] = {
 const char* const kROnly[] = {"forbiddenExps",       "initConfigurations", "instances",
                               "testInstances",       "targetRunnerData",   "targetRunnerParallel",
                               "repairConfiguration", "scenarioFile"};
+
+// automode's own scenario variables (docs/race.md, "Scenario files"); R irace ignores them, as
+// every name that starts with '.'.
+const std::string_view kAutomodeVariables[] = {".automode_mode", ".automode_evaluator",
+                                               ".automode_timeout", ".automode_heartbeat"};
 
 const Option* find_by_name(const std::string& name) {
   for (const Option& o : kOptions) {
@@ -395,6 +402,12 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     const Value value = evaluate(rest);
     variables[name] = value;
     if (name[0] == '.') {
+      // Ours start with ".automode_": a misspelt one would be ignored, so it is refused.
+      if (name.starts_with(".automode_") &&
+          std::find(std::begin(kAutomodeVariables), std::end(kAutomodeVariables), name) ==
+              std::end(kAutomodeVariables))
+        fail(fmt::format("unknown automode variable '{}' (known: {})", name,
+                         fmt::join(kAutomodeVariables, ", ")));
       s.extras[name] = value.to_string();
       return;
     }
@@ -535,6 +548,7 @@ void apply_override(Scenario& scenario, const std::string& flag, const std::stri
     }
   }
   store(scenario, *o, v, fs::current_path(), fail, value);
+  scenario.overrides[o->flag] = plain ? value : base::quoted(value);
 }
 
 void apply_overrides(Scenario& scenario, const std::vector<std::string>& args) {
@@ -611,8 +625,17 @@ std::vector<ScenarioValue> scenario_values(const Scenario& scenario) {
 }
 
 void Scenario::validate() {
+  // "./scenario.txt: ...", or "./scenario.txt with the command line's --max-experiments -1:
+  // ..." when the command line changed it.
+  std::string source = scenario_file;
+  if (!overrides.empty()) {
+    std::string given;
+    for (const auto& [flag, value] : overrides)
+      given += (given.empty() ? "" : " ") + flag + " " + value;
+    source += (source.empty() ? "" : " with ") + std::string("the command line's ") + given;
+  }
   auto fail = [&](const std::string& what) {
-    throw RaceError(scenario_file.empty() ? what : scenario_file + ": " + what);
+    throw RaceError(source.empty() ? what : source + ": " + what);
   };
   if ((max_experiments > 0) == (max_time > 0)) {
     fail(fmt::format("exactly one of maxExperiments ({}) and maxTime ({}) must be > 0",

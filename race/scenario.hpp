@@ -96,6 +96,9 @@ struct Scenario {
   std::map<std::string, std::string> extras;
   // irace names of the options set by the file or by an override.
   std::set<std::string> set_options;
+  // The overrides applied, as typed ("--max-experiments -1"), the last one of a flag only:
+  // validate() names them with the file, since a value it refuses may come from either.
+  std::map<std::string, std::string> overrides;
 
   // soft_restart_threshold or its default 10^-digits.
   double effective_soft_restart_threshold() const;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -47,6 +48,8 @@ std::vector<std::string> split_names(const std::string& text) {
     const std::size_t a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
     if (a == std::string::npos) throw Error("ablation: --params: an empty parameter name");
     out.push_back(name.substr(a, b - a + 1));
+    if (std::find(out.begin(), out.end() - 1, out.back()) != out.end() - 1)
+      throw Error(fmt::format("ablation: --params: {} is named twice", out.back()));
   }
   if (out.empty() || text.back() == ',') throw Error("ablation: --params: an empty parameter name");
   return out;
@@ -64,7 +67,9 @@ int cmd_ablation(const std::vector<std::string>& args) {
   std::string log_file, src_text = "1", target_text, params_text, type = "full",
                         n_instances_text = "1", seed_text = "1234567",
                         output = "log-ablation.Rdata", exec_dir, parallel_text;
-  app.add_option("-l,--log-file", log_file, "the irace log (irace.Rdata)")->required();
+  app.add_option("-l,--log-file", log_file, "the irace log (irace.Rdata)")
+      ->required()
+      ->check(path_value());
   app.add_option("-S,--src", src_text, "the source configuration's ID (default 1)");
   app.add_option("-T,--target", target_text,
                  "the target configuration's ID (default: the last iteration's best)");
@@ -77,19 +82,24 @@ int cmd_ablation(const std::vector<std::string>& args) {
   app.add_option("--seed", seed_text, "the ablation's seed (default 1234567, as irace)");
   app.add_option("-o,--output-file", output,
                  "the ablation log to write (default log-ablation.Rdata; \"\" writes none)");
-  app.add_option("-e,--exec-dir", exec_dir, "where the target-runner runs (default the log's)");
+  app.add_option("-e,--exec-dir", exec_dir, "where the target-runner runs (default the log's)")
+      ->check(path_value());
   app.add_option("--parallel", parallel_text, "target-runner calls at once (default the log's)");
+  // Refused by name, with or without a value.
   for (const char* refused :
        {"-p,--plot", "-O,--plot-type", "--old-path", "--new-path", "-s,--scenario"})
-    app.add_option(refused, "not supported (see docs/ablation.md)");
+    app.add_option(refused, "not supported (see docs/ablation.md)")->expected(0, 1);
   app.footer(
       "Example:\n"
       "  automode ablation --log-file irace.Rdata --src 1 --target 27\n"
       "  Rscript -e 'irace::plotAblation(\"log-ablation.Rdata\", pdf.file = \"ablation.pdf\")'\n");
   if (!parse_cli(app, args)) return 0;
-  if (app.count("--plot") + app.count("--plot-type") > 0)
-    throw Error("ablation: --plot: draw the ablation log with R: irace::plotAblation(\"" + output +
-                "\", pdf.file = \"ablation.pdf\")");
+  for (const char* plot : {"--plot", "--plot-type"})
+    if (app.count(plot) > 0)
+      throw Error(fmt::format(
+          "ablation: {}: draw the ablation log with R: irace::plotAblation(\"{}\", pdf.file = "
+          "\"ablation.pdf\")",
+          plot, output));
   if (app.count("--old-path") + app.count("--new-path") > 0)
     throw Error(
         "ablation: --old-path/--new-path are not supported: give --exec-dir, or move "
@@ -112,6 +122,20 @@ int cmd_ablation(const std::vector<std::string>& args) {
   }
   options.n_instances = parse_count(n_instances_text, "ablation: --n-instances", 1 << 20);
   options.seed = parse_seed(seed_text, "ablation: --seed");
+  // The command line's values are checked as its own, not blamed on the log's scenario.
+  // (--parallel 0, as irace's, means one call at a time.)
+  if (!parallel_text.empty() && parallel_text != "0")
+    parse_count(parallel_text, "ablation: --parallel", 4096);
+  if (const base::FileKind kind = base::file_kind(exec_dir);
+      !exec_dir.empty() && kind != base::FileKind::kDirectory)
+    throw Error(fmt::format("ablation: --exec-dir {}: {}", exec_dir,
+                            kind == base::FileKind::kMissing
+                                ? std::string("no such folder")
+                                : fmt::format("is {}, not a folder", base::file_kind_name(kind))));
+  if (const std::string clash =
+          same_file_clash({{"--output-file", output}}, {{"--log-file", log_file}});
+      !clash.empty())
+    throw Error("ablation: " + clash);
   if (!output.empty())
     if (const std::string problem = base::check_writable(output); !problem.empty())
       throw Error(fmt::format("ablation: --output-file {}: {}", output, problem));

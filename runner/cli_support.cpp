@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,16 +17,40 @@
 namespace automode::runner {
 
 bool parse_cli(CLI::App& app, std::vector<std::string> args) {
+  // "automode: run: --seed is required", as the commands' own errors ("automode run" is the
+  // name the help shows).
+  std::string name = app.get_name();
+  if (name.starts_with("automode ")) name.erase(0, 9);
   std::reverse(args.begin(), args.end());
   try {
     app.parse(args);
   } catch (const CLI::CallForHelp&) {
     std::fputs(app.help().c_str(), stdout);
     return false;
+  } catch (const CLI::ExtrasError&) {
+    // CLI11 lists them from the reversed vector it was given: here in the order given.
+    std::string extras;
+    for (const std::string& a : app.remaining())
+      extras += (extras.empty() ? "" : " ") + base::one_line(a);
+    throw Error(fmt::format("{}: the following arguments were not expected: {}", name, extras));
   } catch (const CLI::ParseError& e) {
-    throw Error(fmt::format("{}: {}", app.get_name(), e.what()));
+    throw Error(fmt::format("{}: {}", name, e.what()));
   }
   return true;
+}
+
+const CLI::Validator& path_value() {
+  static const CLI::Validator check(
+      [](const std::string& value) {
+        if (value.empty()) return std::string("empty path");
+        // "--mission --seed 1": the path is missing, not a file named "--seed".
+        if (value.size() > 2 && value.starts_with("--") &&
+            std::isalpha(static_cast<unsigned char>(value[2])))
+          return "missing its path (" + value + " is the next flag)";
+        return std::string();
+      },
+      "");
+  return check;
 }
 
 std::pair<std::vector<std::string>, std::vector<std::string>> split_fsm(
@@ -73,6 +98,21 @@ bool is_bare_number(const std::string& s) { return base::parse_r_number(s).has_v
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string problem = base::write_file_atomically(path, content);
   if (!problem.empty()) throw Error(fmt::format("{}: {}", path, problem));
+}
+
+std::string same_file_clash(const std::vector<NamedPath>& outputs,
+                            const std::vector<NamedPath>& inputs) {
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    for (std::size_t j = 0; j < k; ++j)
+      if (base::same_file(outputs[j].path, outputs[k].path))
+        return fmt::format("{} {} and {} {} are the same file: give each its own", outputs[j].name,
+                           outputs[j].path, outputs[k].name, outputs[k].path);
+    for (const NamedPath& input : inputs)
+      if (base::same_file(input.path, outputs[k].path))
+        return fmt::format("{} {} is the file {} reads: write it elsewhere", outputs[k].name,
+                           outputs[k].path, input.name);
+  }
+  return "";
 }
 
 }  // namespace automode::runner

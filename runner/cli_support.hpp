@@ -14,6 +14,11 @@ namespace automode::runner {
 // A parse error becomes an Error naming the subcommand.
 bool parse_cli(CLI::App& app, std::vector<std::string> args);
 
+// The check of a path option: an empty value ("--model ''") is refused as "--model: empty
+// path", never read as the option's default; a value that is the next flag ("--mission --seed
+// 1") as "--mission: missing its path (--seed is the next flag)".
+const CLI::Validator& path_value();
+
 // Splits `args` at the first "--fsm-config": the options before it, the PFSM tokens after it
 // (`run`, `view`: --fsm-config ends the options).
 std::pair<std::vector<std::string>, std::vector<std::string>> split_fsm(
@@ -47,5 +52,17 @@ bool is_bare_number(const std::string& s);
 // character device or a fifo is written directly; a directory or a block device is refused.
 // Throws Error "PATH: problem".
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// A file a command reads or writes, with what names it in an error ("--out", "logFile").
+struct NamedPath {
+  std::string name;
+  std::string path;
+};
+// Outputs that would destroy each other or an input (docs/outputs.md, "One file, one role"):
+// "" when no output is the same file (base::same_file) as another output or as an input; else
+// "--out g.txt and --checkpoint g.txt are the same file: give each its own" or "--out m.toml
+// is the file --mission reads: write it elsewhere", for the first such pair in order.
+std::string same_file_clash(const std::vector<NamedPath>& outputs,
+                            const std::vector<NamedPath>& inputs);
 
 }  // namespace automode::runner

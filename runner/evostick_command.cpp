@@ -198,6 +198,41 @@ std::string checkpoint_text(const evostick::Checkpoint& c, const nlohmann::json&
   return j.dump() + "\n";
 }
 
+// What checkpoint_text can write and a hand edit might break (docs/evostick.md, "Resuming"): no
+// key of its own, every weight in [-5, 5], every fitness finite, and as many runs as its
+// generations took. (Evolution::run checks the counts against the design's generations.)
+void check_checkpoint(const evostick::Checkpoint& c, const nlohmann::json& j,
+                      const std::string& path) {
+  const auto fail = [&](const std::string& what) {
+    throw Error(fmt::format("--resume: {}: {}", path, what));
+  };
+  for (const auto& [key, value] : j.items())
+    if (key != "format" && key != "design" && key != "generations_done" && key != "runs" &&
+        key != "rng" && key != "best" && key != "best_fitness" && key != "best_per_generation" &&
+        key != "mean_per_generation" && key != "last_fitness" && key != "population")
+      fail(fmt::format("unknown key \"{}\" (not written by automode)", key));
+  const auto check_genome = [&](const evostick::Genome& g, const std::string& where) {
+    for (std::size_t w = 0; w < g.size(); ++w)
+      if (!(std::fabs(g[w]) <= evostick::kWeightBound))
+        fail(fmt::format("{} weight {} is {}, outside [-5, 5]", where, w, human_number(g[w])));
+  };
+  check_genome(c.best, "best:");
+  for (std::size_t k = 0; k < c.population.size(); ++k)
+    check_genome(c.population[k], fmt::format("population[{}]:", k));
+  const auto check_finite = [&](const std::vector<double>& v, const char* where) {
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!std::isfinite(v[k])) fail(fmt::format("{}[{}] is not a finite fitness", where, k));
+  };
+  check_finite({c.best_fitness}, "best_fitness");
+  check_finite(c.best_per_generation, "best_per_generation");
+  check_finite(c.mean_per_generation, "mean_per_generation");
+  check_finite(c.last_fitness, "last_fitness");
+  const std::int64_t runs =
+      std::int64_t{c.generations_done} * evostick::kPopulation * evostick::kRunsPerGeneration;
+  if (c.generations_done < 0 || c.runs != runs)
+    fail(fmt::format("runs is {}, but {} generations make {}", c.runs, c.generations_done, runs));
+}
+
 // Reads a checkpoint written by checkpoint_text for the design `identity`; throws Error naming
 // the file for anything else.
 evostick::Checkpoint read_checkpoint(const std::string& path, const nlohmann::json& identity) {
@@ -242,6 +277,7 @@ evostick::Checkpoint read_checkpoint(const std::string& path, const nlohmann::js
     throw Error(
         fmt::format("--resume: {}: a field of the checkpoint is missing or malformed", path));
   }
+  check_checkpoint(c, j, path);
   return c;
 }
 
@@ -260,13 +296,15 @@ int cmd_design(const Args& args) {
   std::string mission_path, model_path, budget_text, seed_text, out_path, parallel_text, log_path;
   std::string log_level, evaluator = "threads", checkpoint_path;
   bool quiet = false, resume = false;
-  app.add_option("--mission", mission_path, "mission file (TOML)")->required();
-  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.add_option("--mission", mission_path, "mission file (TOML)")->required()->check(path_value());
+  app.add_option("--model", model_path, "robot model file (default: the reference model)")
+      ->check(path_value());
   app.add_option("--budget", budget_text, "simulation runs, at least 1100")->required();
   app.add_option("--seed", seed_text, "design seed, an integer in [0, 2^32)")->required();
-  app.add_option("--out", out_path, "genome file to write")->required();
+  app.add_option("--out", out_path, "genome file to write")->required()->check(path_value());
   app.add_option("--parallel", parallel_text, "threads (default: all hardware threads)");
-  app.add_option("--log", log_path, "write one JSON line per generation to this file");
+  app.add_option("--log", log_path, "write one JSON line per generation to this file")
+      ->check(path_value());
   app.add_option("--evaluator", evaluator,
                  "threads (the default), or mpi: spread each generation's runs over the ranks "
                  "of `mpirun -np N` (docs/mpi.md), --parallel threads each (default 1)")
@@ -274,7 +312,8 @@ int cmd_design(const Args& args) {
       ->type_name("threads|mpi");
   app.add_option("--checkpoint", checkpoint_path,
                  "the state written after every generation, to --resume from (default: "
-                 "OUT.checkpoint.json; removed when the design finishes)");
+                 "OUT.checkpoint.json; removed when the design finishes)")
+      ->check(path_value());
   app.add_flag("--resume", resume,
                "continue the design from its checkpoint (the last finished generation), with "
                "the same --mission, --model, --budget and --seed");
@@ -332,12 +371,9 @@ int cmd_design(const Args& args) {
   const sim::Mission& mission = *loaded_mission;
   const sim::Model& model = *loaded_model;
   // Fail now, not after the first generation, when --out or --log cannot be written.
-  if (out_path.empty()) throw Error("--out: empty path");
   if (const std::string problem = base::check_writable(out_path); !problem.empty())
     throw Error(fmt::format("--out: {}: {}", out_path, problem));
   // The checkpoint: --checkpoint, else beside a regular --out (none beside a device or fifo).
-  if (app.count("--checkpoint") > 0 && checkpoint_path.empty())
-    throw Error("--checkpoint: empty path");
   const base::FileKind out_kind = base::file_kind(out_path);
   if (checkpoint_path.empty() &&
       (out_kind == base::FileKind::kMissing || out_kind == base::FileKind::kRegular))
@@ -345,16 +381,26 @@ int cmd_design(const Args& args) {
   if (resume && checkpoint_path.empty())
     throw Error(
         fmt::format("--resume: --out {} is not a regular file: give --checkpoint FILE", out_path));
+  // The checkpoint is removed when the design ends: over --out or --log it would take them along.
+  std::vector<NamedPath> outputs = {{"--out", out_path}, {"--checkpoint", checkpoint_path}};
+  if (app.count("--log") > 0) outputs.push_back({"--log", log_path});
+  if (const std::string clash =
+          same_file_clash(outputs, {{"--mission", mission_path}, {"--model", model_path}});
+      !clash.empty())
+    throw Error(clash);
   const nlohmann::json identity = design_identity(seed, budget, mission_path, model_path);
   std::optional<evostick::Checkpoint> resumed;
   if (resume) {
     resumed = read_checkpoint(checkpoint_path, identity);
-  } else if (!checkpoint_path.empty() &&
-             base::file_kind(checkpoint_path) != base::FileKind::kMissing) {
+  } else if (const base::FileKind kind = base::file_kind(checkpoint_path);
+             !checkpoint_path.empty() && kind == base::FileKind::kRegular) {
     throw Error(fmt::format(
         "--checkpoint {}: exists (an unfinished design): continue it with --resume, or remove "
         "it",
         checkpoint_path));
+  } else if (!checkpoint_path.empty() && kind != base::FileKind::kMissing) {
+    throw Error(fmt::format("--checkpoint {}: is {}, not a checkpoint file", checkpoint_path,
+                            base::file_kind_name(kind)));
   }
   if (!checkpoint_path.empty())
     if (const std::string problem = base::check_writable(checkpoint_path); !problem.empty())
@@ -517,12 +563,16 @@ int cmd_run(const Args& args) {
       "automode evostick run");
   std::string mission_path, model_path, genome_path, seed_text, runs_text = "1", trace_path;
   bool quiet = false;
-  app.add_option("--mission", mission_path, "mission file (TOML)")->required();
+  app.add_option("--mission", mission_path, "mission file (TOML)")->required()->check(path_value());
   app.add_option("--trace", trace_path,
                  "write the run's trace as JSON for `automode view` (FILE.json, one run only, "
-                 "docs/trace.md)");
-  app.add_option("--model", model_path, "robot model file (default: the reference model)");
-  app.add_option("--genome", genome_path, "genome file (one line of 50 weights)")->required();
+                 "docs/trace.md)")
+      ->check(path_value());
+  app.add_option("--model", model_path, "robot model file (default: the reference model)")
+      ->check(path_value());
+  app.add_option("--genome", genome_path, "genome file (one line of 50 weights)")
+      ->required()
+      ->check(path_value());
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
   app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
   app.add_flag("--quiet", quiet, "print bare numbers");
@@ -601,7 +651,7 @@ int cmd_grammar(const Args& args) {
       "copy is evostick/evostick.txt).",
       "automode evostick grammar");
   std::string output;
-  app.add_option("--output", output, "write to this file instead of stdout");
+  app.add_option("--output", output, "write to this file instead of stdout")->check(path_value());
   if (!parse_cli(app, args)) return 0;
   const std::string text = evostick::irace_parameters();
   if (output.empty()) {
@@ -619,7 +669,7 @@ int cmd_random_genome(const Args& args) {
       "automode evostick random-genome");
   std::string seed_text, out_path;
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
-  app.add_option("--out", out_path, "genome file to write (default: stdout)");
+  app.add_option("--out", out_path, "genome file to write (default: stdout)")->check(path_value());
   app.footer(AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   sim::Rng rng(parse_seed(seed_text, "--seed"), evostick::kEvolutionStream);

@@ -106,16 +106,19 @@ int cmd_run(const Args& all) {
   std::string mission_path, model_path, trace_path, probes_path, seed_text, runs_text = "1";
   std::string sensing = "on-demand";
   bool quiet = false;
-  app.add_option("--mission", mission_path, "mission file (TOML)")->required();
-  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.add_option("--mission", mission_path, "mission file (TOML)")->required()->check(path_value());
+  app.add_option("--model", model_path, "robot model file (default: the reference model)")
+      ->check(path_value());
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)")->required();
   app.add_option("--runs", runs_text, "run seeds S..S+K-1 and print a summary on stderr");
   app.add_option("--trace", trace_path,
                  "write the run's trace (one run only): FILE.json everything `automode view` "
-                 "shows (docs/trace.md), any other name the poses of every step as CSV");
+                 "shows (docs/trace.md), any other name the poses of every step as CSV")
+      ->check(path_value());
   app.add_option("--probes", probes_path,
                  "write per-step probes (states, spots, pushed stopped robots, messages, "
-                 "contacts) as CSV, docs/fidelity.md (one run only)");
+                 "contacts) as CSV, docs/fidelity.md (one run only)")
+      ->check(path_value());
   app.add_flag("--quiet", quiet, "print bare numbers");
   app.add_option("--sensing", sensing,
                  "on-demand (default: only the sensors the current state reads) or eager "
@@ -125,8 +128,6 @@ int cmd_run(const Args& all) {
       "Example: automode run --mission irace_scenarios/missions/aggregation.toml "
       "--seed 1 --fsm-config --nstates 1 --s0 0 --rwm0 50\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
-  if (app.count("--trace") > 0 && trace_path.empty()) throw Error("run: --trace: empty path");
-  if (app.count("--probes") > 0 && probes_path.empty()) throw Error("run: --probes: empty path");
   if (std::find(all.begin(), all.end(), "--fsm-config") == all.end())
     throw Error("run: missing --fsm-config followed by the PFSM");
   if (tokens.empty()) throw Error("run: no PFSM after --fsm-config");
@@ -250,7 +251,7 @@ int cmd_grammar(const Args& args) {
   std::string states_text = "4", transitions_text = "4", output;
   app.add_option("--states", states_text, "maximum number of states, 1..4");
   app.add_option("--transitions", transitions_text, "maximum outgoing transitions per state, 1..4");
-  app.add_option("--output", output, "write to this file instead of stdout");
+  app.add_option("--output", output, "write to this file instead of stdout")->check(path_value());
   app.footer(AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   const int states = parse_count(states_text, "--states", 4);
@@ -273,8 +274,10 @@ int cmd_bench(const Args& args) {
   std::string missions_dir = base::data_dir() + "/irace_scenarios/missions";
   std::string model_path;
   app.add_option("--runs", runs_text, "runs per PFSM, 1..100000");
-  app.add_option("--missions", missions_dir, "folder with aggregation.toml and foraging.toml");
-  app.add_option("--model", model_path, "robot model file (default: the reference model)");
+  app.add_option("--missions", missions_dir, "folder with aggregation.toml and foraging.toml")
+      ->check(path_value());
+  app.add_option("--model", model_path, "robot model file (default: the reference model)")
+      ->check(path_value());
   app.footer(AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   const int runs = parse_count(runs_text, "--runs", 100000);
@@ -292,12 +295,17 @@ int cmd_bench(const Args& args) {
        "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
        "--c1x0 2 --p1x0 1"},
   };
+  // Both missions are read before the CSV starts: a bad one leaves no half of it on stdout.
+  std::vector<sim::Mission> missions;
+  for (const Case& c : cases)
+    missions.push_back(sim::load_mission(missions_dir + "/" + c.mission + ".toml"));
   std::fputs(
       "pfsm,mission,runs,median_ms,mean_ms,physics_pct,neighbours_pct,proximity_pct,"
       "light_pct,ground_pct,messages_pct,controllers_pct,wheels_pct,mean_score\n",
       stdout);
-  for (const Case& c : cases) {
-    const sim::Mission mission = sim::load_mission(missions_dir + "/" + c.mission + ".toml");
+  for (std::size_t m = 0; m < std::size(cases); ++m) {
+    const Case& c = cases[m];
+    const sim::Mission& mission = missions[m];
     const fsm::Spec spec = grammar::parse(std::string_view(c.pfsm));
     std::vector<double> ms, scores;
     sim::Profile total;
@@ -318,18 +326,18 @@ int cmd_bench(const Args& args) {
     if (ms.empty()) ms.push_back(0.0);
     const Summary s = summarise(ms);
     const double parts = static_cast<double>(total.total().count());
+    // With --runs 1 no run is profiled: its shares are NA, not 0.
     auto pct = [&](std::chrono::nanoseconds v) {
-      return parts > 0 ? 100.0 * static_cast<double>(v.count()) / parts : 0.0;
+      return parts > 0 ? fmt::format("{:.1f}", 100.0 * static_cast<double>(v.count()) / parts)
+                       : std::string("NA");
     };
-    std::fputs(
-        fmt::format("{},{},{},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},"
-                    "{:.1f},{}\n",
-                    c.name, c.mission, runs, s.median, s.mean, pct(total.physics),
-                    pct(total.neighbours), pct(total.proximity), pct(total.light),
-                    pct(total.ground), pct(total.messages), pct(total.controllers),
-                    pct(total.wheels), format_number(summarise(scores).mean))
-            .c_str(),
-        stdout);
+    std::fputs(fmt::format("{},{},{},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{}\n", c.name, c.mission,
+                           runs, s.median, s.mean, pct(total.physics), pct(total.neighbours),
+                           pct(total.proximity), pct(total.light), pct(total.ground),
+                           pct(total.messages), pct(total.controllers), pct(total.wheels),
+                           format_number(summarise(scores).mean))
+                   .c_str(),
+               stdout);
   }
   return 0;
 }
@@ -341,12 +349,13 @@ int dispatch(const Args& args) {
   }
   const std::string& cmd = args[0];
   const Args rest(args.begin() + 1, args.end());
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (cmd == "--version" || cmd == "-v") {
-    std::fputs(version_line().c_str(), stdout);
+  // `automode help run` is `automode run --help`, as git's and cargo's help.
+  if (cmd == "help" && rest.size() > 1) throw Error("help: give one command (automode help run)");
+  if (cmd == "help" && rest.size() == 1)
+    return rest[0] == "help" ? dispatch({"help"}) : dispatch({rest[0], "--help"});
+  if (cmd == "--help" || cmd == "-h" || cmd == "help" || cmd == "--version" || cmd == "-v") {
+    if (!rest.empty()) throw Error(fmt::format("{} takes no arguments, not \"{}\"", cmd, rest[0]));
+    std::fputs(cmd == "--version" || cmd == "-v" ? version_line().c_str() : kUsage, stdout);
     return 0;
   }
   if (cmd == "run") return cmd_run(rest);

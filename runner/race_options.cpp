@@ -11,6 +11,7 @@
 #include "race/error.hpp"
 #include "race/process_evaluator.hpp"
 #include "race/scenario.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/log.hpp"
 #include "runner/version.hpp"
 
@@ -54,7 +55,8 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
   std::string timeout_text, heartbeat_text, log_level_text;
   app.add_option("-s,--scenario", o.scenario,
                  "irace scenario file (default, as irace: ./scenario.txt)")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_value());
   app.add_option("--mode", o.mode,
                  "the algorithm (default: the scenario's .automode_mode, else irace)")
       ->type_name("irace|frace");

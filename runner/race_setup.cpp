@@ -11,6 +11,7 @@
 #include "race/error.hpp"
 #include "race/process_evaluator.hpp"
 #include "runner/builtin_evaluator.hpp"
+#include "runner/cli_support.hpp"
 #include "runner/log.hpp"
 #include "runner/numbers.hpp"
 #include "runner/race_mpi.hpp"
@@ -140,6 +141,21 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   race::apply_overrides(s.scenario, o.overrides);
   s.scenario.validate();
   race::check_race_support(s.scenario);
+  // No output over another or over an input: a summary over the journal would leave nothing to
+  // resume, one over the scenario nothing to rerun (docs/outputs.md, "One file, one role").
+  const std::string& journal = o.resume.empty() ? o.journal : o.resume;
+  if (const std::string clash =
+          same_file_clash({{o.resume.empty() ? "--journal" : "--resume", journal},
+                           {"--summary", o.summary},
+                           {"logFile (--log-file)", s.scenario.log_file}},
+                          {{"--scenario", o.scenario},
+                           {"parameterFile", s.scenario.parameter_file},
+                           {"configurationsFile", s.scenario.configurations_file},
+                           {"forbiddenFile", s.scenario.forbidden_file},
+                           {"trainInstancesFile", s.scenario.train_instances_file},
+                           {"testInstancesFile", s.scenario.test_instances_file}});
+      !clash.empty())
+    throw race::RaceError("race: " + clash);
   // irace's log is written at the end: its path is checked now, before any experiment.
   if (!s.scenario.log_file.empty())
     if (const std::string problem = base::check_writable(s.scenario.log_file); !problem.empty())
@@ -204,6 +220,13 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
     log_warn(
         "automode race: warning: targetRunnerLauncher and aclib change how the target-runner "
         "is called; the builtin evaluator calls none (--evaluator process does)");
+  // So do --timeout and --heartbeat, given on the command line (the scenario's variables may
+  // serve another evaluator of the same file).
+  if (s.evaluator_name == "builtin" && (o.timeout || o.heartbeat))
+    log_warn(fmt::format(
+        "automode race: warning: {} watches target-runner calls; the builtin evaluator makes "
+        "none (--evaluator process does)",
+        o.timeout ? "--timeout" : "--heartbeat"));
 
   s.space = race::read_parameters(s.scenario.parameter_file, s.scenario.digits);
   if (!s.scenario.forbidden_file.empty())

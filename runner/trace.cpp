@@ -373,6 +373,10 @@ DecodedTrace decode_trace(const json& trace) {
   out.steps = static_cast<int>(integer(member(trace, "steps", ""), "steps", 0, 100000000));
   out.robots = static_cast<int>(integer(member(trace, "robots", ""), "robots", 1, 100000));
   if (!member(trace, "score", "").is_number()) fail("score: expected a number");
+  // The viewer's clock: the seconds of one step (a model's control_step, > 0).
+  const json& step = member(trace, "control_step", "");
+  if (!step.is_number() || !(step.get<double>() > 0.0) || !std::isfinite(step.get<double>()))
+    fail("control_step: expected a positive number of seconds");
   if (!member(trace, "mission", "").is_object()) fail("mission: expected an object");
   const json& controller = member(trace, "controller", "");
   const json& kind = member(controller, "kind", "controller");

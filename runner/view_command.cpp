@@ -79,11 +79,14 @@ int cmd_view(const std::vector<std::string>& all) {
       "automode view");
   std::string trace_path, output, mission_path, model_path, genome_path, seed_text;
   app.add_option("trace", trace_path, "a trace written by `run --trace FILE.json`");
-  app.add_option("-o,--output", output, "the HTML file to write")->required();
-  app.add_option("--mission", mission_path, "mission file (TOML), to simulate the run");
+  app.add_option("-o,--output", output, "the HTML file to write")->required()->check(path_value());
+  app.add_option("--mission", mission_path, "mission file (TOML), to simulate the run")
+      ->check(path_value());
   app.add_option("--seed", seed_text, "seed, an integer in [0, 2^32)");
-  app.add_option("--model", model_path, "robot model file (default: the reference model)");
-  app.add_option("--genome", genome_path, "an EvoStick genome file instead of a PFSM");
+  app.add_option("--model", model_path, "robot model file (default: the reference model)")
+      ->check(path_value());
+  app.add_option("--genome", genome_path, "an EvoStick genome file instead of a PFSM")
+      ->check(path_value());
   app.footer(
       "Examples:\n"
       "  automode view --mission irace_scenarios/missions/aggregation.toml --seed 1 -o run.html "
@@ -91,7 +94,6 @@ int cmd_view(const std::vector<std::string>& all) {
       "  automode run --mission M --seed 1 --trace run.json --fsm-config ... && automode view "
       "run.json -o run.html\n");
   if (!parse_cli(app, args)) return 0;
-  if (output.empty()) throw Error("view: --output: empty path");
   nlohmann::json trace;
   if (app.count("trace") > 0) {
     for (const char* flag : {"--mission", "--seed", "--model", "--genome"}) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "base/numbers.hpp"
 #include "sim/error.hpp"
 #include "sim/toml_reader.hpp"
 
@@ -217,7 +218,7 @@ Mission load_mission(const std::string& path) {
              "makes the arena's apothem " + shown(m.arena_apothem()) + " m, more than 10^4 m");
     if (m.wall_thickness >= m.arena_apothem())
       a.fail("wall_thickness",
-             "must be less than the arena's apothem (" + std::to_string(m.arena_apothem()) + " m)");
+             "must be less than the arena's apothem (" + base::shortest(m.arena_apothem()) + " m)");
     a.finish();
     const double circum = m.arena_side / (2.0 * std::sin(kPi / m.arena_sides));
     // Flat sides face +x: vertices at half a sector off the x axis.
@@ -265,8 +266,8 @@ Mission load_mission(const std::string& path) {
     if (kind != "disc") pl.fail("shape", "must be \"disc\", got \"" + kind + "\"");
     m.placement_radius = length(pl, "radius");
     if (m.placement_radius > m.arena_apothem())
-      pl.fail("radius", "must be at most the arena's apothem (" +
-                            std::to_string(m.arena_apothem()) + " m)");
+      pl.fail("radius",
+              "must be at most the arena's apothem (" + base::shortest(m.arena_apothem()) + " m)");
     const long long tries = pl.integer("tries");
     if (tries < 1 || tries > 1000000000) pl.fail("tries", "must be an integer in [1, 1e9]");
     m.placement_tries = static_cast<int>(tries);

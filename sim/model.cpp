@@ -1,6 +1,7 @@
 #include "sim/model.hpp"
 
 #include "base/files.hpp"
+#include "base/numbers.hpp"
 #include "sim/toml_reader.hpp"
 
 namespace automode::sim {
@@ -24,7 +25,7 @@ UniformRange uniform_range(TomlReader& r, std::string_view key, double min, doub
   const auto a = r.fixed<2>(key);
   if (a[0] > a[1]) r.fail(key, "must be [lo, hi] with lo <= hi");
   if (a[0] < min || a[1] > max)
-    r.fail(key, "must lie within [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    r.fail(key, "must lie within [" + base::shortest(min) + ", " + base::shortest(max) + "]");
   return {a[0] * scale, a[1] * scale};
 }
 
@@ -38,7 +39,7 @@ std::optional<double> product_or_number(TomlReader& r, std::string_view key, dou
     return std::nullopt;
   }
   const double v = r.number(key);
-  if (v < 0.0 || v > max) r.fail(key, "must be in [0, " + std::to_string(max) + "]");
+  if (v < 0.0 || v > max) r.fail(key, "must be in [0, " + base::shortest(max) + "]");
   return v;
 }
 
@@ -240,7 +241,7 @@ Model load_model(const std::string& path) {
   r.finish();
   if (m.motor_lag > 0.0 && m.motor_lag < substep_of(m))
     r.fail("wheels.motor_lag", "must be 0 (off) or >= the physics substep, " +
-                                   std::to_string(substep_of(m)) + " s for this engine");
+                                   base::shortest(substep_of(m)) + " s for this engine");
   // Bullet combines per-body coefficients by product (sim/bullet_physics.cpp): a zero
   // robot-robot value would zero the robot-wall one too.
   if (m.bullet_robot_friction == 0.0 && m.friction > 0.0)

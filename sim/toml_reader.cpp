@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "base/files.hpp"
+#include "base/numbers.hpp"
 
 namespace automode::sim {
 
@@ -62,13 +63,13 @@ double TomlReader::number(std::string_view key, double fallback) {
 
 double TomlReader::positive(std::string_view key) {
   const double v = number(key);
-  if (!(v > 0.0)) fail(key, "must be > 0, got " + std::to_string(v));
+  if (!(v > 0.0)) fail(key, "must be > 0, got " + base::shortest(v));
   return v;
 }
 
 double TomlReader::non_negative(std::string_view key) {
   const double v = number(key);
-  if (v < 0.0) fail(key, "must be >= 0, got " + std::to_string(v));
+  if (v < 0.0) fail(key, "must be >= 0, got " + base::shortest(v));
   return v;
 }
 
@@ -78,7 +79,7 @@ double TomlReader::non_negative(std::string_view key, double fallback) {
 
 double TomlReader::probability(std::string_view key) {
   const double v = number(key);
-  if (v < 0.0 || v > 1.0) fail(key, "must be in [0, 1], got " + std::to_string(v));
+  if (v < 0.0 || v > 1.0) fail(key, "must be in [0, 1], got " + base::shortest(v));
   return v;
 }
 
@@ -178,20 +179,21 @@ toml::table parse_toml_file(const std::string& path) {
   // be read until memory runs out.
   base::FileText file = base::read_regular_file(path, kMaxTomlBytes);
   using Problem = base::FileText::Problem;
+  const std::string shown = base::one_line(path);  // one line whatever the path holds
   switch (file.problem) {
     case Problem::kNone:
       break;
     case Problem::kMissing:
-      throw Error(path + ": cannot open file (no such file)");
+      throw Error(shown + ": cannot open file (no such file)");
     case Problem::kDirectory:
-      throw Error(path + ": is a directory, not a TOML file");
+      throw Error(shown + ": is a directory, not a TOML file");
     case Problem::kNotRegular:
-      throw Error(path + ": not a regular file (" + file.detail + "), not a TOML file");
+      throw Error(shown + ": not a regular file (" + file.detail + "), not a TOML file");
     case Problem::kTooLarge:
-      throw Error(path + ": larger than " + std::to_string(kMaxTomlBytes >> 20) +
+      throw Error(shown + ": larger than " + std::to_string(kMaxTomlBytes >> 20) +
                   " MiB, the most a mission or model file may be");
     case Problem::kUnreadable:
-      throw Error(path + ": cannot open file (" + file.detail + ")");
+      throw Error(shown + ": cannot open file (" + file.detail + ")");
   }
   const std::string& text = file.text;
   try {
@@ -227,9 +229,17 @@ toml::table parse_inheriting(const std::string& path, std::vector<std::string>& 
   if (name == nullptr) r.fail("inherit", "must be a string (a path relative to this file)");
   namespace fs = std::filesystem;
   const fs::path base_path = fs::path(path).parent_path() / name->get();
+  // As every input (docs/inputs.md): named for what it is when it is no regular file.
+  const base::FileKind kind = base::file_kind(base_path.string());
+  const std::string shown = base_path.string();
+  if (kind == base::FileKind::kMissing)
+    r.fail("inherit", "cannot open \"" + shown + "\" (no such file)");
+  if (kind == base::FileKind::kDirectory)
+    r.fail("inherit", "the path \"" + shown + "\" is a directory, not a TOML file");
+  if (kind != base::FileKind::kRegular)
+    r.fail("inherit", "the path \"" + shown + "\" is not a regular file (" +
+                          base::file_kind_name(kind) + "), not a TOML file");
   std::error_code ec;
-  if (!fs::is_regular_file(base_path, ec))
-    r.fail("inherit", "cannot open \"" + base_path.string() + "\"");
   const std::string canonical = fs::weakly_canonical(base_path, ec).string();
   for (const std::string& seen : chain) {
     if (seen == canonical)

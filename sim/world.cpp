@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/numbers.hpp"
 #include "sim/error.hpp"
 #include "sim/fast_math.hpp"
 #include "sim/placement.hpp"
@@ -57,8 +58,8 @@ World::World(const Mission& mission, const Model& model, std::uint32_t seed, Noi
   // A run has at least one step and at most 10^8 (a 100 ms step: 115 days).
   const double steps = std::round(mission.duration / model.control_step);
   if (!(steps >= 1.0 && steps <= 1e8)) {
-    throw Error(mission.source + ": duration: " + std::to_string(mission.duration) +
-                " s at the model's control step of " + std::to_string(model.control_step) +
+    throw Error(mission.source + ": duration: " + base::shortest(mission.duration) +
+                " s at the model's control step of " + base::shortest(model.control_step) +
                 " s makes " + (steps >= 1.0 ? "more than 10^8" : "no") +
                 " control steps; a run needs 1 to 10^8");
   }

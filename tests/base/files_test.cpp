@@ -291,5 +291,35 @@ TEST_F(Files, OutputStreamsFollowTheSameRules) {
   EXPECT_EQ(problem, "cannot write: the folder " + at("no") + " does not exist");
 }
 
+TEST_F(Files, SameFileSeesThroughLinksAndSpellings) {
+  write(at("a.txt"), "a");
+  write(at("b.txt"), "b");
+  fs::create_directory(at("d"));
+  fs::create_symlink(at("a.txt"), at("link"));
+  fs::create_hard_link(at("a.txt"), at("hard"));
+  EXPECT_TRUE(same_file(at("a.txt"), at("a.txt")));
+  EXPECT_TRUE(same_file(at("a.txt"), at("d/../a.txt")));
+  EXPECT_TRUE(same_file(at("a.txt"), at("link")));
+  EXPECT_TRUE(same_file(at("hard"), at("a.txt")));
+  EXPECT_FALSE(same_file(at("a.txt"), at("b.txt")));
+  // Neither there yet: the same spelled two ways, or through a linked folder.
+  fs::create_directory_symlink(at("d"), at("e"));
+  EXPECT_TRUE(same_file(at("new.txt"), at("d/../new.txt")));
+  EXPECT_TRUE(same_file(at("d/new.txt"), at("e/new.txt")));
+  EXPECT_FALSE(same_file(at("new.txt"), at("d/new.txt")));
+  // One there and one not: two files.
+  EXPECT_FALSE(same_file(at("a.txt"), at("d/a.txt")));
+  // A relative path against the absolute one.
+  const fs::path here = fs::current_path();
+  fs::current_path(dir_);
+  EXPECT_TRUE(same_file("a.txt", at("a.txt")));
+  EXPECT_TRUE(same_file("new.txt", at("new.txt")));
+  fs::current_path(here);
+  // Empty paths name nothing; devices and directories are never one file written twice.
+  EXPECT_FALSE(same_file("", ""));
+  EXPECT_FALSE(same_file("/dev/null", "/dev/null"));
+  EXPECT_FALSE(same_file(at("d"), at("d")));
+}
+
 }  // namespace
 }  // namespace automode::base

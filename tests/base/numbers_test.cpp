@@ -215,5 +215,18 @@ TEST(Quoted, EscapesWhatWouldBreakTheLine) {
   EXPECT_EQ(quoted("\"\\"), "\"\\\"\\\\\"");
 }
 
+TEST(Shortest, ReadsBackAndStaysShort) {
+  EXPECT_EQ(shortest(0.05), "0.05");
+  EXPECT_EQ(shortest(-1e-9), "-1e-09");
+  EXPECT_EQ(shortest(1e300), "1e+300");
+  EXPECT_EQ(shortest(250.0), "250");
+  EXPECT_EQ(shortest(0.1 + 0.2), "0.30000000000000004");
+}
+
+TEST(OneLine, EscapesControlCharactersOnly) {
+  EXPECT_EQ(one_line("no\nsuch: \"x\"\t\\ \r\x01\x7f."), "no\\nsuch: \"x\"\\t\\ \\r\\x01\\x7f.");
+  EXPECT_EQ(one_line("caf\xc3\xa9"), "caf\xc3\xa9");  // UTF-8 stays as it is
+}
+
 }  // namespace
 }  // namespace automode::base

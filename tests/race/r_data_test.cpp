@@ -304,7 +304,7 @@ TEST(RData, DamagedDataIsAnError) {
         try {
           read_rdata_file(missing);
         } catch (const std::runtime_error& e) {
-          EXPECT_EQ(std::string(e.what()), missing + ": cannot read");
+          EXPECT_EQ(std::string(e.what()), missing + ": cannot open the Rdata file (no such file)");
           throw;
         }
       },

@@ -177,6 +177,12 @@ TEST(Scenario, TimeoutVariableTable) {
             "/s/scenario.txt:1: unknown scenario option 'automode_timeout'");
   EXPECT_EQ(extra_seconds(parse_scenario(".automode_heartbeat = 5\n", "s"), ".automode_heartbeat"),
             5.0);
+  // A misspelt variable of ours would silently fall back to the default: refused by name.
+  EXPECT_EQ(error_of("maxExperiments = 10\n.automode_evaluater = \"builtin\"\n"),
+            "/s/scenario.txt:2: unknown automode variable '.automode_evaluater' (known: "
+            ".automode_mode, .automode_evaluator, .automode_timeout, .automode_heartbeat)");
+  // Other dotted names are the user's own R variables, ignored as irace does.
+  EXPECT_EQ(parse_scenario(".automode = 1\n.my_budget = 2\n", "s").extras.size(), 2u);
 }
 
 TEST(Scenario, BadFilesNameLineAndProblem) {
@@ -341,6 +347,17 @@ TEST(Scenario, ValidateChecksValuesTogether) {
             "/s/scenario.txt: boundDigits (-1) must be between 0 and 15");
   EXPECT_EQ(validate_error("maxExperiments = 100\nexecDir = \"/nonexistent-dir\"\n"),
             "/s/scenario.txt: execDir '/nonexistent-dir' is not an existing directory");
+  // A value of the command line is named with the file, since either may hold the culprit;
+  // a flag given twice is named with its last value.
+  Scenario s = parse_scenario("execDir = \"/tmp\"\nmaxExperiments = 100\n", "/s/scenario.txt");
+  apply_overrides(s, {"--parallel", "2", "--max-experiments", "50", "--max-experiments=-1"});
+  EXPECT_EQ(
+      message_of([&] { s.validate(); }),
+      "/s/scenario.txt with the command line's --max-experiments -1 --parallel 2: exactly one "
+      "of maxExperiments (-1) and maxTime (0) must be > 0");
+  Scenario bare;
+  apply_override(bare, "--first-test", "0");
+  EXPECT_EQ(message_of([&] { bare.validate(); }).find("the command line's --first-test 0: "), 0u);
 }
 
 TEST(Instances, FromFileWithCommentsAndDirectoryPrefix) {

@@ -117,7 +117,7 @@ TEST_F(AblationCli, RacingAndChosenParameters) {
 TEST_F(AblationCli, BadInputIsAOneLineError) {
   EXPECT_TRUE(is_one_line_error(ablation({}), "--log-file"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", "/no/such/irace.Rdata"}),
-                                "/no/such/irace.Rdata: cannot read"));
+                                "/no/such/irace.Rdata: cannot open the Rdata file (no such file)"));
   const std::string text = dir_->file("scenario.txt");
   EXPECT_TRUE(is_one_line_error(ablation({"-l", text, "-o", ""}), "not an R data file"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "--src", "999"}),
@@ -128,6 +128,8 @@ TEST_F(AblationCli, BadInputIsAOneLineError) {
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "-P", "x,nope,zz"}),
                                 "parameters not in the parameter space: nope, zz"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "-P", "x,"}), "--params"));
+  EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "-P", "x, n,x"}),
+                                "ablation: --params: x is named twice"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "-P", "level", "-T", "1"}),
                                 "the source and the target are equal on the parameters selected"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-t", "fast"}),
@@ -141,8 +143,8 @@ TEST_F(AblationCli, BadInputIsAOneLineError) {
                                 "--scenario is not supported"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "/no/such/dir/ablog.Rdata"}),
                                 "--output-file /no/such/dir/ablog.Rdata"));
-  EXPECT_TRUE(
-      is_one_line_error(ablation({"-l", log(), "-o", "", "-e", "/no/such/dir"}), "execDir"));
+  EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "-e", "/no/such/dir"}),
+                                "ablation: --exec-dir /no/such/dir: no such folder"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "--bogus"}), "--bogus"));
 }
 

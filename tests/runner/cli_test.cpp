@@ -52,10 +52,20 @@ TEST(Cli, VersionAndHelp) {
     EXPECT_EQ(h.status, 0) << cmd;
     EXPECT_GT(h.out.size(), 40u) << cmd;
     EXPECT_EQ(h.err, "") << cmd;
+    EXPECT_EQ(run_cli({"help", cmd}).out, h.out) << cmd;  // as git help
   }
   auto top = run_cli({"--help"});
   EXPECT_EQ(top.status, 0);
   EXPECT_NE(top.out.find("target-runner"), std::string::npos);
+  EXPECT_EQ(run_cli({"help"}).out, top.out);
+  EXPECT_EQ(run_cli({"help", "help"}).out, top.out);
+  EXPECT_TRUE(testing::is_one_line_error(run_cli({"--version", "extra"}),
+                                         "automode: --version takes no arguments, not \"extra\""));
+  EXPECT_TRUE(testing::is_one_line_error(run_cli({"-h", "run"}),
+                                         "automode: -h takes no arguments, not \"run\""));
+  EXPECT_TRUE(testing::is_one_line_error(run_cli({"help", "run", "dot"}),
+                                         "automode: help: give one command"));
+  EXPECT_TRUE(testing::is_one_line_error(run_cli({"help", "bogus"}), "unknown command \"bogus\""));
   // No command: the usage on stderr (several lines, as `--help` prints it) and status 1.
   const auto none = run_cli({});
   EXPECT_EQ(none.status, 1);

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
@@ -546,6 +547,26 @@ TEST(EvostickCli, ResumedDesignEndsAsTheUninterruptedOne) {
                         "--resume: " + checkpoint + ": made by another design (its seed differs)");
   expect_one_line_error(run_cli(design(temp_path("never.txt"), {"--resume"})),
                         "--resume: " + temp_path("never.txt") + ".checkpoint.json: no checkpoint");
+  // A hand-edited checkpoint is refused, naming what is wrong.
+  const nlohmann::json real = nlohmann::json::parse(read_all(checkpoint));
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> edits = {
+      {[](nlohmann::json& j) { j["extra"] = 1; },
+       "unknown key \"extra\" (not written by automode)"},
+      {[](nlohmann::json& j) { j["best"][0] = 7.0; }, "best: weight 0 is 7, outside [-5, 5]"},
+      {[](nlohmann::json& j) { j["population"][3][2] = 1e300; },
+       "population[3]: weight 2 is 1e+300, outside [-5, 5]"},
+      {[](nlohmann::json& j) { j["runs"] = 5; },
+       fmt::format("runs is 5, but {} generations make {}", done, 1000 * done)},
+  };
+  const std::string edited = temp_path("resume-edited.json");
+  for (const auto& [edit, error] : edits) {
+    nlohmann::json j = real;
+    edit(j);
+    std::ofstream(edited) << j.dump();
+    expect_one_line_error(run_cli(design(out, {"--resume", "--checkpoint", edited})),
+                          "--resume: " + edited + ": " + error);
+  }
+  std::remove(edited.c_str());
 
   const CliResult resumed = run_cli(design(out, {"--resume", "--log", log}));
   ASSERT_EQ(resumed.status, 0) << resumed.err;

@@ -115,9 +115,14 @@ const Case kCases[] = {
     {"TriesBeyondInt", Load::kMission, kAggregation, "tries = 1000", "tries = 3000000000",
      "robots.placement.tries", "must be an integer in [1, 1e9]"},
     {"DurationOfNoStep", Load::kWorld, kAggregation, "duration = 250.0", "duration = 0.04",
-     "duration", "makes no control steps"},
+     "duration", "duration: 0.04 s at the model's control step of 0.1 s makes no control steps"},
+    // Numbers in messages are the shortest that read back, never "%f" (300 digits of 1e300).
     {"DurationBeyondTheStepLimit", Load::kWorld, kAggregation, "duration = 250.0",
-     "duration = 1e12", "duration", "more than 10^8 control steps"},
+     "duration = 1e300", "duration",
+     "duration: 1e+300 s at the model's control step of 0.1 s makes more than 10^8 control steps"},
+    {"TinyNegativeRadius", Load::kMission, kAggregation, "{ centre = [0.55, 0.0], radius = 0.3 }",
+     "{ centre = [0.55, 0.0], radius = -1e-9 }", "objective.spots[0].radius",
+     "must be > 0, got -1e-09"},
     {"DurationBeyondInt", Load::kWorld, kAggregation, "duration = 250.0", "duration = 3e8",
      "duration", "more than 10^8 control steps"},
     {"ZeroTries", Load::kMission, kAggregation, "tries = 1000", "tries = 0",
@@ -213,7 +218,14 @@ const Case kCases[] = {
     {"InheritNotAString", Load::kModel, kModel, "control_step = 0.1",
      "inherit = 1\ncontrol_step = 0.1", "inherit", "must be a string"},
     {"InheritMissingFile", Load::kModel, kModel, "control_step = 0.1",
-     "inherit = \"no-such-model.toml\"\ncontrol_step = 0.1", "inherit", "cannot open"},
+     "inherit = \"no-such-model.toml\"\ncontrol_step = 0.1", "inherit",
+     "no-such-model.toml\" (no such file)"},
+    {"InheritADirectory", Load::kModel, kModel, "control_step = 0.1",
+     "inherit = \"/tmp\"\ncontrol_step = 0.1", "inherit",
+     "the path \"/tmp\" is a directory, not a TOML file"},
+    {"InheritADevice", Load::kModel, kModel, "control_step = 0.1",
+     "inherit = \"/dev/zero\"\ncontrol_step = 0.1", "inherit",
+     "the path \"/dev/zero\" is not a regular file (a character device), not a TOML file"},
 };
 
 std::string read_text(const std::string& path) {
