@@ -343,19 +343,25 @@ std::string check_writable(const std::string& path) {
 }
 
 bool same_file(const std::string& a, const std::string& b) {
-  if (a.empty() || b.empty()) return false;
-  struct stat sa {};
-  struct stat sb {};
-  const bool a_there = ::stat(a.c_str(), &sa) == 0;
-  const bool b_there = ::stat(b.c_str(), &sb) == 0;
-  if (a_there && b_there)
-    return S_ISREG(sa.st_mode) && S_ISREG(sb.st_mode) && sa.st_dev == sb.st_dev &&
-           sa.st_ino == sb.st_ino;
-  if (a_there != b_there) return false;  // one is there and the other not: two files
+  // Where write_file_atomically would put the bytes: a descriptor, device or fifo is written
+  // directly, so two outputs may share one (/dev/stdout and /dev/stderr redirected to a file).
+  const Destination da = destination(a);
+  const Destination db = destination(b);
+  if (da.kind != Destination::Kind::kFile || db.kind != Destination::Kind::kFile) return false;
+  if (da.exists != db.exists) return false;  // one is there and the other not: two files
+  if (da.exists) {
+    struct stat sa {};
+    struct stat sb {};
+    return ::stat(da.path.c_str(), &sa) == 0 && ::stat(db.path.c_str(), &sb) == 0 &&
+           sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  }
   std::error_code ea;
   std::error_code eb;
-  const fs::path pa = fs::weakly_canonical(fs::absolute(a, ea), ea);
-  const fs::path pb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  const fs::path absolute_a = fs::absolute(da.path, ea);
+  const fs::path absolute_b = fs::absolute(db.path, eb);
+  if (ea || eb) return false;  // no current folder to resolve them against
+  const fs::path pa = fs::weakly_canonical(absolute_a, ea);
+  const fs::path pb = fs::weakly_canonical(absolute_b, eb);
   return !ea && !eb && pa == pb;
 }
 

@@ -77,10 +77,12 @@ std::string file_problem(const std::string& path, const FileText& file, std::str
 int open_output_stream(const std::string& path, std::string& problem, bool append = false);
 
 // Whether `a` and `b` name the same file, so that writing one would destroy the other (an
-// output given twice, or an output over an input): the same inode when both are there
-// (through symbolic and hard links), else the same absolute path once the links of its folders
-// are resolved ("g.txt" and "./d/../g.txt"). A device, fifo or descriptor that both name is
-// not "the same file" (two logs may share /dev/stderr); an empty path names nothing.
+// output given twice, or an output over an input): where write_file_atomically would write
+// each is one regular file, the same inode when both are there (through symbolic and hard
+// links), else the same absolute path once links are resolved ("g.txt" and "./d/../g.txt", a
+// dangling link and its target). A descriptor, device or fifo is written directly, never
+// replaced: never "the same file" (/dev/stdout and /dev/stderr may both go to one file); an
+// empty path names nothing.
 bool same_file(const std::string& a, const std::string& b);
 
 // The folder of automode's data (sim/models, irace_scenarios, grammar/vanilla.txt,

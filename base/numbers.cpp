@@ -263,7 +263,7 @@ std::string quoted(std::string_view text) {
   return out;
 }
 
-std::string shortest(double v) { return fmt::format("{}", v); }
+std::string shortest(double v) { return v == 0.0 ? "0" : fmt::format("{}", v); }
 
 std::string one_line(std::string_view text) {
   std::string out;

@@ -64,8 +64,9 @@ Parsed<double> parse_real(std::string_view text, Grammar grammar, double lo, dou
 // `text` in double quotes with its control characters escaped (\n, \r, \t, else \xNN), and
 // '"' and '\' escaped: a value shown in a one-line message.
 std::string quoted(std::string_view text);
-// The shortest decimal that reads back to `v` ("0.05", "1e+300", "-1e-09", "inf"): a value in
-// a message, never std::to_string's "%f" ("0.000000", or 300 digits).
+// The shortest decimal that reads back to `v` ("0.05", "1e+300", "-1e-09", "inf"; 0 is "0",
+// never "-0"): what programs read (runner::format_number), and a value in a message, never
+// std::to_string's "%f" ("0.000000", or 300 digits).
 std::string shortest(double v);
 // `text` with its control characters escaped as quoted() does, nothing else changed: an error
 // message that holds a path or argument with a newline stays one line.

@@ -340,6 +340,7 @@ Scenario scenario_of(const RValue& list, const std::string& path) {
       file != nullptr && file->size() == 1 && file->type == rdata::Type::kString)
     s.scenario_file = file->strings[0].value_or("");
   s.log_file.clear();
+  s.overrides.clear();  // set from the log, not from a command line
   return s;
 }
 

@@ -852,6 +852,46 @@ std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes) {
   return objects;
 }
 
+std::string gunzip(std::string_view raw, std::size_t max_bytes) {
+  std::string bytes;
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 16) != Z_OK) throw std::runtime_error("cannot inflate");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
+  z.avail_in = static_cast<uInt>(raw.size());
+  char buffer[1 << 16];
+  std::string problem;
+  while (problem.empty()) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer);
+    z.avail_out = sizeof buffer;
+    const int code = inflate(&z, Z_NO_FLUSH);
+    const std::size_t produced = sizeof buffer - z.avail_out;
+    // Refused before it is kept: a small bomb never costs more than the cap.
+    if (bytes.size() + produced > max_bytes) {
+      problem =
+          fmt::format("more than {} once uncompressed, the most an R data file may be",
+                      max_bytes >= (std::size_t{1} << 20) ? fmt::format("{} MiB", max_bytes >> 20)
+                                                          : fmt::format("{} bytes", max_bytes));
+      break;
+    }
+    bytes.append(buffer, produced);
+    if (code == Z_STREAM_END && z.avail_in == 0) break;
+    if (code == Z_STREAM_END) {
+      // Another member follows (as gzip -c a b > c writes), or bytes that are none.
+      if (z.avail_in < 2 || z.next_in[0] != 0x1f || z.next_in[1] != 0x8b)
+        problem = fmt::format("{} bytes after the gzip data", z.avail_in);
+      else
+        inflateReset(&z);
+    } else if (code == Z_BUF_ERROR && z.avail_in == 0) {
+      problem = "truncated gzip data";
+    } else if (code != Z_OK) {
+      problem = z.msg != nullptr ? z.msg : "damaged gzip data";
+    }
+  }
+  inflateEnd(&z);
+  if (!problem.empty()) throw std::runtime_error(problem);
+  return bytes;
+}
+
 std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path) {
   // Only a regular file (docs/inputs.md): /dev/zero or a fifo would be read until memory runs
   // out, or forever.
@@ -873,33 +913,12 @@ std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& pa
       throw std::runtime_error(path + ": " + e.what());
     }
   }
-  // gzip, member after member as gzread would, to at most kMaxRDataBytes.
   std::string bytes;
-  z_stream z{};
-  if (inflateInit2(&z, 15 + 16) != Z_OK) throw std::runtime_error(path + ": cannot inflate");
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
-  z.avail_in = static_cast<uInt>(raw.size());
-  char buffer[1 << 16];
-  std::string problem;
-  while (problem.empty()) {
-    z.next_out = reinterpret_cast<Bytef*>(buffer);
-    z.avail_out = sizeof buffer;
-    const int code = inflate(&z, Z_NO_FLUSH);
-    bytes.append(buffer, sizeof buffer - z.avail_out);
-    if (bytes.size() > kMaxRDataBytes)
-      problem = fmt::format("more than {} MiB once uncompressed, the most an R data file may be",
-                            kMaxRDataBytes >> 20);
-    else if (code == Z_STREAM_END && z.avail_in == 0)
-      break;
-    else if (code == Z_STREAM_END)
-      inflateReset(&z);
-    else if (code == Z_BUF_ERROR && z.avail_in == 0)
-      problem = "truncated gzip data";
-    else if (code != Z_OK)
-      problem = z.msg != nullptr ? z.msg : "damaged gzip data";
+  try {
+    bytes = gunzip(raw, kMaxRDataBytes);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
   }
-  inflateEnd(&z);
-  if (!problem.empty()) throw std::runtime_error(path + ": " + problem);
   try {
     return read_rdata(bytes);
   } catch (const std::runtime_error& e) {

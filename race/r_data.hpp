@@ -113,5 +113,10 @@ std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes);
 inline constexpr std::size_t kMaxRDataFileBytes = std::size_t{256} << 20;
 inline constexpr std::size_t kMaxRDataBytes = std::size_t{1} << 30;
 std::vector<std::pair<std::string, Value>> read_rdata_file(const std::string& path);
+// The bytes of gzip data `raw` (one member or several, one after the other), at most
+// `max_bytes` of them. Throws std::runtime_error naming the problem: "truncated gzip data",
+// "N bytes after the gzip data", zlib's message for damaged data ("incorrect data check"),
+// "more than N MiB once uncompressed, ...".
+std::string gunzip(std::string_view raw, std::size_t max_bytes);
 
 }  // namespace automode::race::rdata

@@ -122,20 +122,7 @@ int cmd_ablation(const std::vector<std::string>& args) {
   }
   options.n_instances = parse_count(n_instances_text, "ablation: --n-instances", 1 << 20);
   options.seed = parse_seed(seed_text, "ablation: --seed");
-  // The command line's values are checked as its own, not blamed on the log's scenario.
-  // (--parallel 0, as irace's, means one call at a time.)
-  if (!parallel_text.empty() && parallel_text != "0")
-    parse_count(parallel_text, "ablation: --parallel", 4096);
-  if (const base::FileKind kind = base::file_kind(exec_dir);
-      !exec_dir.empty() && kind != base::FileKind::kDirectory)
-    throw Error(fmt::format("ablation: --exec-dir {}: {}", exec_dir,
-                            kind == base::FileKind::kMissing
-                                ? std::string("no such folder")
-                                : fmt::format("is {}, not a folder", base::file_kind_name(kind))));
-  if (const std::string clash =
-          same_file_clash({{"--output-file", output}}, {{"--log-file", log_file}});
-      !clash.empty())
-    throw Error("ablation: " + clash);
+  refuse_same_files("ablation", {{"--output-file", output}}, {{"--log-file", log_file}});
   if (!output.empty())
     if (const std::string problem = base::check_writable(output); !problem.empty())
       throw Error(fmt::format("ablation: --output-file {}: {}", output, problem));

@@ -13,6 +13,7 @@
 #include "base/numbers.hpp"
 #include "runner/numbers.hpp"
 #include "sim/error.hpp"
+#include "sim/model.hpp"
 
 namespace automode::runner {
 
@@ -113,6 +114,16 @@ std::string same_file_clash(const std::vector<NamedPath>& outputs,
                            outputs[k].path, input.name);
   }
   return "";
+}
+
+void refuse_same_files(std::string_view command, const std::vector<NamedPath>& outputs,
+                       const std::vector<NamedPath>& inputs) {
+  if (const std::string clash = same_file_clash(outputs, inputs); !clash.empty())
+    throw Error(fmt::format("{}: {}", command, clash));
+}
+
+NamedPath model_input(const std::string& model_path) {
+  return {"--model", model_path.empty() ? sim::reference_model_path() : model_path};
 }
 
 }  // namespace automode::runner

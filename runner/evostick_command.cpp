@@ -206,10 +206,10 @@ void check_checkpoint(const evostick::Checkpoint& c, const nlohmann::json& j,
   const auto fail = [&](const std::string& what) {
     throw Error(fmt::format("--resume: {}: {}", path, what));
   };
+  // The keys are those checkpoint_text writes.
+  const nlohmann::json shape = nlohmann::json::parse(checkpoint_text({}, nullptr));
   for (const auto& [key, value] : j.items())
-    if (key != "format" && key != "design" && key != "generations_done" && key != "runs" &&
-        key != "rng" && key != "best" && key != "best_fitness" && key != "best_per_generation" &&
-        key != "mean_per_generation" && key != "last_fitness" && key != "population")
+    if (!shape.contains(key))
       fail(fmt::format("unknown key \"{}\" (not written by automode)", key));
   const auto check_genome = [&](const evostick::Genome& g, const std::string& where) {
     for (std::size_t w = 0; w < g.size(); ++w)
@@ -247,13 +247,14 @@ evostick::Checkpoint read_checkpoint(const std::string& path, const nlohmann::js
       !problem.empty())
     throw Error(fmt::format("--resume: {}", problem));
   const nlohmann::json j = nlohmann::json::parse(file.text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() ||
-      j.value("format", "") != "automode evostick checkpoint 1")
+  if (j.is_discarded() || !j.is_object() || !j.contains("format") ||
+      j.at("format") != "automode evostick checkpoint 1" || !j.contains("design") ||
+      !j.at("design").is_object())
     throw Error(fmt::format("--resume: {}: not an automode evostick checkpoint", path));
-  if (j["design"] != identity) {
+  if (j.at("design") != identity) {
     std::string what;
     for (const auto& [key, value] : identity.items())
-      if (!j["design"].contains(key) || j["design"][key] != value) {
+      if (!j.at("design").contains(key) || j.at("design").at(key) != value) {
         what = key;
         break;
       }
@@ -262,6 +263,17 @@ evostick::Checkpoint read_checkpoint(const std::string& path, const nlohmann::js
         "--model, --budget and --seed",
         path, what.empty() ? "settings" : what));
   }
+  // A genome is kWeights numbers: get<Genome>() would drop any beyond them, or fail on fewer
+  // without saying which.
+  const auto weights = [&](const nlohmann::json& genome, const std::string& where) {
+    if (genome.is_array() && genome.size() != evostick::kWeights)
+      throw Error(fmt::format("--resume: {}: {}: {} weights, not {}", path, where, genome.size(),
+                              evostick::kWeights));
+  };
+  if (j.contains("best")) weights(j.at("best"), "best");
+  if (j.contains("population") && j.at("population").is_array())
+    for (std::size_t k = 0; k < j.at("population").size(); ++k)
+      weights(j.at("population")[k], fmt::format("population[{}]", k));
   evostick::Checkpoint c;
   try {
     c.generations_done = j.at("generations_done").get<int>();
@@ -384,10 +396,8 @@ int cmd_design(const Args& args) {
   // The checkpoint is removed when the design ends: over --out or --log it would take them along.
   std::vector<NamedPath> outputs = {{"--out", out_path}, {"--checkpoint", checkpoint_path}};
   if (app.count("--log") > 0) outputs.push_back({"--log", log_path});
-  if (const std::string clash =
-          same_file_clash(outputs, {{"--mission", mission_path}, {"--model", model_path}});
-      !clash.empty())
-    throw Error(clash);
+  refuse_same_files("evostick design", outputs,
+                    {{"--mission", mission_path}, model_input(model_path)});
   const nlohmann::json identity = design_identity(seed, budget, mission_path, model_path);
   std::optional<evostick::Checkpoint> resumed;
   if (resume) {
@@ -581,6 +591,9 @@ int cmd_run(const Args& args) {
       "--genome genome.txt --seed 2147483648 --runs 30\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   const auto [seed, runs] = parse_seed_runs(seed_text, runs_text);
+  refuse_same_files(
+      "evostick run", {{"--trace", trace_path}},
+      {{"--mission", mission_path}, model_input(model_path), {"--genome", genome_path}});
   if (app.count("--trace") > 0) {
     if (!is_json_path(trace_path)) throw Error("evostick run: --trace: expected a FILE.json");
     if (runs != 1) throw Error("--trace: needs a single run (--runs 1)");

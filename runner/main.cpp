@@ -136,6 +136,8 @@ int cmd_run(const Args& all) {
   if (!probes_path.empty() && runs != 1) throw Error("--probes: needs a single run (--runs 1)");
   if (!probes_path.empty() && !trace_path.empty())
     throw Error("--probes: give --trace and --probes in separate runs");
+  refuse_same_files("run", {{"--trace", trace_path}, {"--probes", probes_path}},
+                    {{"--mission", mission_path}, model_input(model_path)});
 
   if (is_json_path(trace_path)) {
     const double score = write_pfsm_trace(tokens, mission_path, model_path, seed, trace_path);
@@ -231,13 +233,12 @@ int cmd_dot(const Args& all) {
       "viewer's behaviour colours (docs/trace.md).",
       "automode dot");
   std::string svg_path;
-  app.add_option("--svg", svg_path, "write the drawing as SVG to this file");
+  app.add_option("--svg", svg_path, "write the drawing as SVG to this file")->check(path_value());
   app.footer(
       "Usage: automode dot [--fsm-config] PFSM-TOKENS...   (DOT on stdout)\n"
       "       automode dot --svg FILE --fsm-config PFSM-TOKENS...\n" AUTOMODE_OUR_NUMBERS);
   if (!parse_cli(app, args)) return 0;
   if (tokens.empty()) throw Error("dot: no PFSM after --fsm-config");
-  if (svg_path.empty()) throw Error("dot: --svg: empty path");
   const std::string dot = fsm::to_dot(grammar::parse(tokens));
   write_file_atomically(svg_path, dot_to_svg(dot));
   return 0;
@@ -295,14 +296,14 @@ int cmd_bench(const Args& args) {
        "--nstates 2 --s0 0 --rwm0 50 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1 --s1 2 --n1 1 --n1x0 0 "
        "--c1x0 2 --p1x0 1"},
   };
-  // Both missions are read before the CSV starts: a bad one leaves no half of it on stdout.
+  // The CSV is printed whole at the end: a bad mission or model (or a run that cannot start)
+  // leaves no half of it on stdout.
   std::vector<sim::Mission> missions;
   for (const Case& c : cases)
     missions.push_back(sim::load_mission(missions_dir + "/" + c.mission + ".toml"));
-  std::fputs(
+  std::string csv =
       "pfsm,mission,runs,median_ms,mean_ms,physics_pct,neighbours_pct,proximity_pct,"
-      "light_pct,ground_pct,messages_pct,controllers_pct,wheels_pct,mean_score\n",
-      stdout);
+      "light_pct,ground_pct,messages_pct,controllers_pct,wheels_pct,mean_score\n";
   for (std::size_t m = 0; m < std::size(cases); ++m) {
     const Case& c = cases[m];
     const sim::Mission& mission = missions[m];
@@ -331,14 +332,13 @@ int cmd_bench(const Args& args) {
       return parts > 0 ? fmt::format("{:.1f}", 100.0 * static_cast<double>(v.count()) / parts)
                        : std::string("NA");
     };
-    std::fputs(fmt::format("{},{},{},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{}\n", c.name, c.mission,
-                           runs, s.median, s.mean, pct(total.physics), pct(total.neighbours),
-                           pct(total.proximity), pct(total.light), pct(total.ground),
-                           pct(total.messages), pct(total.controllers), pct(total.wheels),
-                           format_number(summarise(scores).mean))
-                   .c_str(),
-               stdout);
+    csv += fmt::format("{},{},{},{:.3f},{:.3f},{},{},{},{},{},{},{},{},{}\n", c.name, c.mission,
+                       runs, s.median, s.mean, pct(total.physics), pct(total.neighbours),
+                       pct(total.proximity), pct(total.light), pct(total.ground),
+                       pct(total.messages), pct(total.controllers), pct(total.wheels),
+                       format_number(summarise(scores).mean));
   }
+  std::fputs(csv.c_str(), stdout);
   return 0;
 }
 
@@ -350,9 +350,16 @@ int dispatch(const Args& args) {
   const std::string& cmd = args[0];
   const Args rest(args.begin() + 1, args.end());
   // `automode help run` is `automode run --help`, as git's and cargo's help.
-  if (cmd == "help" && rest.size() > 1) throw Error("help: give one command (automode help run)");
-  if (cmd == "help" && rest.size() == 1)
-    return rest[0] == "help" ? dispatch({"help"}) : dispatch({rest[0], "--help"});
+  if (cmd == "help" && !rest.empty()) {
+    if (rest[0].starts_with("-"))
+      throw Error(fmt::format("help: {} is not a command (automode help run)", rest[0]));
+    if (rest.size() > (rest[0] == "evostick" ? 2u : 1u))
+      throw Error("help: give one command (automode help run, automode help evostick design)");
+    if (rest[0] == "help") return dispatch({"help"});
+    Args asked = rest;
+    asked.push_back("--help");
+    return dispatch(asked);
+  }
   if (cmd == "--help" || cmd == "-h" || cmd == "help" || cmd == "--version" || cmd == "-v") {
     if (!rest.empty()) throw Error(fmt::format("{} takes no arguments, not \"{}\"", cmd, rest[0]));
     std::fputs(cmd == "--version" || cmd == "-v" ? version_line().c_str() : kUsage, stdout);

@@ -30,10 +30,7 @@ double parse_seconds(std::string_view text, std::string_view what) {
   return r.value;
 }
 
-std::string format_number(double v) {
-  if (v == 0.0) return "0";
-  return fmt::format("{}", v);
-}
+std::string format_number(double v) { return base::shortest(v); }
 
 std::string human_number(double v) {
   if (v == 0.0) return "0";

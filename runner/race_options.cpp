@@ -81,16 +81,19 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
       ->type_name("LEVEL");
   app.add_option("--summary", o.summary,
                  "write a JSON summary (elites, mean costs, stop reason, budget)")
-      ->type_name("FILE.json");
+      ->type_name("FILE.json")
+      ->check(path_value());
   app.add_option("--journal", o.journal,
                  "record every finished experiment (and each iteration as it ends) in a new "
                  "journal, so an interrupted run can be resumed")
-      ->type_name("FILE.jsonl");
+      ->type_name("FILE.jsonl")
+      ->check(path_value());
   app.add_option("--resume", o.resume,
                  "continue the run of that journal: give the same --scenario and overrides "
                  "(--parallel and --evaluator may change); experiments in the journal are not "
                  "run again, new ones are appended")
-      ->type_name("FILE.jsonl");
+      ->type_name("FILE.jsonl")
+      ->check(path_value());
   app.add_option("--timeout", timeout_text,
                  "process evaluator: kill a target-runner call (its process group) "
                  "after this long, then retry it targetRunnerRetries times (default: the "
@@ -105,7 +108,8 @@ std::optional<RaceCommandOptions> parse_race_options(const std::vector<std::stri
   app.add_option("--only-test", o.only_test,
                  "as irace --only-test: run the configurations of FILE (configurationsFile's "
                  "format) once on every test instance and print irace's testing report; no race")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(path_value());
   app.add_flag("-i,--init", o.init,
                "as irace --init: write a scenario ready to run into this folder (Vanilla's "
                "F-Race on the aggregation mission: scenario.txt, parameters.txt, instances.txt, "

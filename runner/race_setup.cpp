@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
-#include <tuple>
 
 #include "base/files.hpp"
 #include "race/error.hpp"
@@ -48,15 +47,11 @@ std::string setup_fingerprint(const race::Scenario& s, const std::vector<std::st
   return race::content_hash(text);
 }
 
-// The files the race writes, checked before it starts (docs/journals.md, docs/outputs.md): no
-// empty path (which would run silently without a journal or summary), a new journal only
-// where nothing is yet and never on a directory or special file, a summary where it can be
-// written.
+// The files the race writes, checked before it starts (docs/journals.md, docs/outputs.md; an
+// empty path, which would run silently without a journal or summary, is refused by the
+// options' path_value check): a new journal only where nothing is yet and never on a directory
+// or special file, a summary where it can be written.
 void check_output_paths(const RaceCommandOptions& o) {
-  for (const auto& [given, path, flag] : {std::tuple{o.journal_given, &o.journal, "--journal"},
-                                          std::tuple{o.resume_given, &o.resume, "--resume"},
-                                          std::tuple{o.summary_given, &o.summary, "--summary"}})
-    if (given && path->empty()) throw race::RaceError(fmt::format("race: {}: empty path", flag));
   if (!o.journal.empty() && o.resume.empty()) {
     const base::FileKind kind = base::file_kind(o.journal);
     if (kind == base::FileKind::kRegular)
@@ -131,8 +126,6 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
   if (o.only_test_given && (o.journal_given || o.resume_given || o.summary_given))
     throw race::RaceError(
         "race: --only-test runs no race: give it without --journal, --resume and --summary");
-  if (o.only_test_given && o.only_test.empty())
-    throw race::RaceError("race: --only-test: empty path");
   if (!o.journal.empty() && !o.resume.empty() && o.journal != o.resume)
     throw race::RaceError("race: --resume appends to its journal; do not give --journal too");
   check_output_paths(o);
@@ -153,7 +146,10 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
                            {"configurationsFile", s.scenario.configurations_file},
                            {"forbiddenFile", s.scenario.forbidden_file},
                            {"trainInstancesFile", s.scenario.train_instances_file},
-                           {"testInstancesFile", s.scenario.test_instances_file}});
+                           {"testInstancesFile", s.scenario.test_instances_file},
+                           {"targetRunner", s.scenario.target_runner},
+                           {"targetEvaluator", s.scenario.target_evaluator},
+                           {"--only-test", o.only_test}});
       !clash.empty())
     throw race::RaceError("race: " + clash);
   // irace's log is written at the end: its path is checked now, before any experiment.

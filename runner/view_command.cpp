@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <system_error>
 
 #include "base/files.hpp"
@@ -94,6 +93,11 @@ int cmd_view(const std::vector<std::string>& all) {
       "  automode run --mission M --seed 1 --trace run.json --fsm-config ... && automode view "
       "run.json -o run.html\n");
   if (!parse_cli(app, args)) return 0;
+  refuse_same_files("view", {{"--output", output}},
+                    {{"the trace argument", trace_path},
+                     {"--mission", mission_path},
+                     model_input(model_path),
+                     {"--genome", genome_path}});
   nlohmann::json trace;
   if (app.count("trace") > 0) {
     for (const char* flag : {"--mission", "--seed", "--model", "--genome"}) {
@@ -103,9 +107,6 @@ int cmd_view(const std::vector<std::string>& all) {
     }
     if (has_pfsm)
       throw Error("view: --fsm-config simulates a run: give it or a trace file, not both");
-    std::error_code ec;
-    if (std::filesystem::equivalent(trace_path, output, ec))
-      throw Error(fmt::format("view: {} is the trace itself: write the page elsewhere", output));
     trace = read_trace(trace_path);
   } else {
     if (app.count("--mission") == 0)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "base/numbers.hpp"
 #include "sim/error.hpp"
@@ -58,17 +57,10 @@ Vec2 point(TomlReader& r, std::string_view key) {
   return {a[0], a[1]};
 }
 
-// A number for a message, short (1e+308, not its 309 digits).
-std::string shown(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 // A length in metres: > 0 and at most 10^4 m.
 double length(TomlReader& r, std::string_view key) {
   const double v = r.positive(key);
-  if (v > kMaxLength) r.fail(key, "must be at most 10^4 m, got " + shown(v));
+  if (v > kMaxLength) r.fail(key, "must be at most 10^4 m, got " + base::shortest(v));
   return v;
 }
 
@@ -214,8 +206,8 @@ Mission load_mission(const std::string& path) {
     m.wall_thickness = length(a, "wall_thickness");
     m.wall_height = length(a, "wall_height");
     if (m.arena_apothem() > kMaxLength)
-      a.fail("side",
-             "makes the arena's apothem " + shown(m.arena_apothem()) + " m, more than 10^4 m");
+      a.fail("side", "makes the arena's apothem " + base::shortest(m.arena_apothem()) +
+                         " m, more than 10^4 m");
     if (m.wall_thickness >= m.arena_apothem())
       a.fail("wall_thickness",
              "must be less than the arena's apothem (" + base::shortest(m.arena_apothem()) + " m)");

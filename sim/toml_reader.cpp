@@ -231,7 +231,7 @@ toml::table parse_inheriting(const std::string& path, std::vector<std::string>& 
   const fs::path base_path = fs::path(path).parent_path() / name->get();
   // As every input (docs/inputs.md): named for what it is when it is no regular file.
   const base::FileKind kind = base::file_kind(base_path.string());
-  const std::string shown = base_path.string();
+  const std::string shown = base::one_line(base_path.string());
   if (kind == base::FileKind::kMissing)
     r.fail("inherit", "cannot open \"" + shown + "\" (no such file)");
   if (kind == base::FileKind::kDirectory)

@@ -315,10 +315,20 @@ TEST_F(Files, SameFileSeesThroughLinksAndSpellings) {
   EXPECT_TRUE(same_file("a.txt", at("a.txt")));
   EXPECT_TRUE(same_file("new.txt", at("new.txt")));
   fs::current_path(here);
-  // Empty paths name nothing; devices and directories are never one file written twice.
+  // A dangling link is written through to its target.
+  fs::create_symlink(at("target.txt"), at("dangling"));
+  EXPECT_TRUE(same_file(at("dangling"), at("target.txt")));
+  // Empty paths name nothing; devices, descriptors and directories are never one file written
+  // twice, even when the descriptors go to one regular file.
   EXPECT_FALSE(same_file("", ""));
   EXPECT_FALSE(same_file("/dev/null", "/dev/null"));
   EXPECT_FALSE(same_file(at("d"), at("d")));
+  const int fd = ::open(at("a.txt").c_str(), O_WRONLY | O_APPEND);
+  ASSERT_GE(fd, 0);
+  const std::string by_fd = "/proc/self/fd/" + std::to_string(fd);
+  EXPECT_FALSE(same_file(by_fd, at("a.txt")));
+  EXPECT_FALSE(same_file(by_fd, by_fd));
+  ::close(fd);
 }
 
 }  // namespace

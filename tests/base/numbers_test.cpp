@@ -221,6 +221,7 @@ TEST(Shortest, ReadsBackAndStaysShort) {
   EXPECT_EQ(shortest(1e300), "1e+300");
   EXPECT_EQ(shortest(250.0), "250");
   EXPECT_EQ(shortest(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(shortest(-0.0), "0");
 }
 
 TEST(OneLine, EscapesControlCharactersOnly) {

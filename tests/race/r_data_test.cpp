@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -270,6 +271,36 @@ TEST(RData, DeparseGivesTextThatParsesToTheSameCall) {
 }
 
 // Damaged data is an error naming what is wrong, never a crash (fuzzed too: fuzz/rdata).
+// gzip as R's save() and gzip(1) write it: members one after the other, each checked; anything
+// else after them, a bad check value, a cut and more than the cap are named.
+TEST(RData, GunzipReadsMembersAndNamesEveryProblem) {
+  std::ifstream in(std::string(AUTOMODE_SOURCE_DIR) + "/tests/data/race/irace-log/r-irace.Rdata",
+                   std::ios::binary);
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(raw.size(), 100u);
+  ASSERT_EQ(raw.substr(0, 2), "\x1f\x8b");
+  const std::string once = gunzip(raw, kMaxRDataBytes);
+  EXPECT_EQ(once.substr(0, 5), "RDX2\n");
+  EXPECT_EQ(gunzip(raw + raw, kMaxRDataBytes), once + once);
+  const auto problem = [](const std::string& data, std::size_t cap) {
+    try {
+      gunzip(data, cap);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(problem(raw + "xyz", kMaxRDataBytes), "3 bytes after the gzip data");
+  EXPECT_EQ(problem(raw.substr(0, raw.size() / 2), kMaxRDataBytes), "truncated gzip data");
+  std::string bad_crc = raw;
+  bad_crc[bad_crc.size() - 8] ^= 1;  // the CRC-32 of the trailer
+  EXPECT_EQ(problem(bad_crc, kMaxRDataBytes), "incorrect data check");
+  EXPECT_EQ(problem(raw, once.size() - 1),
+            fmt::format("more than {} bytes once uncompressed, the most an R data file may be",
+                        once.size() - 1));
+  EXPECT_EQ(problem(raw, once.size()), "no error");
+}
+
 TEST(RData, DamagedDataIsAnError) {
   const std::string good = rdata_file({{"x", reals({1, 2, 3})}});
   const auto message = [](const std::string& bytes) {

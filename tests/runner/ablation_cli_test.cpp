@@ -144,7 +144,7 @@ TEST_F(AblationCli, BadInputIsAOneLineError) {
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "/no/such/dir/ablog.Rdata"}),
                                 "--output-file /no/such/dir/ablog.Rdata"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "-o", "", "-e", "/no/such/dir"}),
-                                "ablation: --exec-dir /no/such/dir: no such folder"));
+                                "with the command line's --exec-dir /no/such/dir: execDir"));
   EXPECT_TRUE(is_one_line_error(ablation({"-l", log(), "--bogus"}), "--bogus"));
 }
 

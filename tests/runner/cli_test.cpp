@@ -65,6 +65,11 @@ TEST(Cli, VersionAndHelp) {
                                          "automode: -h takes no arguments, not \"run\""));
   EXPECT_TRUE(testing::is_one_line_error(run_cli({"help", "run", "dot"}),
                                          "automode: help: give one command"));
+  EXPECT_EQ(run_cli({"help", "evostick", "design"}).out,
+            run_cli({"evostick", "design", "--help"}).out);
+  EXPECT_GT(run_cli({"help", "evostick", "design"}).out.size(), 40u);
+  EXPECT_TRUE(testing::is_one_line_error(run_cli({"help", "--version"}),
+                                         "automode: help: --version is not a command"));
   EXPECT_TRUE(testing::is_one_line_error(run_cli({"help", "bogus"}), "unknown command \"bogus\""));
   // No command: the usage on stderr (several lines, as `--help` prints it) and status 1.
   const auto none = run_cli({});

@@ -552,6 +552,10 @@ TEST(EvostickCli, ResumedDesignEndsAsTheUninterruptedOne) {
   const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> edits = {
       {[](nlohmann::json& j) { j["extra"] = 1; },
        "unknown key \"extra\" (not written by automode)"},
+      {[](nlohmann::json& j) { j.erase("design"); }, "not an automode evostick checkpoint"},
+      {[](nlohmann::json& j) { j["format"] = 1; }, "not an automode evostick checkpoint"},
+      {[](nlohmann::json& j) { j["best"].push_back(0.0); }, "best: 51 weights, not 50"},
+      {[](nlohmann::json& j) { j["population"][7].erase(0); }, "population[7]: 49 weights, not 50"},
       {[](nlohmann::json& j) { j["best"][0] = 7.0; }, "best: weight 0 is 7, outside [-5, 5]"},
       {[](nlohmann::json& j) { j["population"][3][2] = 1e300; },
        "population[3]: weight 2 is 1e+300, outside [-5, 5]"},

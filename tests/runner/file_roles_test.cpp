@@ -46,11 +46,13 @@ void expect_errors(const std::vector<Case>& cases) {
 std::string synthetic_scenario(const std::string& dir) {
   fs::copy_file(kSynthetic + "/parameters.txt", dir + "/parameters.txt",
                 fs::copy_options::overwrite_existing);
+  fs::copy_file(kSynthetic + "/target-runner", dir + "/target-runner",
+                fs::copy_options::overwrite_existing);
   const std::string scenario = dir + "/scenario.txt";
   std::ofstream(scenario) << "parameterFile = \"" << dir << "/parameters.txt\"\n"
                           << "trainInstancesDir = \"\"\n"
                           << "trainInstancesFile = \"" << kSynthetic << "/instances.txt\"\n"
-                          << "targetRunner = \"" << kSynthetic << "/target-runner\"\n"
+                          << "targetRunner = \"" << dir << "/target-runner\"\n"
                           << "maxExperiments = 200\n";
   return scenario;
 }
@@ -69,6 +71,7 @@ TEST(FileRoles, EvostickDesignOutputsAreThreeFiles) {
     return args;
   };
   const std::string g = dir + "/g.txt";
+  fs::create_directory(dir + "/sub");
   expect_errors({
       // The checkpoint, removed at the end, would take the genome or the log with it.
       {with({"--out", g, "--checkpoint", g}),
@@ -105,6 +108,8 @@ TEST(FileRoles, RaceOutputsAreNotEachOtherNorItsInputs) {
        "race: --summary " + scenario + " is the file --scenario reads: write it elsewhere"},
       {{"race", "-s", scenario, "--log-file", dir + "/parameters.txt"},
        "race: logFile (--log-file) " + dir + "/parameters.txt is the file parameterFile reads"},
+      {{"race", "-s", scenario, "--summary", dir + "/target-runner"},
+       "race: --summary " + dir + "/target-runner is the file targetRunner reads"},
   });
   EXPECT_EQ(read_all(dir + "/parameters.txt"), parameters);
   EXPECT_FALSE(fs::exists(j));
@@ -130,6 +135,54 @@ TEST(FileRoles, RaceWarnsOfWatchersTheBuiltinEvaluatorHasNoUseFor) {
   const CliResult quiet = run_cli({"race", "-s", scenario, "--evaluator", "builtin", "--check"});
   EXPECT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
+
+// What a run, an evaluated genome and a page write is never one of the files they read.
+TEST(FileRoles, RunsAndPagesWriteOverNoInput) {
+  const std::string dir = testing::test_dir().path();
+  const std::string mission = dir + "/mission.toml";
+  fs::copy_file(testing::mission_path("aggregation"), mission);
+  const std::string genome = dir + "/genome.json";
+  ASSERT_EQ(run_cli({"evostick", "random-genome", "--seed", "1", "--out", genome}).status, 0);
+  const std::string before = read_all(mission), genome_before = read_all(genome);
+  const std::vector<std::string> pfsm = {"--fsm-config", "--nstates", "1", "--s0", "1"};
+  auto with_pfsm = [&](std::vector<std::string> args) {
+    args.insert(args.end(), pfsm.begin(), pfsm.end());
+    return args;
+  };
+  expect_errors({
+      {with_pfsm({"run", "--mission", mission, "--seed", "1", "--trace", mission}),
+       "run: --trace " + mission + " is the file --mission reads: write it elsewhere"},
+      {with_pfsm({"run", "--mission", mission, "--seed", "1", "--probes",
+                  dir + "/../" + fs::path(dir).filename().string() + "/mission.toml"}),
+       "run: --probes " + dir + "/../"},
+      {{"evostick", "run", "--mission", mission, "--genome", genome, "--seed", "1", "--trace",
+        genome},
+       "evostick run: --trace " + genome + " is the file --genome reads: write it elsewhere"},
+      {with_pfsm({"view", "--mission", mission, "--seed", "1", "-o", mission}),
+       "view: --output " + mission + " is the file --mission reads: write it elsewhere"},
+      {{"view", "--mission", mission, "--seed", "1", "-o", genome, "--genome", genome},
+       "view: --output " + genome + " is the file --genome reads: write it elsewhere"},
+  });
+  EXPECT_EQ(read_all(mission), before);
+  EXPECT_EQ(read_all(genome), genome_before);
+}
+
+// Descriptors are written directly, never replaced: two outputs may share one even when it
+// goes to a regular file (stdout and stderr of a batch job in one file).
+TEST(FileRoles, OutputsMayShareADescriptor) {
+  const std::string dir = testing::test_dir().path();
+  // The mission cut to 4 s: 1100 runs of 40 steps.
+  std::string mission = read_all(testing::mission_path("aggregation"));
+  const std::string duration = "duration = 250.0";
+  ASSERT_NE(mission.find(duration), std::string::npos);
+  mission.replace(mission.find(duration), duration.size(), "duration = 4.0");
+  std::ofstream(dir + "/short.toml") << mission;
+  const CliResult r = run_cli({"evostick", "design", "--mission", dir + "/short.toml", "--budget",
+                               "1100", "--seed", "1", "--parallel", "1", "--out", "/dev/stdout",
+                               "--log", "/dev/stdout", "--checkpoint", dir + "/c.json", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"generation\""), std::string::npos) << r.out;
 }
 
 TEST(FileRoles, AblationWritesNoLogOverTheOneItReads) {
@@ -197,8 +250,9 @@ TEST(FileRoles, AblationLogIsReadAsEveryInput) {
        dir + "/none.Rdata: cannot open the Rdata file (no such file)"},
       {{"ablation", "-l", cut}, cut + ": truncated gzip data"},
       {{"ablation", "-l", kIraceLog, "-e", dir + "/none"},
-       "ablation: --exec-dir " + dir + "/none: no such folder"},
-      {{"ablation", "-l", kIraceLog, "--parallel", "x"}, "ablation: --parallel"},
+       "with the command line's --exec-dir " + dir + "/none: execDir"},
+      {{"ablation", "-l", kIraceLog, "--parallel", "x"},
+       "command line --parallel x: parallel must be a number"},
   });
 }
 
@@ -215,13 +269,21 @@ TEST(FileRoles, RefusedAblationFlagsAreNamedWithOrWithoutAValue) {
   });
 }
 
-TEST(FileRoles, BenchReadsBothMissionsBeforePrinting) {
+// The CSV comes whole or not at all: a bad mission, or a model no run can start with, leaves
+// nothing on stdout (is_one_line_error also checks that stdout is empty).
+TEST(FileRoles, BenchPrintsNoHalfCsv) {
   const std::string dir = testing::test_dir().path();
   fs::copy_file(testing::mission_path("aggregation"), dir + "/aggregation.toml");
   std::ofstream(dir + "/foraging.toml") << "[arena]\n";
+  std::string model = read_all(std::string(AUTOMODE_SOURCE_DIR) + "/sim/models/reference.toml");
+  const std::string step = "control_step = 0.1";
+  ASSERT_NE(model.find(step), std::string::npos);
+  model.replace(model.find(step), step.size(), "control_step = 1000");
+  std::ofstream(dir + "/slow.toml") << model;
   expect_errors(
       {{{"bench", "--missions", dir, "--runs", "1"}, dir + "/foraging.toml"},
-       {{"bench", "--missions", dir + "/none", "--runs", "1"}, dir + "/none/aggregation.toml"}});
+       {{"bench", "--missions", dir + "/none", "--runs", "1"}, dir + "/none/aggregation.toml"},
+       {{"bench", "--runs", "1", "--model", dir + "/slow.toml"}, "makes no control steps"}});
 }
 
 // With one run per PFSM none is profiled: the shares are NA, not a row of zeros.

@@ -294,7 +294,7 @@ TEST(ViewCli, BadInvocationsAreOneLineErrors) {
   std::ofstream(dir.file("bad.json")) << "{\"format\": \"automode-trace\"}";
   const struct {
     std::vector<std::string> args;
-    const char* message;
+    std::string message;
   } cases[] = {
       {{"view", "--mission", mission, "--seed", "1"}, "--output is required"},
       {{"view", "-o", out}, "give a trace file, or --mission and --seed"},
@@ -311,7 +311,8 @@ TEST(ViewCli, BadInvocationsAreOneLineErrors) {
       {{"view", "/dev/zero", "-o", out}, "not a regular file"},
       {{"view", dir.file("bad.json"), "-o", out}, "bad.json: trace: missing key \"version\""},
       {{"view", dir.file("bad.json"), "-o", dir.file("bad.json")},
-       "bad.json is the trace itself: write the page elsewhere"},
+       "view: --output " + dir.file("bad.json") +
+           " is the file the trace argument reads: write it elsewhere"},
       {{"view", "--mission", mission, "--seed", "1", "-o", out, "--fsm-config", "--nstates", "9"},
        "nstates"},
       {{"run", "--mission", mission, "--seed", "1", "--runs", "2", "--trace", dir.file("t.json"),

@@ -95,7 +95,7 @@ const Case kCases[] = {
      "arena.side", "must be at most 10^4 m"},
     {"ApothemBeyondTheLengthLimit", Load::kMission, kAggregation, "sides = 12\nside = 0.66",
      "sides = 1000\nside = 100.0", "arena.side",
-     "makes the arena's apothem 15915.4 m, more than 10^4 m"},
+     "makes the arena's apothem 15915.441949277521 m, more than 10^4 m"},
     {"WallThickerThanTheArena", Load::kMission, kAggregation, "wall_thickness = 0.01",
      "wall_thickness = 2.0", "arena.wall_thickness", "must be less than the arena's apothem"},
     {"FarObstacle", Load::kMission, kAggregation, "[[floor.patches]]",
