@@ -342,27 +342,59 @@ std::string check_writable(const std::string& path) {
   return "";
 }
 
-bool same_file(const std::string& a, const std::string& b) {
-  // Where write_file_atomically would put the bytes: a descriptor, device or fifo is written
-  // directly, so two outputs may share one (/dev/stdout and /dev/stderr redirected to a file).
-  const Destination da = destination(a);
-  const Destination db = destination(b);
-  if (da.kind != Destination::Kind::kFile || db.kind != Destination::Kind::kFile) return false;
-  if (da.exists != db.exists) return false;  // one is there and the other not: two files
-  if (da.exists) {
-    struct stat sa {};
-    struct stat sb {};
-    return ::stat(da.path.c_str(), &sa) == 0 && ::stat(db.path.c_str(), &sb) == 0 &&
-           sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+namespace {
+
+// What writing `path` touches, for same_file: the regular file it replaces (`replaced`) or the
+// one a descriptor of this process writes in place; nothing for a device, fifo or refused path.
+struct Written {
+  bool replaced = false;
+  bool there = false;  // an existing file: dev and ino say which
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string path;  // a file not yet there
+};
+
+Written written(const std::string& given) {
+  Written w;
+  const Destination d = destination(given);
+  struct stat st {};
+  if (d.kind == Destination::Kind::kDescriptor) {
+    if (::fstat(d.descriptor, &st) == 0 && S_ISREG(st.st_mode)) {
+      w.there = true;
+      w.dev = st.st_dev;
+      w.ino = st.st_ino;
+    }
+    return w;
   }
-  std::error_code ea;
-  std::error_code eb;
-  const fs::path absolute_a = fs::absolute(da.path, ea);
-  const fs::path absolute_b = fs::absolute(db.path, eb);
-  if (ea || eb) return false;  // no current folder to resolve them against
-  const fs::path pa = fs::weakly_canonical(absolute_a, ea);
-  const fs::path pb = fs::weakly_canonical(absolute_b, eb);
-  return !ea && !eb && pa == pb;
+  if (d.kind != Destination::Kind::kFile) return w;
+  w.replaced = true;
+  if (d.exists && ::stat(d.path.c_str(), &st) == 0) {
+    w.there = true;
+    w.dev = st.st_dev;
+    w.ino = st.st_ino;
+    return w;
+  }
+  std::error_code error;
+  const fs::path absolute = fs::absolute(d.path, error);
+  if (error) return {};  // no current folder to resolve it against
+  w.path = fs::weakly_canonical(absolute, error).string();
+  if (error) return {};
+  return w;
+}
+
+}  // namespace
+
+bool same_file(const std::string& a, const std::string& b) {
+  const Written wa = written(a);
+  const Written wb = written(b);
+  // Two descriptors write in place, one after the other: stdout and stderr may share a file.
+  if (!wa.replaced && !wb.replaced) return false;
+  if (wa.there && wb.there) return wa.dev == wb.dev && wa.ino == wb.ino;
+  return !wa.there && !wb.there && !wa.path.empty() && wa.path == wb.path;
+}
+
+bool is_replaced_file(const std::string& path) {
+  return destination(path).kind == Destination::Kind::kFile;
 }
 
 std::string data_dir() {

@@ -79,11 +79,16 @@ int open_output_stream(const std::string& path, std::string& problem, bool appen
 // Whether `a` and `b` name the same file, so that writing one would destroy the other (an
 // output given twice, or an output over an input): where write_file_atomically would write
 // each is one regular file, the same inode when both are there (through symbolic and hard
-// links), else the same absolute path once links are resolved ("g.txt" and "./d/../g.txt", a
-// dangling link and its target). A descriptor, device or fifo is written directly, never
-// replaced: never "the same file" (/dev/stdout and /dev/stderr may both go to one file); an
-// empty path names nothing.
+// links, and a descriptor of this process by the file it is open on: `--log /dev/stdout >
+// g.txt` and `--out g.txt`), else the same absolute path once links are resolved ("g.txt" and
+// "./d/../g.txt", a dangling link and its target). Two descriptors are written in place, one
+// after the other, so they never clash (/dev/stdout and /dev/stderr may both go to one file);
+// a device or fifo names no file; an empty path names nothing.
 bool same_file(const std::string& a, const std::string& b);
+
+// Whether write_file_atomically(path, ...) would replace a regular file (or create one) there,
+// rather than write to a descriptor, device or fifo in place.
+bool is_replaced_file(const std::string& path);
 
 // The folder of automode's data (sim/models, irace_scenarios, grammar/vanilla.txt,
 // evostick/evostick.txt; docs/mpi.md, "Installing"): $AUTOMODE_DATA_DIR when set; else

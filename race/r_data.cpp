@@ -853,6 +853,8 @@ std::vector<std::pair<std::string, Value>> read_rdata(std::string_view bytes) {
 }
 
 std::string gunzip(std::string_view raw, std::size_t max_bytes) {
+  if (raw.size() > std::numeric_limits<uInt>::max())
+    throw std::runtime_error("more than 4 GiB of gzip data, the most read at once");
   std::string bytes;
   z_stream z{};
   if (inflateInit2(&z, 15 + 16) != Z_OK) throw std::runtime_error("cannot inflate");
@@ -867,10 +869,10 @@ std::string gunzip(std::string_view raw, std::size_t max_bytes) {
     const std::size_t produced = sizeof buffer - z.avail_out;
     // Refused before it is kept: a small bomb never costs more than the cap.
     if (bytes.size() + produced > max_bytes) {
-      problem =
-          fmt::format("more than {} once uncompressed, the most an R data file may be",
-                      max_bytes >= (std::size_t{1} << 20) ? fmt::format("{} MiB", max_bytes >> 20)
-                                                          : fmt::format("{} bytes", max_bytes));
+      problem = fmt::format("more than {} once uncompressed, the most an R data file may be",
+                            max_bytes % (std::size_t{1} << 20) == 0
+                                ? fmt::format("{} MiB", max_bytes >> 20)
+                                : fmt::format("{} bytes", max_bytes));
       break;
     }
     bytes.append(buffer, produced);

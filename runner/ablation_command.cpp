@@ -128,9 +128,9 @@ int cmd_ablation(const std::vector<std::string>& args) {
       throw Error(fmt::format("ablation: --output-file {}: {}", output, problem));
 
   race::IraceLog log = race::read_irace_log(log_file);
-  if (!exec_dir.empty()) race::apply_override(log.scenario, "--exec-dir", exec_dir);
-  if (!parallel_text.empty()) race::apply_override(log.scenario, "--parallel", parallel_text);
   try {
+    if (!exec_dir.empty()) race::apply_override(log.scenario, "--exec-dir", exec_dir);
+    if (!parallel_text.empty()) race::apply_override(log.scenario, "--parallel", parallel_text);
     log.scenario.validate();
   } catch (const race::RaceError& e) {
     throw race::RaceError(fmt::format("ablation: the scenario of {}: {}", log_file, e.what()));

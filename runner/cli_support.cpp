@@ -123,7 +123,9 @@ void refuse_same_files(std::string_view command, const std::vector<NamedPath>& o
 }
 
 NamedPath model_input(const std::string& model_path) {
-  return {"--model", model_path.empty() ? sim::reference_model_path() : model_path};
+  if (model_path.empty())
+    return {"the reference model (--model's default)", sim::reference_model_path()};
+  return {"--model", model_path};
 }
 
 }  // namespace automode::runner

@@ -65,8 +65,8 @@ struct NamedPath {
 // is the file --mission reads: write it elsewhere", for the first such pair in order.
 std::string same_file_clash(const std::vector<NamedPath>& outputs,
                             const std::vector<NamedPath>& inputs);
-// Throws Error "COMMAND: <the clash>" when there is one. `model` is the --model given (the
-// reference model's file when empty), an input of every command that takes it.
+// Throws Error "COMMAND: <the clash>" when there is one. model_input: the --model given, or
+// the reference model's file when none is (an input of every command that takes --model).
 void refuse_same_files(std::string_view command, const std::vector<NamedPath>& outputs,
                        const std::vector<NamedPath>& inputs);
 NamedPath model_input(const std::string& model_path);

@@ -385,10 +385,9 @@ int cmd_design(const Args& args) {
   // Fail now, not after the first generation, when --out or --log cannot be written.
   if (const std::string problem = base::check_writable(out_path); !problem.empty())
     throw Error(fmt::format("--out: {}: {}", out_path, problem));
-  // The checkpoint: --checkpoint, else beside a regular --out (none beside a device or fifo).
-  const base::FileKind out_kind = base::file_kind(out_path);
-  if (checkpoint_path.empty() &&
-      (out_kind == base::FileKind::kMissing || out_kind == base::FileKind::kRegular))
+  // The checkpoint: --checkpoint, else beside a regular --out (none beside a device, fifo or
+  // descriptor: /dev/stdout.checkpoint.json is no place for one).
+  if (checkpoint_path.empty() && base::is_replaced_file(out_path))
     checkpoint_path = out_path + ".checkpoint.json";
   if (resume && checkpoint_path.empty())
     throw Error(

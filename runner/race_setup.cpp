@@ -148,8 +148,7 @@ RaceSetup set_up_race(const RaceCommandOptions& given) {
                            {"trainInstancesFile", s.scenario.train_instances_file},
                            {"testInstancesFile", s.scenario.test_instances_file},
                            {"targetRunner", s.scenario.target_runner},
-                           {"targetEvaluator", s.scenario.target_evaluator},
-                           {"--only-test", o.only_test}});
+                           {"targetEvaluator", s.scenario.target_evaluator}});
       !clash.empty())
     throw race::RaceError("race: " + clash);
   // irace's log is written at the end: its path is checked now, before any experiment.

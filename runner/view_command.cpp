@@ -93,11 +93,6 @@ int cmd_view(const std::vector<std::string>& all) {
       "  automode run --mission M --seed 1 --trace run.json --fsm-config ... && automode view "
       "run.json -o run.html\n");
   if (!parse_cli(app, args)) return 0;
-  refuse_same_files("view", {{"--output", output}},
-                    {{"the trace argument", trace_path},
-                     {"--mission", mission_path},
-                     model_input(model_path),
-                     {"--genome", genome_path}});
   nlohmann::json trace;
   if (app.count("trace") > 0) {
     for (const char* flag : {"--mission", "--seed", "--model", "--genome"}) {
@@ -107,6 +102,7 @@ int cmd_view(const std::vector<std::string>& all) {
     }
     if (has_pfsm)
       throw Error("view: --fsm-config simulates a run: give it or a trace file, not both");
+    refuse_same_files("view", {{"--output", output}}, {{"the trace argument", trace_path}});
     trace = read_trace(trace_path);
   } else {
     if (app.count("--mission") == 0)
@@ -116,6 +112,9 @@ int cmd_view(const std::vector<std::string>& all) {
     if (has_pfsm == (app.count("--genome") > 0))
       throw Error("view: give either a PFSM after --fsm-config or --genome");
     if (has_pfsm && tokens.empty()) throw Error("view: no PFSM after --fsm-config");
+    refuse_same_files(
+        "view", {{"--output", output}},
+        {{"--mission", mission_path}, model_input(model_path), {"--genome", genome_path}});
     trace = has_pfsm ? simulate_pfsm(tokens, mission_path, model_path, seed).trace
                      : simulate_genome(genome_path, mission_path, model_path, seed).trace;
   }

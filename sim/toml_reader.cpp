@@ -242,8 +242,7 @@ toml::table parse_inheriting(const std::string& path, std::vector<std::string>& 
   std::error_code ec;
   const std::string canonical = fs::weakly_canonical(base_path, ec).string();
   for (const std::string& seen : chain) {
-    if (seen == canonical)
-      r.fail("inherit", "inherits itself through \"" + base_path.string() + "\"");
+    if (seen == canonical) r.fail("inherit", "inherits itself through \"" + shown + "\"");
   }
   chain.push_back(canonical);
   toml::table base = parse_inheriting(base_path.string(), chain);

@@ -318,16 +318,23 @@ TEST_F(Files, SameFileSeesThroughLinksAndSpellings) {
   // A dangling link is written through to its target.
   fs::create_symlink(at("target.txt"), at("dangling"));
   EXPECT_TRUE(same_file(at("dangling"), at("target.txt")));
-  // Empty paths name nothing; devices, descriptors and directories are never one file written
-  // twice, even when the descriptors go to one regular file.
+  // Empty paths name nothing; devices and directories are never one file written twice; two
+  // descriptors write in place, even on one regular file, but a descriptor on a file that an
+  // output replaces (or that an input reads) is that file.
   EXPECT_FALSE(same_file("", ""));
   EXPECT_FALSE(same_file("/dev/null", "/dev/null"));
   EXPECT_FALSE(same_file(at("d"), at("d")));
   const int fd = ::open(at("a.txt").c_str(), O_WRONLY | O_APPEND);
   ASSERT_GE(fd, 0);
   const std::string by_fd = "/proc/self/fd/" + std::to_string(fd);
-  EXPECT_FALSE(same_file(by_fd, at("a.txt")));
+  EXPECT_TRUE(same_file(by_fd, at("a.txt")));
+  EXPECT_TRUE(same_file(at("hard"), by_fd));
   EXPECT_FALSE(same_file(by_fd, by_fd));
+  EXPECT_FALSE(same_file(by_fd, at("b.txt")));
+  EXPECT_TRUE(is_replaced_file(at("a.txt")));
+  EXPECT_TRUE(is_replaced_file(at("new.txt")));
+  EXPECT_FALSE(is_replaced_file(by_fd));
+  EXPECT_FALSE(is_replaced_file("/dev/null"));
   ::close(fd);
 }
 

@@ -178,11 +178,15 @@ TEST(FileRoles, OutputsMayShareADescriptor) {
   ASSERT_NE(mission.find(duration), std::string::npos);
   mission.replace(mission.find(duration), duration.size(), "duration = 4.0");
   std::ofstream(dir + "/short.toml") << mission;
-  const CliResult r = run_cli({"evostick", "design", "--mission", dir + "/short.toml", "--budget",
-                               "1100", "--seed", "1", "--parallel", "1", "--out", "/dev/stdout",
-                               "--log", "/dev/stdout", "--checkpoint", dir + "/c.json", "--quiet"});
+  const CliResult r =
+      run_cli({"evostick", "design", "--mission", dir + "/short.toml", "--budget", "1100", "--seed",
+               "1", "--parallel", "1", "--out", "/dev/stdout", "--log", "/dev/stdout", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("\"generation\""), std::string::npos) << r.out;
+  // Such an --out has no default checkpoint beside it (it once went to
+  // /dev/stdout.checkpoint.json).
+  EXPECT_FALSE(fs::exists("/dev/stdout.checkpoint.json"));
+  EXPECT_FALSE(fs::exists("/proc/self/fd/1.checkpoint.json"));
 }
 
 TEST(FileRoles, AblationWritesNoLogOverTheOneItReads) {
